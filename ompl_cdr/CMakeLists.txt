@@ -1,0 +1,14 @@
+# ompl_cdr::ompl_cdr — the OMPL side: scenarios, multi-robot spaces, collision checking, plans, planners.
+file(GLOB_RECURSE OMPL_CDR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(ompl_cdr ${OMPL_CDR_SOURCES})
+add_library(ompl_cdr::ompl_cdr ALIAS ompl_cdr)
+target_include_directories(ompl_cdr PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton ompl_cdr_mapf ompl::ompl fcl Eigen3::Eigen
+                               PRIVATE yaml-cpp urdfdom::urdfdom_model ompl_cdr_warnings)
+if(OMPL_CDR_WITH_CGAL)
+  target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton_cgal)
+endif()
+target_compile_definitions(ompl_cdr PRIVATE OMPL_CDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS ompl_cdr EXPORT ompl_cdrTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ompl_cdr needs. Idempotent and quiet when all is present.
+set -euo pipefail
+packages=(
+  build-essential cmake ccache pkg-config
+  libompl-dev ompl-demos libfcl-dev libeigen3-dev
+  libboost-dev libboost-graph-dev libboost-program-options-dev libboost-serialization-dev
+  libboost-filesystem-dev libboost-system-dev
+  libcgal-dev liburdfdom-dev libgtest-dev libyaml-cpp-dev
+  python3 python3-matplotlib sqlite3
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -ne 0 ] && SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,23 @@
+# ompl_cdr::skeleton — workspace skeletons (2D medial axis). No OMPL. Boost licence deps only.
+file(GLOB SKELETON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(ompl_cdr_skeleton ${SKELETON_SOURCES})
+add_library(ompl_cdr::skeleton ALIAS ompl_cdr_skeleton)
+set_target_properties(ompl_cdr_skeleton PROPERTIES EXPORT_NAME skeleton)
+target_include_directories(ompl_cdr_skeleton PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(ompl_cdr_skeleton PUBLIC Eigen3::Eigen Boost::boost PRIVATE ompl_cdr_warnings)
+install(TARGETS ompl_cdr_skeleton EXPORT ompl_cdrTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# ompl_cdr::skeleton_cgal — the 3D mean-curvature-flow skeleton. Links CGAL packages that are GPL-3:
+# anything linking this target is GPL-3. Kept to as few translation units as possible (slow to compile).
+if(OMPL_CDR_WITH_CGAL)
+  find_package(CGAL REQUIRED)
+  file(GLOB SKELETON_CGAL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cgal/*.cpp)
+  add_library(ompl_cdr_skeleton_cgal ${SKELETON_CGAL_SOURCES})
+  add_library(ompl_cdr::skeleton_cgal ALIAS ompl_cdr_skeleton_cgal)
+  set_target_properties(ompl_cdr_skeleton_cgal PROPERTIES EXPORT_NAME skeleton_cgal)
+  target_link_libraries(ompl_cdr_skeleton_cgal PUBLIC ompl_cdr_skeleton PRIVATE CGAL::CGAL ompl_cdr_warnings)
+  target_compile_definitions(ompl_cdr_skeleton_cgal PUBLIC OMPL_CDR_WITH_CGAL=1)
+  install(TARGETS ompl_cdr_skeleton_cgal EXPORT ompl_cdrTargets)
+endif()

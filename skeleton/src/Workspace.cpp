@@ -1,0 +1,77 @@
+#include "ompl_cdr/skeleton/Workspace.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ompl_cdr::skeleton
+{
+namespace
+{
+/// Signed distance to a box: negative inside (depth), positive outside.
+double signedBoxDistance(const Box& box, const Eigen::Vector3d& p, int dimension)
+{
+    double outside = 0.0;
+    double inside = -std::numeric_limits<double>::infinity();
+    for (int i = 0; i < dimension; ++i)
+    {
+        const double d = std::max(box.min[i] - p[i], p[i] - box.max[i]);
+        if (d > 0.0)
+            outside += d * d;
+        inside = std::max(inside, d);
+    }
+    return outside > 0.0 ? std::sqrt(outside) : inside;
+}
+
+double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+{
+    const Eigen::Vector2d ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + t * ab - p).norm();
+}
+
+bool insidePolygon(const Polygon& poly, const Eigen::Vector2d& p)
+{
+    bool inside = false;
+    const auto& v = poly.vertices;
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+    {
+        if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
+            p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())
+            inside = !inside;
+    }
+    return inside;
+}
+}  // namespace
+
+double Workspace::clearance(const Eigen::Vector3d& p) const
+{
+    // Distance to the boundary from inside the bounds.
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < dimension; ++i)
+        best = std::min({best, p[i] - bounds.min[i], bounds.max[i] - p[i]});
+    if (best <= 0.0)
+        return 0.0;
+    for (const Box& box : boxes)
+        best = std::min(best, signedBoxDistance(box, p, dimension));
+    if (dimension == 2)
+    {
+        const Eigen::Vector2d q = p.head<2>();
+        for (const Polygon& poly : polygons)
+        {
+            if (insidePolygon(poly, q))
+                return 0.0;
+            const auto& v = poly.vertices;
+            for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+                best = std::min(best, segmentDistance(q, v[j], v[i]));
+        }
+    }
+    return std::max(best, 0.0);
+}
+
+bool Workspace::isFree(const Eigen::Vector3d& p) const
+{
+    return clearance(p) > 0.0;
+}
+}  // namespace ompl_cdr::skeleton

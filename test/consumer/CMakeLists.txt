@@ -1,0 +1,6 @@
+cmake_minimum_required(VERSION 3.16)
+project(ompl_cdr_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(ompl_cdr REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE ompl_cdr::ompl_cdr ompl_cdr::skeleton ompl_cdr::mapf)
