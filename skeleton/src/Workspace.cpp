@@ -74,4 +74,25 @@ bool Workspace::isFree(const Eigen::Vector3d& p) const
 {
     return clearance(p) > 0.0;
 }
+
+bool Workspace::segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double minClearance) const
+{
+    Eigen::Vector3d direction = b - a;
+    if (dimension == 2)
+        direction.z() = 0.0;
+    const double length = direction.norm();
+    if (length > 0.0)
+        direction /= length;
+    // The ball of radius clearance(p) around p is free, so stepping by it cannot jump over an obstacle.
+    const double minStep = std::max(minClearance, 1e-9 * std::max(1.0, length));
+    for (double t = 0.0;;)
+    {
+        const double c = clearance(a + t * direction);
+        if (c <= minClearance)
+            return false;
+        if (t >= length)
+            return true;
+        t = std::min(length, t + std::max(c - minClearance, minStep));
+    }
+}
 }  // namespace ompl_cdr::skeleton

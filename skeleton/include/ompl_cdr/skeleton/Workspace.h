@@ -21,10 +21,10 @@ struct Polygon
 /// \brief Plain workspace geometry: bounds and obstacles. Free space = inside bounds, outside obstacles.
 struct Workspace
 {
-    int dimension{2};                ///< 2 or 3
-    Box bounds;                      ///< the workspace box (2D: z ignored)
-    std::vector<Box> boxes;          ///< box obstacles (2D or 3D)
-    std::vector<Polygon> polygons;   ///< polygon obstacles (2D only)
+    int dimension{2};               ///< 2 or 3
+    Box bounds;                     ///< the workspace box (2D: z ignored)
+    std::vector<Box> boxes;         ///< box obstacles (2D or 3D)
+    std::vector<Polygon> polygons;  ///< polygon obstacles (2D only)
 
     /// \brief Distance from \a p to the nearest obstacle or workspace boundary (0 inside an obstacle
     /// or outside the bounds). In 2D the z coordinate of \a p is ignored.
@@ -32,5 +32,9 @@ struct Workspace
 
     /// \brief True if \a p lies inside the bounds and outside every obstacle.
     bool isFree(const Eigen::Vector3d& p) const;
+
+    /// \brief True if every point of the straight segment from \a a to \a b has clearance above
+    /// \a minClearance (sphere tracing with clearance(): exact up to \a minClearance, no fixed step).
+    bool segmentFree(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double minClearance = 1e-9) const;
 };
 }  // namespace ompl_cdr::skeleton
