@@ -60,6 +60,8 @@ struct Scenario
     std::vector<Robot> robots;
     double goalTolerance{0.05};            ///< per-robot position tolerance at the goal, metres
     std::optional<std::string> skeletonFile;  ///< a precomputed skeleton shipped with the scenario
+    std::string description;               ///< free text from the file, if any
+    std::string family;                    ///< the family type when generated from a family, else empty
 };
 
 /// \brief Thrown for bad scenario input. what() names the file, the key and, where known, the line.
