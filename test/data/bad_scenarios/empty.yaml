@@ -1,0 +1,3 @@
+# Bad input: a file with nothing but comments.
+# expect-key:
+# expect-text: expected a mapping at the top level
