@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The CDR-RRT comparison sweep. Every (scenario, N, planner) cell is an independent cdr_benchmark process that
+# writes its own OMPL log, so cells spread over cores (GNU parallel, or xargs -P) and over machines (run a
+# slice of the cell list per machine, or one cell per Slurm array task with --cell K); the logs then merge
+# into one ompl_benchmark_statistics database and the tables and plots are made from it.
+#
+#   scripts/compare.sh [--preset paper|scaling|quick] [--runs R] [--time S] [--jobs J] [--out DIR]
+#                      [--list] [--cell K] [--no-run]
+#     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2; CDRRRT, RRT, RRTConnect, PRM)
+#                scaling: track and warehouse_1m at N = 10, 25, 50, 100, 128, CDRRRT alone
+#                quick: a small smoke sweep
+#     --runs     runs per cell (paper 10, scaling 5, quick 3)        --time  cap per run, s (60, 600, 10)
+#     --jobs     cells at once (default 1: timings of concurrent cells disturb each other on 2 cores)
+#     --out      output folder (default results/<preset>): logs/, <preset>.db, tables and plots
+#     --list     print the cell list (one "scenario robots planner" per line) and exit
+#     --cell K   run only cell K (1-based) of the list: one Slurm array task = one cell
+#     --no-run   only merge the logs already in --out and make tables and plots
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --preset) preset=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --time) cap=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --list) list=1; shift ;;
+    --cell) cell=$2; shift 2 ;;
+    --no-run) run=0; shift ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
+cells() {
+  case "$preset" in
+    paper)
+      for s in hallway_cross hallway_flow track warehouse_1m warehouse_2m warehouse_4m open_cross maze_cross_3d; do
+        for n in 2 4 6; do for p in CDRRRT RRT RRTConnect PRM; do echo "$s $n $p"; done; done
+      done
+      for p in CDRRRT RRT RRTConnect PRM; do echo "inlet 2 $p"; done ;;
+    scaling)
+      for s in track warehouse_1m; do for n in 10 25 50 100 128; do echo "$s $n CDRRRT"; done; done ;;
+    quick)
+      for s in inlet hallway_cross; do for p in CDRRRT RRTConnect; do echo "$s 2 $p"; done; done ;;
+    *) echo "compare.sh: unknown preset $preset" >&2; exit 2 ;;
+  esac
+}
+case "$preset" in
+  paper) runs=${runs:-10} cap=${cap:-60} ;;
+  scaling) runs=${runs:-5} cap=${cap:-600} ;;
+  quick) runs=${runs:-3} cap=${cap:-10} ;;
+esac
+out=${out:-results/$preset}
+
+if [ "$list" = 1 ]; then cells; exit 0; fi
+
+mkdir -p "$out/logs"
+run_cell() {  # scenario robots planner
+  local log="$out/logs/$1_$2_$3.log"
+  [ -s "$log" ] && return 0  # resumable: a finished cell is not rerun
+  build/bin/cdr_benchmark --scenario "scenarios/$1.yaml" --robots "$2" --planners "$3" --runs "$runs" \
+    --time "$cap" --seed 1 --out "$log.tmp" > "$out/logs/$1_$2_$3.stdout" 2>&1 && mv "$log.tmp" "$log" \
+    || echo "compare.sh: cell $1 $2 $3 failed (see $out/logs/$1_$2_$3.stdout)" >&2
+}
+export -f run_cell; export out runs cap
+
+if [ "$run" = 1 ]; then
+  if [ -n "$cell" ]; then
+    run_cell $(cells | sed -n "${cell}p")
+  elif command -v parallel >/dev/null; then
+    cells | parallel -j "$jobs" --colsep ' ' run_cell {1} {2} {3}
+  else
+    cells | xargs -P "$jobs" -L 1 bash -c 'run_cell "$0" "$1" "$2"'
+  fi
+fi
+[ -n "$cell" ] && exit 0
+
+shopt -s nullglob
+logs=("$out"/logs/*.log)
+[ ${#logs[@]} -gt 0 ] || { echo "compare.sh: no logs in $out/logs" >&2; exit 1; }
+rm -f "$out/$preset.db"
+ompl_benchmark_statistics "${logs[@]}" -d "$out/$preset.db" >/dev/null
+/usr/bin/python3 scripts/plot_results.py "$out/$preset.db" --out "$out"

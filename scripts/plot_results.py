@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Tables (Markdown) and plots (PNG) from an ompl_benchmark_statistics database made by scripts/compare.sh.
+
+Per (scenario, robots, planner): runs, successes (an exact solution the independent validator accepted),
+median planning time with failures counted at the time cap, median makespan over the successes, and the
+number of solutions the validator checked.
+
+    /usr/bin/python3 scripts/plot_results.py results.db --out DIR
+"""
+import argparse
+import collections
+import os
+import sqlite3
+import statistics
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def columns(cursor, table):
+    cursor.execute(f"PRAGMA table_info({table})")
+    return {row[1] for row in cursor.fetchall()}
+
+
+def load(db):
+    con = sqlite3.connect(db)
+    cur = con.cursor()
+    exp_cols, run_cols = columns(cur, "experiments"), columns(cur, "runs")
+    for needed in ("scenario", "robots"):
+        if needed not in exp_cols:
+            raise SystemExit(f"{db}: experiments table has no '{needed}' column (not a cdr_benchmark log?)")
+    makespan = "makespan" if "makespan" in run_cols else "NULL"
+    validated = "validated" if "validated" in run_cols else "NULL"
+    cur.execute(
+        f"""SELECT e.scenario, e.robots, p.name, e.timelimit, r.time, r.status, {makespan}, {validated}
+            FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id"""
+    )
+    cur2 = con.cursor()
+    cur2.execute("SELECT value, description FROM enums WHERE name = 'status'")
+    status_names = dict(cur2.fetchall())
+    cells = collections.defaultdict(list)
+    for scenario, robots, planner, cap, time, status, span, valid in cur.fetchall():
+        exact = status_names.get(status, "") == "Exact solution"
+        cells[(os.path.basename(str(scenario)).replace(".yaml", ""), int(robots), planner)].append(
+            dict(cap=cap, time=time, exact=exact, makespan=span, valid=valid)
+        )
+    return cells
+
+
+def summarise(runs):
+    cap = runs[0]["cap"]
+    ok = [r for r in runs if r["exact"] and r["valid"] == 1]
+    times = [r["time"] if (r["exact"] and r["valid"] == 1) else cap for r in runs]
+    spans = [r["makespan"] for r in ok if r["makespan"] is not None]
+    checked = sum(1 for r in runs if r["valid"] is not None and r["exact"])
+    rejected = sum(1 for r in runs if r["exact"] and r["valid"] == 0)
+    return dict(
+        runs=len(runs),
+        success=len(ok),
+        median_time=statistics.median(times),
+        median_makespan=statistics.median(spans) if spans else None,
+        checked=checked,
+        rejected=rejected,
+        cap=cap,
+    )
+
+
+def markdown(summary):
+    lines = [
+        "| scenario | N | planner | success | median time (s) | median makespan (s) | validated / exact |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for (scenario, robots, planner), s in sorted(summary.items()):
+        span = f"{s['median_makespan']:.2f}" if s["median_makespan"] is not None else "–"
+        lines.append(
+            f"| {scenario} | {robots} | {planner} | {s['success']}/{s['runs']} | {s['median_time']:.3f} "
+            f"| {span} | {s['checked'] - s['rejected']}/{s['checked']} |"
+        )
+    return "\n".join(lines)
+
+
+def plot(summary, out):
+    by_scenario = collections.defaultdict(lambda: collections.defaultdict(list))
+    for (scenario, robots, planner), s in summary.items():
+        by_scenario[scenario][planner].append((robots, s))
+    written = []
+    for scenario, planners in sorted(by_scenario.items()):
+        fig, (ax_time, ax_span) = plt.subplots(1, 2, figsize=(10, 3.6))
+        for planner, points in sorted(planners.items()):
+            points.sort(key=lambda p: p[0])
+            ns = [p[0] for p in points]
+            ax_time.plot(ns, [p[1]["median_time"] for p in points], marker="o", label=planner)
+            spans = [(n, p["median_makespan"]) for n, p in points if p["median_makespan"] is not None]
+            if spans:
+                ax_span.plot(*zip(*spans), marker="o", label=planner)
+        cap = next(iter(next(iter(planners.values()))))[1]["cap"]
+        ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
+        ax_time.set_yscale("log")
+        ax_time.set_xlabel("robots")
+        ax_time.set_ylabel("median planning time (s), failures at cap")
+        ax_span.set_xlabel("robots")
+        ax_span.set_ylabel("median makespan (s)")
+        ax_time.legend(fontsize=8)
+        fig.suptitle(scenario)
+        fig.tight_layout()
+        path = os.path.join(out, f"{scenario}.png")
+        fig.savefig(path, dpi=110)
+        plt.close(fig)
+        written.append(path)
+    return written
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("db")
+    parser.add_argument("--out", default=".")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    summary = {key: summarise(runs) for key, runs in load(args.db).items()}
+    table = markdown(summary)
+    with open(os.path.join(args.out, "table.md"), "w") as f:
+        f.write(table + "\n")
+    print(table)
+    for path in plot(summary, args.out):
+        print("wrote", path)
+
+
+if __name__ == "__main__":
+    main()
