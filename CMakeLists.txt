@@ -28,6 +28,8 @@ include(OmplCdrDependencies)
 # Warnings apply to this project's own targets only.
 add_library(ompl_cdr_warnings INTERFACE)
 target_compile_options(ompl_cdr_warnings INTERFACE -Wall -Wextra)
+# Static libraries export their private link dependencies (as LINK_ONLY, so no flags leak to consumers).
+install(TARGETS ompl_cdr_warnings EXPORT ompl_cdrTargets)
 
 add_subdirectory(skeleton)
 add_subdirectory(mapf)
