@@ -144,8 +144,8 @@ public:
     }
 
 private:
-    static constexpr long kBlocked = -2;
-    static constexpr long kFree = -1;
+    static constexpr std::int32_t kBlocked = -2;
+    static constexpr std::int32_t kFree = -1;
 
     std::size_t index(long i, long j, long k) const
     {
@@ -219,7 +219,7 @@ private:
 
     void labelComponents()
     {
-        long next = 0;
+        std::int32_t next = 0;
         std::vector<std::size_t> queue;
         const long strideJ = size_[0];
         const long strideK = size_[0] * size_[1];
@@ -280,7 +280,7 @@ private:
     double radius_;
     double threshold_{0.0};
     std::array<long, 3> size_{};
-    std::vector<long> label_;  // kBlocked, kFree (unlabelled) or a component id
+    std::vector<std::int32_t> label_;  // kBlocked, kFree (unlabelled) or a component id
 };
 }  // namespace
 
