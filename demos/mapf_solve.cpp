@@ -1,0 +1,269 @@
+// mapf_solve: solve one MAPF instance (MovingAI map + scenario, or a --graph file) with CBS or PBS,
+// check the solution independently, and report (optionally as one JSON line).
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/GraphFile.h"
+#include "ompl_cdr/mapf/MovingAiScenario.h"
+#include "ompl_cdr/mapf/ParseError.h"
+#include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/SolutionChecker.h"
+
+namespace mapf = ompl_cdr::mapf;
+
+namespace
+{
+const char* const kUsage = R"(usage: mapf_solve (--map M --scen S --agents K | --graph G) [options]
+
+Solves a multi-agent path finding instance and checks the solution.
+  --map FILE           MovingAI .map (4-connected grid, unit capacities)
+  --scen FILE          MovingAI .scen; the first K entries become the agents
+  --agents K           number of agents taken from the scenario
+  --graph FILE         capacity graph file (format in docs/mapf.md)
+  --solver cbs|pbs     default cbs
+  --objective soc|makespan   default soc (or the graph file's objective)
+  --time T             time limit in seconds (default 60)
+  --exempt             agents at their start (before moving) or at their goal (for good) use no capacity
+  --seed N             accepted for uniformity; both solvers are deterministic
+  --no-prioritize      CBS without conflict prioritisation
+  --no-bypass          CBS without bypass
+  --no-heuristic       CBS without the cardinal-conflict heuristic
+  --prover-states N    joint-space budget of the infeasibility prover (default 200000, 0 = off)
+  --paths              print each agent's path (vertex per time step)
+  --json               print one JSON object as the last line
+  --help               this text
+Exit codes: 0 solved (and valid), 1 no solution / gave up / invalid, 2 bad input.
+)";
+
+struct BadInput
+{
+    std::string message;
+};
+
+std::string jsonString(const std::string& s)
+{
+    std::string out = "\"";
+    for (char c : s)
+    {
+        if (c == '"' || c == '\\')
+            out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20)
+        {
+            char buffer[8];
+            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+            out += buffer;
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+long parseInteger(const std::string& flag, const std::string& text, long minimum)
+{
+    std::size_t used = 0;
+    long value = 0;
+    try
+    {
+        value = std::stol(text, &used);
+    }
+    catch (const std::exception&)
+    {
+        used = 0;
+    }
+    if (used != text.size() || value < minimum)
+        throw BadInput{flag + ": expected an integer >= " + std::to_string(minimum) + ", got '" + text + "'"};
+    return value;
+}
+
+double parsePositive(const std::string& flag, const std::string& text)
+{
+    std::size_t used = 0;
+    double value = 0.0;
+    try
+    {
+        value = std::stod(text, &used);
+    }
+    catch (const std::exception&)
+    {
+        used = 0;
+    }
+    if (used != text.size() || !(value > 0.0))
+        throw BadInput{flag + ": expected a positive number, got '" + text + "'"};
+    return value;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    std::string mapPath, scenPath, graphPath, solverName = "cbs";
+    std::optional<long> agents;
+    std::optional<mapf::Objective> objective;
+    double timeLimit = 60.0;
+    bool json = false, printPaths = false, exempt = false;
+    mapf::CbsOptions cbsOptions;
+    mapf::PbsOptions pbsOptions;
+    try
+    {
+        for (int i = 1; i < argc; ++i)
+        {
+            const std::string arg = argv[i];
+            const auto value = [&]() -> std::string
+            {
+                if (i + 1 >= argc)
+                    throw BadInput{arg + ": missing value"};
+                return argv[++i];
+            };
+            if (arg == "--help" || arg == "-h")
+            {
+                std::cout << kUsage;
+                return 0;
+            }
+            else if (arg == "--map")
+                mapPath = value();
+            else if (arg == "--scen")
+                scenPath = value();
+            else if (arg == "--agents")
+                agents = parseInteger(arg, value(), 1);
+            else if (arg == "--graph")
+                graphPath = value();
+            else if (arg == "--solver")
+            {
+                solverName = value();
+                if (solverName != "cbs" && solverName != "pbs")
+                    throw BadInput{"--solver: expected cbs or pbs, got '" + solverName + "'"};
+            }
+            else if (arg == "--objective")
+            {
+                const std::string text = value();
+                objective = mapf::parseObjective(text);
+                if (!objective)
+                    throw BadInput{"--objective: expected soc or makespan, got '" + text + "'"};
+            }
+            else if (arg == "--time")
+                timeLimit = parsePositive(arg, value());
+            else if (arg == "--seed")
+                parseInteger(arg, value(), 0);
+            else if (arg == "--exempt")
+                exempt = true;
+            else if (arg == "--no-prioritize")
+                cbsOptions.prioritizeConflicts = false;
+            else if (arg == "--no-bypass")
+                cbsOptions.bypass = false;
+            else if (arg == "--no-heuristic")
+                cbsOptions.heuristic = false;
+            else if (arg == "--prover-states")
+                cbsOptions.proverStates = pbsOptions.proverStates =
+                    static_cast<std::size_t>(parseInteger(arg, value(), 0));
+            else if (arg == "--paths")
+                printPaths = true;
+            else if (arg == "--json")
+                json = true;
+            else
+                throw BadInput{"unknown argument '" + arg + "' (see --help)"};
+        }
+        const bool grid = !mapPath.empty() || !scenPath.empty() || agents;
+        if (grid == !graphPath.empty())
+            throw BadInput{"give either --map, --scen and --agents, or --graph"};
+        if (grid && (mapPath.empty() || scenPath.empty() || !agents))
+            throw BadInput{"--map, --scen and --agents go together"};
+    }
+    catch (const BadInput& e)
+    {
+        std::cerr << "mapf_solve: " << e.message << "\n";
+        return 2;
+    }
+
+    mapf::Problem problem;
+    try
+    {
+        if (!graphPath.empty())
+            problem = mapf::GraphFile::read(graphPath);
+        else
+        {
+            const mapf::GridMap map = mapf::GridMap::readMovingAi(mapPath);
+            const mapf::MovingAiScenario scen = mapf::MovingAiScenario::read(scenPath);
+            problem = scen.toProblem(map, map.toGraph(), static_cast<std::size_t>(*agents));
+        }
+    }
+    catch (const mapf::ParseError& e)
+    {
+        std::cerr << "mapf_solve: " << e.what() << "\n";
+        return 2;
+    }
+    if (objective)
+        problem.objective = *objective;
+    if (exempt)
+        problem.exemptStartAndGoalOccupancy = true;
+
+    std::unique_ptr<mapf::Solver> solver;
+    if (solverName == "cbs")
+        solver = std::make_unique<mapf::CbsSolver>(cbsOptions);
+    else
+        solver = std::make_unique<mapf::PbsSolver>(pbsOptions);
+    mapf::Limits limits;
+    limits.timeSeconds = timeLimit;
+    const mapf::Result result = solver->solve(problem, limits);
+
+    bool valid = false;
+    std::string firstError;
+    if (result.solved())
+    {
+        const mapf::CheckReport report = mapf::SolutionChecker::check(problem, result.paths);
+        valid = report.valid && report.sumOfCosts == result.sumOfCosts && report.makespan == result.makespan;
+        if (!report.errors.empty())
+            firstError = report.errors.front();
+        else if (!valid)
+            firstError = "reported costs differ from the checker's";
+    }
+
+    const mapf::Graph& g = *problem.graph;
+    std::cout << "solver " << solver->name() << ", objective " << mapf::toString(problem.objective) << ", "
+              << problem.agents.size() << " agents, " << g.numVertices() << " vertices, " << g.numEdges()
+              << " edges\n";
+    std::cout << "status " << mapf::toString(result.status);
+    if (result.reason != mapf::StopReason::None)
+        std::cout << " (" << mapf::toString(result.reason) << ")";
+    if (!result.message.empty())
+        std::cout << ": " << result.message;
+    std::cout << "\n";
+    if (result.solved())
+        std::cout << "soc " << result.sumOfCosts << ", makespan " << result.makespan << ", lower bound "
+                  << result.lowerBound << (result.optimal ? " (optimal)" : "") << ", checker "
+                  << (valid ? "valid" : "INVALID: " + firstError) << "\n";
+    std::cout << "runtime " << result.runtimeSeconds << " s, high-level expanded " << result.highLevelExpanded
+              << ", low-level expanded " << result.lowLevelExpanded << "\n";
+    if (printPaths && result.solved())
+        for (std::size_t i = 0; i < result.paths.size(); ++i)
+        {
+            std::cout << "agent " << i << ":";
+            for (mapf::VertexId v : result.paths[i].vertices)
+                std::cout << " " << v;
+            std::cout << "\n";
+        }
+    if (json)
+    {
+        std::ostringstream j;
+        j << "{\"solver\":" << jsonString(solver->name())
+          << ",\"objective\":" << jsonString(mapf::toString(problem.objective))
+          << ",\"agents\":" << problem.agents.size() << ",\"vertices\":" << g.numVertices()
+          << ",\"edges\":" << g.numEdges() << ",\"status\":" << jsonString(mapf::toString(result.status))
+          << ",\"reason\":" << jsonString(mapf::toString(result.reason))
+          << ",\"solved\":" << (result.solved() ? "true" : "false")
+          << ",\"valid\":" << (valid ? "true" : "false")
+          << ",\"optimal\":" << (result.optimal ? "true" : "false") << ",\"soc\":" << result.sumOfCosts
+          << ",\"makespan\":" << result.makespan << ",\"lower_bound\":" << result.lowerBound
+          << ",\"runtime_s\":" << result.runtimeSeconds
+          << ",\"high_level_expanded\":" << result.highLevelExpanded
+          << ",\"high_level_generated\":" << result.highLevelGenerated
+          << ",\"low_level_expanded\":" << result.lowLevelExpanded
+          << ",\"low_level_calls\":" << result.lowLevelCalls << ",\"message\":" << jsonString(result.message)
+          << "}";
+        std::cout << j.str() << std::endl;
+    }
+    return result.solved() && valid ? 0 : 1;
+}

@@ -1,0 +1,23 @@
+#include "ompl_cdr/mapf/Solver.h"
+
+#include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/PbsSolver.h"
+
+namespace ompl_cdr::mapf
+{
+DistanceCache& Solver::distanceCache(const Problem& problem)
+{
+    if (!cache_ || cache_->graph() != problem.graph)
+        cache_ = std::make_unique<DistanceCache>(problem.graph);
+    return *cache_;
+}
+
+std::unique_ptr<Solver> makeSolver(const std::string& name)
+{
+    if (name == "cbs")
+        return std::make_unique<CbsSolver>();
+    if (name == "pbs")
+        return std::make_unique<PbsSolver>();
+    return nullptr;
+}
+}  // namespace ompl_cdr::mapf
