@@ -1,0 +1,660 @@
+#include "ompl_cdr/PlanValidator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "detail/ExactGeometry.h"
+
+namespace ompl_cdr
+{
+using exact::Vec2;
+using exact::Vec3;
+
+std::string toString(PlanViolation::Kind kind)
+{
+    switch (kind)
+    {
+        case PlanViolation::Kind::Malformed:
+            return "malformed";
+        case PlanViolation::Kind::WrongStart:
+            return "wrong_start";
+        case PlanViolation::Kind::TooFast:
+            return "too_fast";
+        case PlanViolation::Kind::OutOfBounds:
+            return "out_of_bounds";
+        case PlanViolation::Kind::ObstacleContact:
+            return "obstacle_contact";
+        case PlanViolation::Kind::RobotContact:
+            return "robot_contact";
+        case PlanViolation::Kind::WrongGoal:
+            return "wrong_goal";
+    }
+    return "unknown";
+}
+
+std::string PlanViolation::describe() const
+{
+    std::ostringstream s;
+    s << toString(kind) << " at t=" << time << " s";
+    if (!robots.empty())
+    {
+        s << ":";
+        for (std::size_t i = 0; i < robots.size(); ++i)
+            s << (i ? ", " : " ") << robots[i];
+    }
+    if (!detail.empty())
+        s << " (" << detail << ")";
+    return s.str();
+}
+
+namespace
+{
+/// The validator's own model of a robot.
+struct Body
+{
+    std::string name;
+    RobotGeometry::Shape shape{RobotGeometry::Shape::Disc};
+    bool round{true};  ///< disc, sphere or 2D cylinder: rotation never matters, exact swept checks
+    double radius{0.0};
+    double halfLength{0.0};
+    Vec3 halfExtents{Vec3::Zero()};
+    double bounding{0.0};
+    double speed{1.0};
+};
+
+/// A robot's state over one interval of the plan: a straight move in position, a uniform rotation.
+struct Move
+{
+    const std::vector<Waypoint>* waypoints{nullptr};
+    std::size_t segment{0};   ///< index of the segment's first waypoint
+    bool parked{false};       ///< past its last waypoint
+    Vec3 from, to;            ///< positions at the interval's ends
+    double s0{0.0}, s1{0.0};  ///< segment parameters at the interval's ends
+    double travel{0.0};       ///< how far any point of the robot moves during the interval
+};
+
+double wrapAngle(double a)
+{
+    return std::remainder(a, 2.0 * M_PI);
+}
+
+double turnAngle(const Pose& a, const Pose& b, int dimension)
+{
+    if (dimension == 2)
+        return std::abs(wrapAngle(b.yaw - a.yaw));
+    const double dot = std::abs(a.orientation.normalized().dot(b.orientation.normalized()));
+    return 2.0 * std::acos(std::min(1.0, dot));
+}
+
+Pose interpolatePose(const Pose& a, const Pose& b, double s, int dimension)
+{
+    Pose p;
+    p.position = a.position + s * (b.position - a.position);
+    if (dimension == 2)
+    {
+        p.yaw = wrapAngle(a.yaw + s * wrapAngle(b.yaw - a.yaw));
+        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Vec3::UnitZ()));
+    }
+    else
+        p.orientation = a.orientation.normalized().slerp(s, b.orientation.normalized());
+    return p;
+}
+
+/// The first s in [0, 1] at which a monotone predicate (false, ..., false, true, ...) turns true,
+/// assuming pred(1) holds.
+template <typename Pred>
+double firstTrue(Pred pred)
+{
+    if (pred(0.0))
+        return 0.0;
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < 60; ++i)
+    {
+        const double mid = 0.5 * (lo + hi);
+        (pred(mid) ? hi : lo) = mid;
+    }
+    return hi;
+}
+}  // namespace
+
+struct PlanValidator::Impl
+{
+    int dim{2};
+    Vec3 bmin, bmax;
+    std::vector<exact::Polygon2> polygons;  // 2D obstacles (boxes included)
+    std::vector<exact::Aabb> boxes;         // 3D obstacles
+    std::vector<Body> bodies;
+    Options options;
+
+    Pose poseOf(const Move& m, double s) const
+    {
+        const auto& w = *m.waypoints;
+        if (m.parked)
+            return w.back().pose;
+        return interpolatePose(w[m.segment].pose, w[m.segment + 1].pose, s, dim);
+    }
+
+    // ---- static tests at one instant (shapes that are not round) ---------------------------------------
+    exact::Polygon2 footprint(std::size_t i, const Pose& p) const
+    {
+        const Body& b = bodies[i];
+        return exact::orientedRectangle(p.position.head<2>(), p.yaw, b.halfExtents.x(), b.halfExtents.y());
+    }
+
+    exact::Convex3 solid(std::size_t i, const Pose& p) const
+    {
+        const Body& b = bodies[i];
+        exact::Convex3 c;
+        c.centre = p.position;
+        c.rotation = p.orientation.normalized().toRotationMatrix();
+        c.radius = b.radius;
+        c.halfLength = b.halfLength;
+        c.halfExtents = b.halfExtents;
+        c.kind = b.round ? exact::Convex3::Kind::Sphere
+                         : (b.shape == RobotGeometry::Shape::Cylinder ? exact::Convex3::Kind::Cylinder
+                                                                      : exact::Convex3::Kind::Box);
+        return c;
+    }
+
+    bool outOfBounds(std::size_t i, const Pose& p) const
+    {
+        const Body& b = bodies[i];
+        Vec3 e;
+        if (b.round)
+            e.setConstant(b.radius);
+        else
+        {
+            const Eigen::Matrix3d r = p.orientation.normalized().toRotationMatrix();
+            if (b.shape == RobotGeometry::Shape::Cylinder)
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double a = r(k, 2);
+                    e[k] = b.radius * std::sqrt(std::max(0.0, 1.0 - a * a)) + b.halfLength * std::abs(a);
+                }
+            else
+            {
+                const Vec3 h = dim == 2 ? Vec3(b.halfExtents.x(), b.halfExtents.y(), 0.0) : b.halfExtents;
+                e = r.cwiseAbs() * h;
+            }
+        }
+        for (int k = 0; k < dim; ++k)
+            if (p.position[k] - e[k] < bmin[k] || p.position[k] + e[k] > bmax[k])
+                return true;
+        return false;
+    }
+
+    bool hitsObstacle(std::size_t i, const Pose& p) const
+    {
+        const Body& b = bodies[i];
+        if (dim == 2)
+        {
+            if (b.round)
+            {
+                for (const auto& poly : polygons)
+                    if (exact::segmentPolygonDistance(p.position.head<2>(), p.position.head<2>(), poly) <
+                        b.radius)
+                        return true;
+                return false;
+            }
+            const exact::Polygon2 fp = footprint(i, p);
+            for (const auto& poly : polygons)
+                if (exact::polygonsIntersect(fp, poly))
+                    return true;
+            return false;
+        }
+        const exact::Convex3 body = solid(i, p);
+        for (const auto& box : boxes)
+        {
+            const double d = exact::pointAabbDistance(p.position, box);
+            if (d >= b.bounding)
+                continue;
+            if (b.round)
+            {
+                if (d < b.radius)
+                    return true;
+                continue;
+            }
+            exact::Convex3 obstacle;
+            obstacle.kind = exact::Convex3::Kind::Box;
+            obstacle.centre = 0.5 * (box.min + box.max);
+            obstacle.halfExtents = 0.5 * (box.max - box.min);
+            const bool hit = b.shape == RobotGeometry::Shape::Box ? exact::boxesIntersect(body, obstacle)
+                                                                  : exact::convexIntersect(body, obstacle);
+            if (hit)
+                return true;
+        }
+        return false;
+    }
+
+    bool touch(std::size_t i, const Pose& pi, std::size_t j, const Pose& pj) const
+    {
+        const Body& a = bodies[i];
+        const Body& b = bodies[j];
+        const double dist = (pi.position - pj.position).norm();
+        if (dist >= a.bounding + b.bounding)
+            return false;
+        if (a.round && b.round)
+            return dist < a.radius + b.radius;
+        if (dim == 2)
+        {
+            if (a.round || b.round)
+            {
+                const std::size_t disc = a.round ? i : j, rect = a.round ? j : i;
+                const Pose& pd = a.round ? pi : pj;
+                const Pose& pr = a.round ? pj : pi;
+                const exact::Polygon2 fp = footprint(rect, pr);
+                return exact::segmentPolygonDistance(pd.position.head<2>(), pd.position.head<2>(), fp) <
+                       bodies[disc].radius;
+            }
+            return exact::polygonsIntersect(footprint(i, pi), footprint(j, pj));
+        }
+        const exact::Convex3 ca = solid(i, pi), cb = solid(j, pj);
+        if (a.shape == RobotGeometry::Shape::Box && b.shape == RobotGeometry::Shape::Box && !a.round &&
+            !b.round)
+            return exact::boxesIntersect(ca, cb);
+        if ((a.round && b.shape == RobotGeometry::Shape::Box) ||
+            (b.round && a.shape == RobotGeometry::Shape::Box))
+        {
+            const exact::Convex3& sphere = a.round ? ca : cb;
+            const exact::Convex3& box = a.round ? cb : ca;
+            const Vec3 local = box.rotation.transpose() * (sphere.centre - box.centre);
+            return exact::pointAabbDistance(local, {-box.halfExtents, box.halfExtents}) < sphere.radius;
+        }
+        return exact::convexIntersect(ca, cb);
+    }
+
+    // ---- exact swept tests (round robots) ---------------------------------------------------------------
+    /// First s at which round robot i, moving from a to b, leaves the bounds; nullopt if never.
+    std::optional<double> sweptOutOfBounds(std::size_t i, const Vec3& a, const Vec3& b) const
+    {
+        const double r = bodies[i].radius;
+        std::optional<double> first;
+        for (int k = 0; k < dim; ++k)
+        {
+            const double lo = bmin[k] + r, hi = bmax[k] - r;
+            for (int side = 0; side < 2; ++side)
+            {
+                // outside iff sign * (p - limit) > 0
+                const double limit = side == 0 ? lo : hi;
+                const double sign = side == 0 ? -1.0 : 1.0;
+                const double fa = sign * (a[k] - limit), fb = sign * (b[k] - limit);
+                std::optional<double> s;
+                if (fa > 0.0)
+                    s = 0.0;
+                else if (fb > 0.0)
+                    s = fa / (fa - fb);  // linear crossing
+                if (s && (!first || *s < *first))
+                    first = s;
+            }
+        }
+        return first;
+    }
+
+    std::optional<double> sweptObstacle(std::size_t i, const Vec3& a, const Vec3& b) const
+    {
+        const double r = bodies[i].radius;
+        std::optional<double> first;
+        const Vec3 lo = a.cwiseMin(b).array() - r, hi = a.cwiseMax(b).array() + r;
+        if (dim == 2)
+        {
+            for (const auto& poly : polygons)
+            {
+                if (poly.max.x() < lo.x() || poly.min.x() > hi.x() || poly.max.y() < lo.y() ||
+                    poly.min.y() > hi.y())
+                    continue;
+                const Vec2 a2 = a.head<2>(), b2 = b.head<2>();
+                if (exact::segmentPolygonDistance(a2, b2, poly) >= r)
+                    continue;
+                const double s =
+                    firstTrue([&](double u)
+                              { return exact::segmentPolygonDistance(a2, a2 + u * (b2 - a2), poly) < r; });
+                if (!first || s < *first)
+                    first = s;
+            }
+            return first;
+        }
+        for (const auto& box : boxes)
+        {
+            if ((box.max.array() < lo.array()).any() || (box.min.array() > hi.array()).any())
+                continue;
+            if (exact::segmentAabbDistance(a, b, box) >= r)
+                continue;
+            const double s =
+                firstTrue([&](double u) { return exact::segmentAabbDistance(a, a + u * (b - a), box) < r; });
+            if (!first || s < *first)
+                first = s;
+        }
+        return first;
+    }
+
+    /// First s at which two round robots moving linearly come closer than their radii.
+    std::optional<double> sweptPair(std::size_t i, const Move& mi, std::size_t j, const Move& mj) const
+    {
+        const double reach = bodies[i].radius + bodies[j].radius;
+        const Vec3 d0 = mj.from - mi.from;
+        const Vec3 v = (mj.to - mj.from) - (mi.to - mi.from);
+        const double c = d0.squaredNorm() - reach * reach;
+        if (c < 0.0)
+            return 0.0;
+        const double a = v.squaredNorm();
+        const double bh = d0.dot(v);  // half of the linear coefficient
+        if (a == 0.0 || bh >= 0.0)
+            return std::nullopt;  // not approaching
+        const double disc = bh * bh - a * c;
+        if (disc <= 0.0)
+            return std::nullopt;
+        const double s = (-bh - std::sqrt(disc)) / a;
+        if (s < 1.0)
+        {
+            // Strict contact only if they really get closer than the sum of radii.
+            const double t = std::clamp(-bh / a, 0.0, 1.0);
+            if ((d0 + t * v).squaredNorm() < reach * reach)
+                return std::max(0.0, s);
+        }
+        return std::nullopt;
+    }
+};
+
+PlanValidator::PlanValidator(Scenario scenario) : PlanValidator(std::move(scenario), Options{}) {}
+
+PlanValidator::PlanValidator(Scenario scenario, Options options)
+    : scenario_(std::move(scenario)), options_(options), impl_(std::make_unique<Impl>())
+{
+    Impl& m = *impl_;
+    m.options = options_;
+    m.dim = scenario_.dimension;
+    m.bmin = scenario_.workspace.bounds.min;
+    m.bmax = scenario_.workspace.bounds.max;
+    if (m.dim == 2)
+    {
+        for (const skeleton::Box& b : scenario_.workspace.boxes)
+            m.polygons.push_back(exact::Polygon2::make({{b.min.x(), b.min.y()},
+                                                        {b.max.x(), b.min.y()},
+                                                        {b.max.x(), b.max.y()},
+                                                        {b.min.x(), b.max.y()}}));
+        for (const skeleton::Polygon& p : scenario_.workspace.polygons)
+            m.polygons.push_back(exact::Polygon2::make(p.vertices));
+    }
+    else
+        for (const skeleton::Box& b : scenario_.workspace.boxes)
+            m.boxes.push_back({b.min, b.max});
+    for (const Robot& r : scenario_.robots)
+    {
+        Body b;
+        b.name = r.name;
+        b.shape = r.geometry.shape;
+        b.speed = r.maxSpeed;
+        b.round = r.geometry.shape == RobotGeometry::Shape::Disc ||
+                  r.geometry.shape == RobotGeometry::Shape::Sphere ||
+                  (r.geometry.shape == RobotGeometry::Shape::Cylinder && m.dim == 2);
+        b.radius = r.geometry.radius;
+        b.halfLength = 0.5 * r.geometry.length;
+        b.halfExtents = r.geometry.halfExtents;
+        if (b.round)
+            b.bounding = b.radius;
+        else if (b.shape == RobotGeometry::Shape::Cylinder)
+            b.bounding = std::hypot(b.radius, b.halfLength);
+        else
+            b.bounding = m.dim == 2 ? b.halfExtents.head<2>().norm() : b.halfExtents.norm();
+        m.bodies.push_back(b);
+    }
+}
+
+PlanValidator::~PlanValidator() = default;
+
+std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) const
+{
+    const Impl& m = *impl_;
+    using Kind = PlanViolation::Kind;
+    auto violation = [](Kind kind, double time, std::vector<std::string> robots, std::string detail) {
+        return PlanViolation{kind, time, std::move(robots), std::move(detail)};
+    };
+    const std::size_t n = scenario_.robots.size();
+
+    // ---- structure
+    // -------------------------------------------------------------------------------------------
+    if (plan.dimension != m.dim)
+        return violation(Kind::Malformed, 0.0, {},
+                         "plan dimension " + std::to_string(plan.dimension) + " but scenario dimension " +
+                             std::to_string(m.dim));
+    std::map<std::string, std::size_t> byName;
+    for (std::size_t k = 0; k < plan.robots.size(); ++k)
+        if (!byName.emplace(plan.robots[k].name, k).second)
+            return violation(Kind::Malformed, 0.0, {plan.robots[k].name}, "robot listed twice");
+    std::vector<const std::vector<Waypoint>*> tracks(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        auto it = byName.find(scenario_.robots[i].name);
+        if (it == byName.end())
+            return violation(Kind::Malformed, 0.0, {scenario_.robots[i].name}, "robot missing from the plan");
+        tracks[i] = &plan.robots[it->second].waypoints;
+        byName.erase(it);
+    }
+    if (!byName.empty())
+        return violation(Kind::Malformed, 0.0, {byName.begin()->first}, "robot not in the scenario");
+    double lastTime = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& w = *tracks[i];
+        const std::string& name = scenario_.robots[i].name;
+        if (w.empty())
+            return violation(Kind::Malformed, 0.0, {name}, "no waypoints");
+        if (std::abs(w.front().time) > 1e-9)
+            return violation(Kind::Malformed, 0.0, {name}, "first waypoint is not at t=0");
+        for (std::size_t k = 0; k < w.size(); ++k)
+        {
+            if (!std::isfinite(w[k].time) || !w[k].pose.position.allFinite())
+                return violation(Kind::Malformed, 0.0, {name}, "non-finite waypoint " + std::to_string(k));
+            if (k > 0 && w[k].time < w[k - 1].time)
+                return violation(Kind::Malformed, w[k - 1].time, {name},
+                                 "waypoint " + std::to_string(k) + " goes back in time");
+        }
+        lastTime = std::max(lastTime, w.back().time);
+    }
+    if (std::abs(plan.makespan - lastTime) > 1e-6 * std::max(1.0, lastTime))
+    {
+        std::ostringstream s;
+        s << "makespan " << plan.makespan << " but the last waypoint is at t=" << lastTime;
+        return violation(Kind::Malformed, 0.0, {}, s.str());
+    }
+
+    // ---- starts
+    // -----------------------------------------------------------------------------------------------
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Robot& r = scenario_.robots[i];
+        const Pose& first = tracks[i]->front().pose;
+        const double offset = (first.position - r.start.position).head(m.dim).norm();
+        const bool turned = !m.bodies[i].round && turnAngle(first, r.start, m.dim) > options_.poseTolerance;
+        if (offset > options_.poseTolerance || turned)
+        {
+            std::ostringstream s;
+            s << "first pose is " << offset << " m" << (turned ? " and a rotation" : "")
+              << " away from the start";
+            return violation(Kind::WrongStart, 0.0, {r.name}, s.str());
+        }
+    }
+
+    // ---- speeds
+    // ---------------------------------------------------------------------------------------------
+    std::optional<PlanViolation> tooFast;
+    const bool limitTurns = options_.angularSpeed > 0.0 && std::isfinite(options_.angularSpeed);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& w = *tracks[i];
+        const Body& b = m.bodies[i];
+        for (std::size_t k = 0; k + 1 < w.size(); ++k)
+        {
+            if (tooFast && w[k].time >= tooFast->time)
+                break;
+            const double dt = w[k + 1].time - w[k].time;
+            const double dist = (w[k + 1].pose.position - w[k].pose.position).norm();
+            const double turn = b.round ? 0.0 : turnAngle(w[k].pose, w[k + 1].pose, m.dim);
+            std::ostringstream s;
+            if (dt <= 0.0)
+            {
+                if (dist > options_.poseTolerance || turn > options_.poseTolerance)
+                    s << "jumps " << dist << " m in no time (waypoint " << k << ")";
+            }
+            else if (dist / dt > b.speed * (1.0 + options_.speedTolerance) + 1e-12)
+                s << "moves at " << dist / dt << " m/s, limit " << b.speed << " (waypoint " << k << ")";
+            else if (limitTurns &&
+                     turn / dt > options_.angularSpeed * (1.0 + options_.speedTolerance) + 1e-12)
+                s << "turns at " << turn / dt << " rad/s, limit " << options_.angularSpeed << " (waypoint "
+                  << k << ")";
+            if (!s.str().empty())
+            {
+                tooFast = violation(Kind::TooFast, w[k].time, {b.name}, s.str());
+                break;
+            }
+        }
+    }
+
+    // ---- continuous motion
+    // ------------------------------------------------------------------------------------
+    std::vector<double> times;
+    for (const auto* w : tracks)
+        for (const Waypoint& p : *w)
+            times.push_back(p.time);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    if (times.size() == 1)
+        times.push_back(times.front());  // a plan that never moves: check the start configuration
+    const double step = options_.resolution * options_.sampleFraction;
+    std::vector<Move> moves(n);
+    std::optional<PlanViolation> spatial;
+    for (std::size_t iv = 0; iv + 1 < times.size() && !spatial; ++iv)
+    {
+        const double ta = times[iv], tb = times[iv + 1];
+        if (tooFast && ta > tooFast->time)
+            break;
+        const double span = tb - ta;
+        // Each robot is on one straight segment over [ta, tb].
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            Move& mv = moves[i];
+            const auto& w = *tracks[i];
+            mv.waypoints = &w;
+            const auto up = std::upper_bound(w.begin(), w.end(), ta,
+                                             [](double t, const Waypoint& p) { return t < p.time; });
+            mv.parked = up == w.end();
+            if (mv.parked)
+            {
+                mv.from = mv.to = w.back().pose.position;
+                mv.travel = 0.0;
+                continue;
+            }
+            mv.segment = static_cast<std::size_t>(up - w.begin()) - 1;
+            const double t0 = w[mv.segment].time, t1 = w[mv.segment + 1].time;
+            mv.s0 = (ta - t0) / (t1 - t0);
+            mv.s1 = (tb - t0) / (t1 - t0);
+            const Pose pa = m.poseOf(mv, mv.s0), pb = m.poseOf(mv, mv.s1);
+            mv.from = pa.position;
+            mv.to = pb.position;
+            mv.travel = (mv.to - mv.from).norm();
+            if (!m.bodies[i].round)
+                mv.travel += turnAngle(pa, pb, m.dim) * m.bodies[i].bounding;
+        }
+        auto poseAt = [&](std::size_t i, double frac)
+        {
+            const Move& mv = moves[i];
+            return m.poseOf(mv, mv.s0 + frac * (mv.s1 - mv.s0));
+        };
+        auto samples = [&](double travel)
+        { return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / step))); };
+        std::optional<double> best;  // earliest fraction of the interval with a violation
+        auto consider =
+            [&](std::optional<double> frac, Kind kind, std::vector<std::string> who, const char* what)
+        {
+            if (frac && (!best || *frac < *best))
+            {
+                best = frac;
+                spatial = violation(kind, ta + *frac * span, std::move(who), what);
+            }
+        };
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Body& b = m.bodies[i];
+            const Move& mv = moves[i];
+            if (b.round)
+            {
+                consider(m.sweptOutOfBounds(i, mv.from, mv.to), Kind::OutOfBounds, {b.name},
+                         "leaves the workspace");
+                consider(m.sweptObstacle(i, mv.from, mv.to), Kind::ObstacleContact, {b.name},
+                         "touches an obstacle");
+                continue;
+            }
+            const std::size_t k = samples(mv.travel);
+            for (std::size_t s = 0; s <= k; ++s)
+            {
+                const double frac = static_cast<double>(s) / k;
+                if (best && frac >= *best)
+                    break;
+                const Pose p = poseAt(i, frac);
+                if (m.outOfBounds(i, p))
+                    consider(frac, Kind::OutOfBounds, {b.name}, "leaves the workspace");
+                else if (m.hitsObstacle(i, p))
+                    consider(frac, Kind::ObstacleContact, {b.name}, "touches an obstacle");
+            }
+        }
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Move& mi = moves[i];
+            const Body& bi = m.bodies[i];
+            const Vec3 loI = mi.from.cwiseMin(mi.to).array() - bi.bounding;
+            const Vec3 hiI = mi.from.cwiseMax(mi.to).array() + bi.bounding;
+            for (std::size_t j = i + 1; j < n; ++j)
+            {
+                const Move& mj = moves[j];
+                const Body& bj = m.bodies[j];
+                const Vec3 loJ = mj.from.cwiseMin(mj.to).array() - bj.bounding;
+                const Vec3 hiJ = mj.from.cwiseMax(mj.to).array() + bj.bounding;
+                if ((hiI.head(m.dim).array() < loJ.head(m.dim).array()).any() ||
+                    (hiJ.head(m.dim).array() < loI.head(m.dim).array()).any())
+                    continue;
+                if (bi.round && bj.round)
+                {
+                    consider(m.sweptPair(i, mi, j, mj), Kind::RobotContact, {bi.name, bj.name},
+                             "robots touch");
+                    continue;
+                }
+                const std::size_t k = samples(std::max(mi.travel, mj.travel));
+                for (std::size_t s = 0; s <= k; ++s)
+                {
+                    const double frac = static_cast<double>(s) / k;
+                    if (best && frac >= *best)
+                        break;
+                    if (m.touch(i, poseAt(i, frac), j, poseAt(j, frac)))
+                        consider(frac, Kind::RobotContact, {bi.name, bj.name}, "robots touch");
+                }
+            }
+        }
+    }
+    if (tooFast && (!spatial || tooFast->time <= spatial->time))
+        return tooFast;
+    if (spatial)
+        return spatial;
+
+    // ---- goals
+    // ------------------------------------------------------------------------------------------------
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Robot& r = scenario_.robots[i];
+        const Waypoint& last = tracks[i]->back();
+        const double offset = (last.pose.position - r.goal.position).head(m.dim).norm();
+        const double turn = m.bodies[i].round ? 0.0 : turnAngle(last.pose, r.goal, m.dim);
+        if (offset > scenario_.goalTolerance + 1e-9 || turn > options_.goalAngleTolerance + 1e-9)
+        {
+            std::ostringstream s;
+            s << "ends " << offset << " m from its goal (tolerance " << scenario_.goalTolerance << ")";
+            if (turn > options_.goalAngleTolerance + 1e-9)
+                s << ", turned " << turn << " rad away";
+            return violation(Kind::WrongGoal, plan.makespan, {r.name}, s.str());
+        }
+    }
+    return std::nullopt;
+}
+}  // namespace ompl_cdr
