@@ -27,7 +27,6 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("RRTConnect", "Composite RRTConnect", &rrtLike<og::RRTConnect>);
     factory.add("PRM", "Composite PRM",
                 [](const MultiRobotProblem& p) { return std::make_shared<og::PRM>(p.spaceInformation()); });
-    factory.add("CDRRRT", "CDR-RRT",
 }
 }  // namespace
 
