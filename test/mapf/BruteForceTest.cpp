@@ -1,0 +1,183 @@
+// CBS against exhaustive joint-space search on tiny random graphs, for both objectives; PBS is checked
+// for validity and never beats the optimum.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "BruteForce.h"
+#include "TestProblems.h"
+#include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/GraphFile.h"
+#include "ompl_cdr/mapf/PbsSolver.h"
+
+using namespace ompl_cdr::mapf;
+using ompl_cdr::mapf::test::BruteForce;
+
+namespace
+{
+std::string describe(const Problem& p)
+{
+    std::ostringstream s;
+    GraphFile::write(p, s);
+    return s.str();
+}
+
+struct Stats
+{
+    int solvable = 0;
+    int unsolvable = 0;
+    int cbsSolved = 0;
+    int pbsSolved = 0;
+};
+
+void addRandomConstraints(std::mt19937& rng, Problem& p)
+{
+    const auto n = p.agents.size();
+    const auto V = static_cast<int>(p.graph->numVertices());
+    std::uniform_int_distribution<int> pick(0, 99);
+    std::uniform_int_distribution<int> vertex(0, V - 1), time(0, 4), agent(0, static_cast<int>(n) - 1);
+    if (pick(rng) < 50)
+        p.constraints.vertices.push_back({static_cast<std::size_t>(agent(rng)),
+                                          static_cast<VertexId>(vertex(rng)), static_cast<Time>(time(rng))});
+    if (pick(rng) < 30 && p.graph->numEdges() > 0)
+        p.constraints.edges.push_back({static_cast<std::size_t>(agent(rng)),
+                                       static_cast<EdgeId>(std::uniform_int_distribution<int>(
+                                           0, static_cast<int>(p.graph->numEdges()) - 1)(rng)),
+                                       pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng))});
+    if (pick(rng) < 40 && n >= 2)
+    {
+        // Forbid a joint step taken from the start configuration (often the one the solver wants).
+        ForbiddenJointMove m;
+        m.time = pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng));
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Agent& a = p.agents[i];
+            const auto& adj = p.graph->neighbors(a.start);
+            VertexId to = a.start;
+            if (!adj.empty() && pick(rng) < 70)
+                to = adj[std::uniform_int_distribution<std::size_t>(0, adj.size() - 1)(rng)].vertex;
+            m.moves.push_back({i, a.start, to, kAnyEdge});
+        }
+        p.constraints.jointMoves.push_back(m);
+    }
+    if (pick(rng) < 30 && n >= 2)
+    {
+        ForbiddenJointPosition q;
+        q.time = pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng));
+        for (std::size_t i = 0; i < n; ++i)
+            q.positions.push_back({i, static_cast<VertexId>(vertex(rng))});
+        p.constraints.jointPositions.push_back(q);
+    }
+}
+
+Stats runSuite(unsigned seed, int instances, bool unit, bool constraints, bool exempt, Objective objective)
+{
+    Stats stats;
+    std::mt19937 rng(seed);
+    for (int k = 0; k < instances; ++k)
+    {
+        const std::size_t vertices = std::uniform_int_distribution<std::size_t>(3, 7)(rng);
+        const std::size_t agents = std::uniform_int_distribution<std::size_t>(2, 3)(rng);
+        Problem p = test::randomProblem(rng, vertices, std::min(agents, vertices), unit, objective);
+        p.exemptStartAndGoalOccupancy = exempt;
+        if (constraints)
+            addRandomConstraints(rng, p);
+        SCOPED_TRACE("seed " + std::to_string(seed) + " instance " + std::to_string(k));
+        const auto optimum = BruteForce::optimum(p);
+        Limits limits;
+        limits.maxHighLevelExpansions = 5000;
+        CbsSolver cbs;
+        const Result r = cbs.solve(p, limits);
+        PbsSolver pbs;
+        const Result q = pbs.solve(p, limits);
+        if (!optimum)
+        {
+            ++stats.unsolvable;
+            EXPECT_NE(r.status, Status::Solved);
+            EXPECT_NE(q.status, Status::Solved);
+            continue;
+        }
+        ++stats.solvable;
+        EXPECT_NE(r.status, Status::NoSolution) << r.message;
+        EXPECT_NE(q.status, Status::NoSolution) << q.message;
+        // CBS is exponential in the worst case: on a few congested tiny trees it needs more nodes than
+        // the test allows. It may then give up at that limit, never for another reason.
+        if (r.status == Status::GaveUp)
+            EXPECT_EQ(r.reason, StopReason::HighLevelLimit) << describe(p);
+        if (r.status == Status::Solved)
+        {
+            ++stats.cbsSolved;
+            const CheckReport report = SolutionChecker::check(p, r.paths);
+            EXPECT_TRUE(report.valid) << report.errors.front();
+            const std::uint64_t value =
+                objective == Objective::SumOfCosts ? report.sumOfCosts : report.makespan;
+            EXPECT_EQ(value, *optimum) << describe(p);
+            EXPECT_TRUE(r.optimal);
+        }
+        if (q.status == Status::Solved)
+        {
+            ++stats.pbsSolved;
+            const CheckReport report = SolutionChecker::check(p, q.paths);
+            EXPECT_TRUE(report.valid) << report.errors.front();
+            const std::uint64_t value =
+                objective == Objective::SumOfCosts ? report.sumOfCosts : report.makespan;
+            EXPECT_GE(value, *optimum);
+        }
+    }
+    std::cout << "  " << stats.solvable << " solvable (CBS solved " << stats.cbsSolved << ", PBS "
+              << stats.pbsSolved << "), " << stats.unsolvable << " unsolvable\n";
+    // The limit bites rarely.
+    EXPECT_GE(stats.cbsSolved * 100, stats.solvable * 97) << stats.cbsSolved << " of " << stats.solvable;
+    return stats;
+}
+}  // namespace
+
+TEST(BruteForce, StandardMapfSumOfCosts)
+{
+    const Stats s = runSuite(1, 300, true, false, false, Objective::SumOfCosts);
+    EXPECT_GT(s.solvable, 60);
+}
+
+TEST(BruteForce, StandardMapfMakespan)
+{
+    const Stats s = runSuite(2, 300, true, false, false, Objective::Makespan);
+    EXPECT_GT(s.solvable, 60);
+}
+
+TEST(BruteForce, CapacitiesAndSizesSumOfCosts)
+{
+    const Stats s = runSuite(3, 300, false, false, false, Objective::SumOfCosts);
+    EXPECT_GT(s.solvable, 30);
+}
+
+TEST(BruteForce, CapacitiesAndSizesMakespan)
+{
+    const Stats s = runSuite(4, 300, false, false, false, Objective::Makespan);
+    EXPECT_GT(s.solvable, 30);
+}
+
+TEST(BruteForce, CallerConstraintsSumOfCosts)
+{
+    const Stats s = runSuite(5, 300, false, true, false, Objective::SumOfCosts);
+    EXPECT_GT(s.solvable, 20);
+}
+
+TEST(BruteForce, CallerConstraintsMakespan)
+{
+    const Stats s = runSuite(6, 300, true, true, false, Objective::Makespan);
+    EXPECT_GT(s.solvable, 20);
+}
+
+TEST(BruteForce, ExemptStartsAndGoalsSumOfCosts)
+{
+    const Stats s = runSuite(7, 300, false, true, true, Objective::SumOfCosts);
+    EXPECT_GT(s.solvable, 30);
+}
+
+TEST(BruteForce, ExemptStartsAndGoalsMakespan)
+{
+    const Stats s = runSuite(8, 300, false, false, true, Objective::Makespan);
+    EXPECT_GT(s.solvable, 30);
+}
