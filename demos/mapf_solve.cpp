@@ -1,6 +1,7 @@
 // mapf_solve: solve one MAPF instance (MovingAI map + scenario, or a --graph file) with CBS or PBS,
 // check the solution independently, and report (optionally as one JSON line).
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <optional>
 #include <sstream>
@@ -207,7 +208,9 @@ int main(int argc, char** argv)
         solver = std::make_unique<mapf::PbsSolver>(pbsOptions);
     mapf::Limits limits;
     limits.timeSeconds = timeLimit;
+    const std::clock_t cpuStart = std::clock();
     const mapf::Result result = solver->solve(problem, limits);
+    const double cpuSeconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
 
     bool valid = false;
     std::string firstError;
@@ -235,8 +238,9 @@ int main(int argc, char** argv)
         std::cout << "soc " << result.sumOfCosts << ", makespan " << result.makespan << ", lower bound "
                   << result.lowerBound << (result.optimal ? " (optimal)" : "") << ", checker "
                   << (valid ? "valid" : "INVALID: " + firstError) << "\n";
-    std::cout << "runtime " << result.runtimeSeconds << " s, high-level expanded " << result.highLevelExpanded
-              << ", low-level expanded " << result.lowLevelExpanded << "\n";
+    std::cout << "runtime " << result.runtimeSeconds << " s (cpu " << cpuSeconds
+              << " s), high-level expanded " << result.highLevelExpanded << ", low-level expanded "
+              << result.lowLevelExpanded << "\n";
     if (printPaths && result.solved())
         for (std::size_t i = 0; i < result.paths.size(); ++i)
         {
@@ -257,7 +261,7 @@ int main(int argc, char** argv)
           << ",\"valid\":" << (valid ? "true" : "false")
           << ",\"optimal\":" << (result.optimal ? "true" : "false") << ",\"soc\":" << result.sumOfCosts
           << ",\"makespan\":" << result.makespan << ",\"lower_bound\":" << result.lowerBound
-          << ",\"runtime_s\":" << result.runtimeSeconds
+          << ",\"runtime_s\":" << result.runtimeSeconds << ",\"cpu_s\":" << cpuSeconds
           << ",\"high_level_expanded\":" << result.highLevelExpanded
           << ",\"high_level_generated\":" << result.highLevelGenerated
           << ",\"low_level_expanded\":" << result.lowLevelExpanded

@@ -489,7 +489,7 @@ Result CbsSearch::run()
         open.pop();
         const std::uint64_t id = top.node;
         bestF = std::max(bestF, top.f);
-        if (!budget_.chargeHighLevel())
+        if (!budget_.check())
         {
             detail::gaveUp(result, budget_);
             result.lowerBound = static_cast<double>(bestF);
@@ -546,6 +546,12 @@ Result CbsSearch::run()
             }
         }
 
+        if (!budget_.chargeHighLevel())
+        {
+            detail::gaveUp(result, budget_);
+            result.lowerBound = static_cast<double>(bestF);
+            return finish(result);
+        }
         // Choose, branch, and bypass while a child keeps the cost with fewer conflicts.
         bool expanded = false;
         while (!expanded)
