@@ -5,6 +5,8 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <stdexcept>
 
+#include "ompl_cdr/planners/DRRRT.h"
+
 namespace og = ompl::geometric;
 
 namespace ompl_cdr
@@ -27,6 +29,7 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("RRTConnect", "Composite RRTConnect", &rrtLike<og::RRTConnect>);
     factory.add("PRM", "Composite PRM",
                 [](const MultiRobotProblem& p) { return std::make_shared<og::PRM>(p.spaceInformation()); });
+    factory.add("DRRRT", "DR-RRT", &DRRRT::forProblem);
 }
 }  // namespace
 
