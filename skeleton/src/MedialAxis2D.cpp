@@ -7,9 +7,11 @@
 #include <limits>
 #include <numeric>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <boost/polygon/polygon.hpp>
+#include <boost/polygon/segment_utils.hpp>
 #include <boost/polygon/voronoi.hpp>
 
 namespace ompl_cdr::skeleton
@@ -203,12 +205,14 @@ struct Sampled
 };
 
 /// Parameters t (arc length along a line through \a origin with direction \a u) at which to sample a
-/// curve whose clearance is quadratic-like around \a apex with minimum \a h: uniform steps keeping the
-/// interpolation error under \a tolerance, plus the apex if it lies strictly inside.
+/// curve whose clearance is quadratic-like around \a apex with minimum \a h (curvature and clearance's
+/// second derivative at most 1 / h): uniform steps of sqrt(4 h tol) keep the chord's deviation and
+/// the error of the interpolated clearance each under tol / 2, so a point interpolated between two
+/// samples has a clearance off by less than tol. The apex is added if it lies strictly inside.
 std::vector<double> sampleParameters(double t0, double t1, double apex, double h, double tolerance)
 {
     std::vector<double> ts;
-    const double step = std::max(std::sqrt(8.0 * std::max(h, 1e-12) * tolerance), 1e-9);
+    const double step = std::max(std::sqrt(4.0 * std::max(h, 1e-12) * tolerance), 1e-9);
     const std::size_t pieces = std::min<std::size_t>(
         2000, std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::abs(t1 - t0) / step))));
     for (std::size_t k = 0; k <= pieces; ++k)
@@ -398,9 +402,38 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
     };
     for (const IntRegion& region : regions)
     {
+        const std::size_t before = segments.size();
         addRing(cleanRing(region.begin(), region.end()));
+        if (segments.size() > before)
+            ++st.freeRegions;
         for (auto hole = region.begin_holes(); hole != region.end_holes(); ++hole)
+        {
+            const std::size_t beforeHole = segments.size();
             addRing(cleanRing(hole->begin(), hole->end()));
+            if (segments.size() > beforeHole)
+                ++st.holes;
+        }
+    }
+    // The union's rings meet only at vertices, but snapping its intersection points to the grid could
+    // in principle make two boundary segments cross; the Voronoi builder's input must not. Splitting
+    // at every intersection guarantees it (and changes nothing when there is none).
+    {
+        std::vector<IntSegment> split;
+        bp::intersect_segments(split, segments.begin(), segments.end());
+        for (IntSegment& seg : split)
+            if (bp::high(seg) < bp::low(seg))
+                seg = IntSegment(bp::high(seg), bp::low(seg));
+        auto less = [](const IntSegment& a, const IntSegment& b)
+        {
+            return std::make_tuple(bp::low(a).x(), bp::low(a).y(), bp::high(a).x(), bp::high(a).y()) <
+                   std::make_tuple(bp::low(b).x(), bp::low(b).y(), bp::high(b).x(), bp::high(b).y());
+        };
+        std::sort(split.begin(), split.end(), less);
+        split.erase(std::unique(split.begin(), split.end()), split.end());
+        split.erase(std::remove_if(split.begin(), split.end(),
+                                   [](const IntSegment& seg) { return bp::low(seg) == bp::high(seg); }),
+                    split.end());
+        segments.swap(split);
     }
     st.inputSegments = segments.size();
     st.unionSeconds = secondsSince(start);
@@ -489,7 +522,11 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
         graph.addEdge(a, b, std::move(points), std::move(clearances));
     }
 
-    Skeleton result = graph.withoutSpurs(options_.spurClearance);
+    // Where obstacles touch at a point, the medial axis runs through that point with clearance 0,
+    // joining regions (or closing cycles) that the free space, an open set, does not join. Cutting it
+    // there turns each side into what it is for its region: a spur into a corner, pruned next.
+    const double pinch = 0.01 * grid.resolution;
+    Skeleton result = graph.pruned(2.0 * pinch).withoutSpurs(std::max(options_.spurClearance, pinch));
     if (options_.minWidth > 0.0)
         result = result.pruned(options_.minWidth);
     st.graphSeconds = secondsSince(graphStart);

@@ -248,3 +248,61 @@ TEST(MedialAxis2D, FullyBlockedWorkspaceIsEmpty)
     EXPECT_EQ(s.numVertices(), 0u);
     EXPECT_EQ(s.numEdges(), 0u);
 }
+
+TEST(MedialAxis2D, RandomOverlappingPolygonsKeepTheTopology)
+{
+    // Rotated boxes, triangles and stars, overlapping each other and the bounds: the skeleton has one
+    // component per free region and one independent cycle per hole, and its clearances are right.
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int trial = 0; trial < 200; ++trial)
+    {
+        Workspace ws = workspace2(0, 0, 12, 8);
+        const int count = 1 + static_cast<int>(rng() % 9);
+        for (int k = 0; k < count; ++k)
+        {
+            const double cx = -0.5 + 13.0 * unit(rng), cy = -0.5 + 9.0 * unit(rng);
+            const int corners = 3 + static_cast<int>(rng() % 6);
+            const double angle0 = 6.283 * unit(rng), r = 0.3 + 1.7 * unit(rng);
+            Polygon p;
+            for (int c = 0; c < corners; ++c)
+            {
+                // Every other corner pulled in for the larger ones: concave stars.
+                const double radius = (corners > 5 && c % 2) ? 0.45 * r : r;
+                const double a = angle0 + 6.283 * c / corners;
+                p.vertices.push_back({cx + radius * std::cos(a), cy + radius * std::sin(a)});
+            }
+            if (unit(rng) < 0.5)
+                std::reverse(p.vertices.begin(), p.vertices.end());
+            ws.polygons.push_back(p);
+        }
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        MedialAxis2DStats stats;
+        const Skeleton s = MedialAxis2D().compute(ws, &stats);
+        EXPECT_EQ(s.numComponents(), stats.freeRegions) << "trial " << trial;
+        EXPECT_EQ(s.cycleRank(), static_cast<long>(stats.holes)) << "trial " << trial;
+        expectClearancesMatch(s, ws);
+    }
+}
+TEST(MedialAxis2D, BoxesTouchingAtEdgesAndCornersKeepTheTopology)
+{
+    // Boxes on a 0.5 m grid touch and overlap along edges and at corners. Where two touch only at a
+    // corner the free space (open) is pinched to nothing: the skeleton must not pass there.
+    std::mt19937 rng(5);
+    for (int trial = 0; trial < 300; ++trial)
+    {
+        SCOPED_TRACE("trial " + std::to_string(trial));
+        Workspace ws = workspace2(0, 0, 6, 6);
+        const int count = 1 + static_cast<int>(rng() % 10);
+        for (int k = 0; k < count; ++k)
+        {
+            const double x = 0.5 * (rng() % 12), y = 0.5 * (rng() % 12);
+            ws.boxes.push_back(box2(x, y, x + 0.5 * (1 + rng() % 3), y + 0.5 * (1 + rng() % 3)));
+        }
+        MedialAxis2DStats stats;
+        const Skeleton s = MedialAxis2D().compute(ws, &stats);
+        EXPECT_EQ(s.numComponents(), stats.freeRegions) << "trial " << trial;
+        EXPECT_EQ(s.cycleRank(), static_cast<long>(stats.holes)) << "trial " << trial;
+        expectClearancesMatch(s, ws);
+    }
+}

@@ -27,6 +27,8 @@ struct MedialAxis2DOptions
 /// \brief Numbers describing one MedialAxis2D::compute() run.
 struct MedialAxis2DStats
 {
+    std::size_t freeRegions{0};    ///< connected regions of free space
+    std::size_t holes{0};          ///< obstacle holes inside them (the cycle rank to expect)
     std::size_t inputSegments{0};  ///< free-space boundary segments after the obstacle union
     std::size_t voronoiEdges{0};   ///< Voronoi edges (each twin pair once)
     std::size_t keptEdges{0};      ///< primary, finite Voronoi edges inside free space
