@@ -251,3 +251,34 @@ TEST(QuerySkeleton, PositionsSnapToNearbyVerticesOrSplitEdges)
     EXPECT_EQ(r.goalVertex(), b);
     EXPECT_THROW(QuerySkeleton(Skeleton{}, p2(0, 0), p2(1, 1)), std::invalid_argument);
 }
+
+TEST(QuerySkeleton, WarehouseQueriesAreBipolar)
+{
+    const Workspace ws = warehouse(8, 1.0);
+    const Skeleton s = computeMedialAxis2D(ws);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> x(ws.bounds.min.x(), ws.bounds.max.x()),
+        y(ws.bounds.min.y(), ws.bounds.max.y());
+    auto visible = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return ws.segmentFree(a, b); };
+    auto freePoint = [&]
+    {
+        for (;;)
+        {
+            const Eigen::Vector3d p(x(rng), y(rng), 0.0);
+            if (ws.clearance(p) > 0.15)
+                return p;
+        }
+    };
+    for (int trial = 0; trial < 50; ++trial)
+    {
+        const Eigen::Vector3d start = freePoint(), goal = freePoint();
+        const QuerySkeleton q(s, start, goal, {}, visible);
+        expectBipolar(q);
+        // The start and goal vertices are where the robots can see them.
+        EXPECT_TRUE(ws.segmentFree(start, q.skeleton().vertex(q.startVertex()).position));
+        EXPECT_TRUE(ws.segmentFree(goal, q.skeleton().vertex(q.goalVertex()).position));
+        // A shortest path is a simple start-goal path, so all its vertices are in the query skeleton.
+        for (std::size_t v : q.skeleton().shortestPath(q.startVertex(), q.goalVertex()))
+            EXPECT_TRUE(q.contains(v));
+    }
+}
