@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -19,7 +20,7 @@ const char* kUsage =
     "Usage: cdr_skeleton_bench --scenario FILE [--robots N[,N...]] [--repeat K] [--json]\n"
     "Times MedialAxis2D on the scenario's workspace (2D only), K runs per team size after one warm-up run,\n"
     "and reports the median, minimum and maximum wall time with the split into obstacle union, Voronoi\n"
-    "construction and graph work (of the median run).\n"
+    "construction and graph work (of the median run), and the median process CPU time.\n"
     "  --scenario FILE   scenario YAML (required)\n"
     "  --robots LIST     comma-separated team sizes (the family's default otherwise)\n"
     "  --repeat K        timed runs per team size (default 20)\n"
@@ -114,6 +115,7 @@ int main(int argc, char** argv)
             return badInput(scenarioFile + ": dimension: the benchmark times the 2D medial axis only");
         const ompl_cdr::skeleton::MedialAxis2D medialAxis;
         std::vector<std::pair<double, ompl_cdr::skeleton::MedialAxis2DStats>> samples;
+        std::vector<double> cpu;  // process CPU time: less disturbed than wall time on a shared machine
         ompl_cdr::skeleton::Skeleton skeleton;
         try
         {
@@ -121,10 +123,12 @@ int main(int argc, char** argv)
             for (int k = 0; k < repeat; ++k)
             {
                 ompl_cdr::skeleton::MedialAxis2DStats stats;
+                const std::clock_t cpuStart = std::clock();
                 const auto start = std::chrono::steady_clock::now();
                 skeleton = medialAxis.compute(scenario.workspace, &stats);
                 samples.emplace_back(
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), stats);
+                cpu.push_back(static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC);
             }
         }
         catch (const std::exception& e)
@@ -134,6 +138,8 @@ int main(int argc, char** argv)
         std::sort(samples.begin(), samples.end(),
                   [](const auto& a, const auto& b) { return a.first < b.first; });
         const auto& median = samples[samples.size() / 2];
+        std::sort(cpu.begin(), cpu.end());
+        const double cpuMedian = cpu[cpu.size() / 2];
         std::cout << scenario.name << " robots " << scenario.robots.size() << ": obstacles "
                   << scenario.workspace.boxes.size() + scenario.workspace.polygons.size() << ", segments "
                   << median.second.inputSegments << ", skeleton " << skeleton.numVertices() << " vertices "
@@ -142,13 +148,14 @@ int main(int argc, char** argv)
                   << ", max " << number(samples.back().first * 1e3) << "; union "
                   << number(median.second.unionSeconds * 1e3) << ", voronoi "
                   << number(median.second.voronoiSeconds * 1e3) << ", graph "
-                  << number(median.second.graphSeconds * 1e3) << ") over " << repeat << " runs\n";
+                  << number(median.second.graphSeconds * 1e3) << "), CPU time median "
+                  << number(cpuMedian * 1e3) << " ms, over " << repeat << " runs\n";
         runs << (t ? "," : "") << "{\"robots\":" << scenario.robots.size()
              << ",\"obstacles\":" << scenario.workspace.boxes.size() + scenario.workspace.polygons.size()
              << ",\"segments\":" << median.second.inputSegments << ",\"vertices\":" << skeleton.numVertices()
              << ",\"edges\":" << skeleton.numEdges() << ",\"cycle_rank\":" << skeleton.cycleRank()
              << ",\"median_s\":" << number(median.first) << ",\"min_s\":" << number(samples.front().first)
-             << ",\"max_s\":" << number(samples.back().first)
+             << ",\"max_s\":" << number(samples.back().first) << ",\"cpu_median_s\":" << number(cpuMedian)
              << ",\"union_s\":" << number(median.second.unionSeconds)
              << ",\"voronoi_s\":" << number(median.second.voronoiSeconds)
              << ",\"graph_s\":" << number(median.second.graphSeconds) << "}";
