@@ -90,6 +90,10 @@ std::string skeletonSvg(const Workspace& workspace, const Skeleton& skeleton,
     // Obstacles; 3D boxes seen from above are drawn translucent so stacked ones show.
     const char* obstacleFill =
         workspace.dimension == 3 ? "fill=\"#606060\" fill-opacity=\"0.35\"" : "fill=\"#808080\"";
+    // Obstacles may reach beyond the bounds: show only what lies inside.
+    s << "<clipPath id=\"boundsClip\"><rect x=\"" << X(b.min.x()) << "\" y=\"" << Y(b.max.y())
+      << "\" width=\"" << width * scale << "\" height=\"" << height * scale
+      << "\"/></clipPath>\n<g clip-path=\"url(#boundsClip)\">\n";
     for (const Box& box : workspace.boxes)
         s << "<rect class=\"obstacle\" x=\"" << X(box.min.x()) << "\" y=\"" << Y(box.max.y()) << "\" width=\""
           << (box.max.x() - box.min.x()) * scale << "\" height=\"" << (box.max.y() - box.min.y()) * scale
@@ -101,6 +105,7 @@ std::string skeletonSvg(const Workspace& workspace, const Skeleton& skeleton,
             s << X(v.x()) << ',' << Y(v.y()) << ' ';
         s << "\" " << obstacleFill << "/>\n";
     }
+    s << "</g>\n";
 
     // Skeleton edges coloured by width.
     const double wMin = skeleton.minWidth(), wMax = skeleton.maxWidth();
