@@ -118,6 +118,31 @@ std::vector<IntPoint> cleanRing(It begin, It end)
     return ring;
 }
 
+/// \a polygon clipped to the box [lo, hi] (Sutherland-Hodgman, one box side at a time).
+std::vector<Eigen::Vector2d> clipToBox(std::vector<Eigen::Vector2d> polygon, const Eigen::Vector2d& lo,
+                                       const Eigen::Vector2d& hi)
+{
+    for (int side = 0; side < 4 && !polygon.empty(); ++side)
+    {
+        const int axis = side % 2;
+        const bool lower = side < 2;
+        const double limit = lower ? lo[axis] : hi[axis];
+        auto inside = [&](const Eigen::Vector2d& p) { return lower ? p[axis] >= limit : p[axis] <= limit; };
+        std::vector<Eigen::Vector2d> out;
+        for (std::size_t i = 0; i < polygon.size(); ++i)
+        {
+            const Eigen::Vector2d& a = polygon[i];
+            const Eigen::Vector2d& b = polygon[(i + 1) % polygon.size()];
+            if (inside(a))
+                out.push_back(a);
+            if (inside(a) != inside(b))
+                out.push_back(a + (limit - a[axis]) / (b[axis] - a[axis]) * (b - a));
+        }
+        polygon.swap(out);
+    }
+    return polygon;
+}
+
 /// Point-in-free-space by ray crossing over the boundary segments, with horizontal strips so a query
 /// looks only at the segments spanning its y.
 class CrossingTest
@@ -370,15 +395,20 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
             throw std::invalid_argument("MedialAxis2D: polygon obstacle " + std::to_string(i) + " has " +
                                         std::to_string(polygon.vertices.size()) +
                                         " vertices, needs at least 3");
-        std::vector<IntPoint> ring;
         for (const Eigen::Vector2d& v : polygon.vertices)
         {
             checkFinite(v.x(), "a polygon obstacle");
             checkFinite(v.y(), "a polygon obstacle");
-            // Clamp far outside points: only what is near the bounds matters, and the grid must not overflow.
-            ring.push_back(grid.snap(std::clamp(v.x(), bounds.min.x() - extent, bounds.max.x() + extent),
-                                     std::clamp(v.y(), bounds.min.y() - extent, bounds.max.y() + extent)));
         }
+        // Only what is near the bounds matters, and the grid must not overflow: clip to the bounds
+        // grown by their extent (Sutherland-Hodgman; exact for any simple polygon against a box, the
+        // slivers it may leave along the clip lines lie far outside the bounds).
+        const std::vector<Eigen::Vector2d> clipped =
+            clipToBox(polygon.vertices, {bounds.min.x() - extent, bounds.min.y() - extent},
+                      {bounds.max.x() + extent, bounds.max.y() + extent});
+        std::vector<IntPoint> ring;
+        for (const Eigen::Vector2d& v : clipped)
+            ring.push_back(grid.snap(v.x(), v.y()));
         ring = cleanRing(ring.begin(), ring.end());
         if (ring.size() >= 3)
         {

@@ -306,3 +306,16 @@ TEST(MedialAxis2D, BoxesTouchingAtEdgesAndCornersKeepTheTopology)
         expectClearancesMatch(s, ws);
     }
 }
+
+TEST(MedialAxis2D, PolygonsReachingFarBeyondTheBounds)
+{
+    // A long slanted wall from far outside: its edge inside the bounds must stay where it is.
+    Workspace ws = workspace2(0, 0, 10, 4);
+    Polygon wall;
+    wall.vertices = {{-1000, 1.0 - 0.01 * 1010}, {1000, 1.0 + 0.01 * 990}, {1000, -1000}, {-1000, -1000}};
+    ws.polygons.push_back(wall);  // its top edge: slope 0.01 through (10, 1)
+    const Skeleton s = computeMedialAxis2D(ws);
+    EXPECT_EQ(s.numComponents(), 1u);
+    EXPECT_EQ(s.cycleRank(), 0);
+    expectClearancesMatch(s, ws);
+}
