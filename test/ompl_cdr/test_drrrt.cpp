@@ -261,7 +261,7 @@ TEST_F(DRRRTTest, ParametersAreDeclared)
     auto problem = ProblemFactory::fromFile(scenarioPath("track_1robot"));
     auto planner = PlannerFactory::instance().create("DRRRT", *problem);
     for (const char* name : {"range", "explore", "region_factor", "max_failures", "vertex_radius",
-                             "intermediate_spacing", "goal_bias"})
+                             "intermediate_spacing", "goal_bias", "failures_since_advance"})
         EXPECT_TRUE(planner->params().hasParam(name)) << name;
     EXPECT_TRUE(planner->params().setParam("max_failures", "7"));
     EXPECT_EQ(drrrtOf(planner)->getMaxFailures(), 7u);

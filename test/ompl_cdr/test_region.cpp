@@ -157,7 +157,7 @@ TEST(Region, SamplesAreUniformInTheBall)
 
 TEST(Region, SuccessRateHasAUniformPrior)
 {
-    Region r(lShape(), 2, 0.3);
+    Region r(lShape(), 1, 0.3);
     EXPECT_DOUBLE_EQ(r.successRate(), 0.5);
     r.recordSuccess();
     r.recordSuccess();
@@ -165,6 +165,16 @@ TEST(Region, SuccessRateHasAUniformPrior)
     EXPECT_EQ(r.successes(), 2u);
     EXPECT_EQ(r.failures(), 1u);
     EXPECT_DOUBLE_EQ(r.successRate(), 3.0 / 5.0);
+    // failuresHere() restarts when the region moves on; the totals do not
+    EXPECT_EQ(r.failuresHere(), 1u);
+    r.advance();
+    EXPECT_EQ(r.failuresHere(), 0u);
+    EXPECT_EQ(r.failures(), 1u);
+    r.recordFailure();
+    r.advance();  // at the end: no move, so the count stays
+    r.recordFailure();
+    EXPECT_EQ(r.failuresHere(), 2u);
+    EXPECT_EQ(r.failures(), 3u);
 }
 
 TEST(DynamicRegions, FirstRegionsAtTheStartVertex)
@@ -266,6 +276,34 @@ TEST(DynamicRegions, DeletedAfterTauFailures)
     ASSERT_EQ(d.regions().size(), 1u);
     EXPECT_EQ(d.failed(), 1u);
     EXPECT_TRUE(d.regions()[0].intermediate(d.regions()[0].steps()).isApprox(secondEnd));
+}
+
+TEST(DynamicRegions, FailuresSinceAdvanceOrInTotal)
+{
+    // tau = 3 counted since the last advance: failures spread over a moving region never delete it
+    DynamicRegions moving(corridorQuery(), std::nullopt, regionOptions());
+    double x = 0.0;
+    for (int round = 0; round < 5; ++round)
+    {
+        for (int i = 0; i < 3; ++i)
+            EXPECT_FALSE(moving.recordExtension(0, false));
+        moving.addNode(Vector3d(x, 0, 0));  // advances the region
+        x += 0.2;
+    }
+    EXPECT_EQ(moving.regions().size(), 1u);
+    EXPECT_EQ(moving.regions()[0].failures(), 15u);
+
+    // the paper's count: the 4th failure in total deletes it, however far it got
+    DynamicRegions::Options o = regionOptions();
+    o.failuresSinceAdvance = false;
+    DynamicRegions total(corridorQuery(), std::nullopt, o);
+    for (int i = 0; i < 3; ++i)
+        EXPECT_FALSE(total.recordExtension(0, false));
+    total.addNode(Vector3d(0, 0, 0));
+    ASSERT_GT(total.regions()[0].index(), 0u);
+    EXPECT_TRUE(total.recordExtension(0, false));
+    EXPECT_TRUE(total.empty());
+    EXPECT_EQ(total.failed(), 1u);
 }
 
 TEST(DynamicRegions, SelectionFollowsTheSuccessRate)

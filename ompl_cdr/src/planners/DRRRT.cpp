@@ -70,9 +70,11 @@ DRRRT::DRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton::
     declareParam<double>("range", this, &DRRRT::setRange, &DRRRT::getRange, "0.:0.1:10000.");
     declareParam<double>("explore", this, &DRRRT::setExplore, &DRRRT::getExplore, "0.:.05:1.");
     declareParam<double>("region_factor", this, &DRRRT::setRegionFactor, &DRRRT::getRegionFactor,
-                         "1.:.25:20.");
+                         "1.25:.25:20.");
     declareParam<unsigned int>("max_failures", this, &DRRRT::setMaxFailures, &DRRRT::getMaxFailures,
                                "0:1:100000");
+    declareParam<bool>("failures_since_advance", this, &DRRRT::setFailuresSinceAdvance,
+                       &DRRRT::getFailuresSinceAdvance, "0,1");
     declareParam<double>("vertex_radius", this, &DRRRT::setVertexRadius, &DRRRT::getVertexRadius,
                          "0.:.05:100.");
     declareParam<double>("intermediate_spacing", this, &DRRRT::setIntermediateSpacing,
@@ -210,8 +212,11 @@ void DRRRT::startQuery(const ob::State* start)
     regionOptions.robotRadius = robotRadius_;
     regionOptions.regionRadius = regionFactor_ * robotRadius_;
     regionOptions.vertexRadius = vertexRadius_ > 0.0 ? vertexRadius_ : regionOptions.regionRadius;
-    regionOptions.spacing = intermediateSpacing_ > 0.0 ? intermediateSpacing_ : robotRadius_;
+    const double reach = regionOptions.regionRadius - robotRadius_;
+    regionOptions.spacing =
+        intermediateSpacing_ > 0.0 ? intermediateSpacing_ : (reach > 0.0 ? reach : robotRadius_);
     regionOptions.maxFailures = maxFailures_;
+    regionOptions.failuresSinceAdvance = failuresSinceAdvance_;
     regions_ = std::make_unique<DynamicRegions>(std::move(query), goalPosition, regionOptions);
     activeRegions_ = regions_->regions().size();
 }

@@ -61,7 +61,7 @@ bool DynamicRegions::recordExtension(std::size_t i, bool success)
         return false;
     }
     region.recordFailure();
-    if (region.failures() <= options_.maxFailures)
+    if ((options_.failuresSinceAdvance ? region.failuresHere() : region.failures()) <= options_.maxFailures)
         return false;
     regions_.erase(regions_.begin() + static_cast<std::ptrdiff_t>(i));
     ++failed_;

@@ -48,8 +48,10 @@ std::size_t Region::stepsFor(double length, double spacing)
 
 void Region::advance()
 {
-    if (!atEnd())
-        ++index_;
+    if (atEnd())
+        return;
+    ++index_;
+    failuresHere_ = 0;
 }
 
 bool Region::contains(const Eigen::Vector3d& p, double robotRadius) const

@@ -60,17 +60,23 @@ public:
     /// \brief Probability (epsilon) of sampling the whole space instead of a region.
     void setExplore(double explore) { explore_ = explore; }
     double getExplore() const { return explore_; }
-    /// \brief Region radius as a multiple of the robot radius.
+    /// \brief Region radius as a multiple of the robot radius; must exceed 1 (a region advances only over
+    /// nodes whose robot lies wholly inside it).
     void setRegionFactor(double factor) { regionFactor_ = factor; }
     double getRegionFactor() const { return regionFactor_; }
     /// \brief A region is deleted once its failed extensions exceed this (tau).
     void setMaxFailures(unsigned int failures) { maxFailures_ = failures; }
     unsigned int getMaxFailures() const { return maxFailures_; }
+    /// \brief Count only a region's failures since it last advanced against max_failures (true), or all
+    /// of them as in the paper (false).
+    void setFailuresSinceAdvance(bool since) { failuresSinceAdvance_ = since; }
+    bool getFailuresSinceAdvance() const { return failuresSinceAdvance_; }
     /// \brief Distance (eta) from a new node within which an unexplored skeleton vertex opens regions;
     /// 0 means the region radius.
     void setVertexRadius(double radius) { vertexRadius_ = radius; }
     double getVertexRadius() const { return vertexRadius_; }
-    /// \brief Arc length between a region's consecutive stops on its edge; 0 means the robot radius.
+    /// \brief Arc length between a region's consecutive stops on its edge; 0 means the region's reach
+    /// (region radius - robot radius), so a node at the edge of containment moves it one stop.
     void setIntermediateSpacing(double spacing) { intermediateSpacing_ = spacing; }
     double getIntermediateSpacing() const { return intermediateSpacing_; }
     /// \brief Probability of sampling the goal.
@@ -121,8 +127,9 @@ private:
 
     double maxDistance_{0.0};
     double explore_{0.2};
-    double regionFactor_{2.0};
+    double regionFactor_{4.0};
     unsigned int maxFailures_{20};
+    bool failuresSinceAdvance_{true};
     double vertexRadius_{0.0};
     double intermediateSpacing_{0.0};
     double goalBias_{0.05};

@@ -25,6 +25,9 @@ public:
         double vertexRadius{0.3};  ///< eta: a new node this close to an unexplored vertex explores it
         double spacing{0.15};      ///< arc length between a region's consecutive intermediates
         unsigned int maxFailures{20};  ///< tau: a region is deleted once its failures exceed this
+        /// Count only the failures since the region last advanced (Region::failuresHere()) against tau,
+        /// instead of all its failures (the paper's NumFailures()).
+        bool failuresSinceAdvance{true};
     };
 
     /// \brief Bookkeeping on \a query (which must be solvable); opens the regions of its start vertex.
@@ -45,7 +48,8 @@ public:
     /// Requires !empty().
     std::size_t select(ompl::RNG& rng) const;
     /// \brief Records whether the extension towards a sample of region \a i succeeded. A region whose
-    /// failures exceed maxFailures is deleted (indices of later regions shift down); returns true then.
+    /// failures (see Options::failuresSinceAdvance) exceed maxFailures is deleted (indices of later regions
+    /// shift down); returns true then.
     bool recordExtension(std::size_t i, bool success);
     /// \brief Bookkeeping for a new tree node at \a p: every unexplored query-skeleton vertex within
     /// vertexRadius of \a p opens one region per out-edge; then every region containing \a p advances

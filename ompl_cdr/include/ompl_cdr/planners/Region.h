@@ -28,7 +28,7 @@ public:
 
     /// \brief True once the region sits at the last intermediate.
     bool atEnd() const { return index_ + 1 == intermediates_.size(); }
-    /// \brief Moves to the next intermediate (no-op at the end).
+    /// \brief Moves to the next intermediate (no-op at the end); starts a new failuresHere() count.
     void advance();
 
     /// \brief True if a robot of \a robotRadius at \a p lies wholly inside the ball (penetration 1:
@@ -39,9 +39,15 @@ public:
     Eigen::Vector3d sample(ompl::RNG& rng, int dimension) const;
 
     void recordSuccess() { ++successes_; }
-    void recordFailure() { ++failures_; }
+    void recordFailure()
+    {
+        ++failures_;
+        ++failuresHere_;
+    }
     unsigned int successes() const { return successes_; }
     unsigned int failures() const { return failures_; }
+    /// \brief Failures since the region last advanced (all of them if it never did).
+    unsigned int failuresHere() const { return failuresHere_; }
     /// \brief Extension success rate with a uniform prior, (s + 1) / (s + f + 2), so new regions get picked.
     double successRate() const { return (successes_ + 1.0) / (successes_ + failures_ + 2.0); }
 
@@ -51,5 +57,6 @@ private:
     std::size_t index_{0};
     unsigned int successes_{0};
     unsigned int failures_{0};
+    unsigned int failuresHere_{0};
 };
 }  // namespace ompl_cdr
