@@ -129,7 +129,7 @@ void writePlanSvg(const Scenario& scenario, const Plan& plan, std::ostream& out,
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << vw * scale << "\" height=\"" << vh * scale
         << "\" viewBox=\"0 0 " << vw << " " << vh << "\">\n";
     if (!options.title.empty())
-        out << "<text x=\"" << margin << "\" y=\"" << 0.75 * caption << "\" font-size=\"" << 0.6 * caption
+        out << "<text x=\"" << margin << "\" y=\"" << 0.8 * caption << "\" font-size=\"" << 0.55 * caption
             << "\" font-family=\"sans-serif\">" << escape(options.title) << "</text>\n";
     // World coordinates inside: y up.
     out << "<g transform=\"translate(" << margin - b.min.x() << "," << caption + margin + b.max.y()

@@ -1,0 +1,199 @@
+// cdr_benchmark: ompl::tools::Benchmark over planners on one scenario; each run's solution is timed and
+// checked by the independent validator (columns `makespan REAL` and `validated BOOLEAN`). The log loads with
+// ompl_benchmark_statistics.
+
+#include <ompl/config.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/PlannerFactory.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
+
+using namespace ompl_cdr;
+namespace ot = ompl::tools;
+
+namespace
+{
+/// Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric macros are right.
+std::string omplVersion()
+{
+    return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
+           std::to_string(OMPL_PATCH_VERSION);
+}
+
+std::string plannerList()
+{
+    std::string list;
+    for (const auto& n : PlannerFactory::instance().names())
+        list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CommandLine cli(
+        "cdr_benchmark",
+        "Runs ompl::tools::Benchmark for several planners on one scenario and writes an OMPL benchmark "
+        "log (load it with ompl_benchmark_statistics LOG -d DB). Each run also records the plan's "
+        "makespan and whether the independent validator accepts it.\n"
+        "Exit code: 0 done, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    cli.addOption("planners", "A,B,...", "planners (known: " + plannerList() + ")", "RRT,RRTConnect,PRM");
+    cli.addOption("runs", "R", "runs per planner", "10");
+    cli.addOption("time", "SECONDS", "time limit per run", "60");
+    cli.addOption("memory", "MB", "memory limit per run", "4096");
+    cli.addOption("out", "LOG", "benchmark log file (default: <scenario>_<N>robots.log)");
+    cli.addOption("seed", "K", "random seed set once before the first run", "1");
+    cli.addOption("resolution", "METRES", "motion-checking resolution per robot", "0.05");
+    cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
+                  "4");
+    cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+    cli.addOption("name", "TEXT", "experiment name, spaces become _ (default: <scenario>_<N>robots)");
+    cli.addFlag("simplify", "let Benchmark simplify each solution (makespan is then the simplified one's)");
+    cli.addFlag("json", "print a one-line JSON summary as the last line of stdout");
+    cli.addFlag("verbose", "show OMPL's informational messages");
+
+    ProblemOptions options;
+    std::vector<std::string> planners;
+    std::optional<int> robots;
+    unsigned int runs = 0;
+    double timeLimit = 0.0, memory = 0.0;
+    long long seed = 1;
+    try
+    {
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
+        {
+            std::cout << cli.usage();
+            return 0;
+        }
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        planners = cli.getList("planners");
+        for (const auto& p : planners)
+            if (!PlannerFactory::instance().has(p))
+                throw UsageError("option --planners: unknown planner '" + p + "' (known: " + plannerList() +
+                                 ")");
+        runs = static_cast<unsigned int>(cli.getInt("runs", 1, 1000000));
+        timeLimit = cli.getDouble("time", 1e-3, 1e7);
+        memory = cli.getDouble("memory", 1.0, 1e7);
+        seed = cli.getInt("seed", 1, 4294967295LL);
+        options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
+        options.range = cli.getDouble("range", -1.0, 1e6);
+        options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_benchmark: " << e.what() << "\n(see cdr_benchmark --help)\n";
+        return 2;
+    }
+    ompl::msg::setLogLevel(cli.flag("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+
+    const std::string scenarioFile = cli.get("scenario");
+    MultiRobotProblemPtr problem;
+    try
+    {
+        problem = ProblemFactory::fromFile(scenarioFile, robots, options);
+    }
+    catch (const ScenarioError& e)
+    {
+        std::cerr << "cdr_benchmark: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const std::invalid_argument& e)
+    {
+        std::cerr << "cdr_benchmark: " << scenarioFile << ": " << e.what() << "\n";
+        return 2;
+    }
+    const Scenario& scenario = problem->scenario();
+    const unsigned int n = problem->robotCount();
+    // ompl_benchmark_statistics keeps only the last word of the experiment name: no spaces.
+    std::string name = cli.has("name") ? cli.get("name") : scenario.name + "_" + std::to_string(n) + "robots";
+    std::replace_if(
+        name.begin(), name.end(), [](unsigned char c) { return std::isspace(c) != 0; }, '_');
+    const std::string logFile =
+        cli.has("out") ? cli.get("out") : scenario.name + "_" + std::to_string(n) + "robots.log";
+
+    ot::Benchmark benchmark(*problem->setup(), name);
+    benchmark.addExperimentParameter("scenario", "TEXT", scenario.name);
+    benchmark.addExperimentParameter("scenario_file", "TEXT", scenarioFile);
+    benchmark.addExperimentParameter("robots", "INTEGER", std::to_string(n));
+    benchmark.addExperimentParameter("resolution", "REAL", JsonObject::number(options.resolution));
+    benchmark.addExperimentParameter("range", "REAL", JsonObject::number(options.range));
+    for (const auto& p : planners)
+        benchmark.addPlanner(PlannerFactory::instance().create(p, *problem));
+
+    unsigned int validated = 0, solvedRuns = 0;
+    benchmark.setPostRunEvent(
+        [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
+        {
+            bool valid = false;
+            const auto& pdef = planner->getProblemDefinition();
+            if (pdef->hasExactSolution())
+            {
+                ++solvedRuns;
+                const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+                const Plan plan = problem->makePlan(*path);
+                run["makespan REAL"] = JsonObject::number(plan.makespan);
+                const auto violation = problem->validator().firstViolation(plan);
+                valid = !violation;
+                if (violation)
+                    std::cerr << "cdr_benchmark: " << planner->getName()
+                              << " produced an invalid plan: " << violation->describe() << "\n";
+            }
+            validated += valid ? 1 : 0;
+            run["validated BOOLEAN"] = valid ? "1" : "0";
+        });
+
+    ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, !cli.flag("json"), false,
+                                   cli.flag("simplify"));
+    benchmark.benchmark(request);
+
+    // Benchmark writes "OMPL version " + OMPL_VERSION, empty on Debian: put the real version in.
+    std::ostringstream log;
+    if (!benchmark.saveResultsToStream(log))
+    {
+        std::cerr << "cdr_benchmark: no results to save\n";
+        return 1;
+    }
+    std::string text = log.str();
+    const std::string header = "OMPL version ";
+    if (text.rfind(header, 0) == 0)
+    {
+        const auto eol = text.find('\n');
+        text = header + omplVersion() + text.substr(eol);
+    }
+    std::ofstream file(logFile);
+    file << text;
+    if (!file)
+    {
+        std::cerr << "cdr_benchmark: cannot write " << logFile << "\n";
+        return 2;
+    }
+    file.close();
+    const unsigned int total = runs * static_cast<unsigned int>(planners.size());
+    std::cout << "wrote " << logFile << ": " << total << " runs, " << solvedRuns << " solved, " << validated
+              << " validated\n";
+    if (cli.flag("json"))
+    {
+        JsonObject out;
+        out.add("scenario", scenario.name).add("robots", n).add("planners", planners).add("runs", runs);
+        out.add("time_limit_s", timeLimit).add("seed", seed).add("log", logFile);
+        out.add("total_runs", total).add("solved_runs", solvedRuns).add("validated_runs", validated);
+        out.add("ompl_version", omplVersion());
+        std::cout << out.str() << std::endl;
+    }
+    return 0;
+}

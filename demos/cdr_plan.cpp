@@ -1,0 +1,210 @@
+// cdr_plan: plan a scenario with one planner, validate the plan independently, write the plan and a picture.
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/PlanIO.h"
+#include "ompl_cdr/PlanSvg.h"
+#include "ompl_cdr/PlannerFactory.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
+
+using namespace ompl_cdr;
+
+namespace
+{
+std::string defaultPlanner()
+{
+    return PlannerFactory::instance().has("CDRRRT") ? "CDRRRT" : "RRTConnect";
+}
+
+std::string fixed2(double v)
+{
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(2) << v;
+    return s.str();
+}
+
+std::string plannerList()
+{
+    std::string list;
+    for (const auto& n : PlannerFactory::instance().names())
+        list += (list.empty() ? "" : ", ") + n;
+    return list;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+    CommandLine cli(
+        "cdr_plan",
+        "Plans a multi-robot scenario with one planner, checks the plan with the independent validator "
+        "and writes it.\nExit code: 0 solved and valid, 1 no (valid) solution in time, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    cli.addOption("planner", "NAME", "planner: " + plannerList(), defaultPlanner());
+    cli.addOption("time", "SECONDS", "planning time limit", "60");
+    cli.addOption("seed", "K", "random seed (same seed, same result; PRM is not reproducible)", "1");
+    cli.addOption("out", "PLAN", "write the plan (YAML) here when solved and valid");
+    cli.addOption("svg", "FILE", "write an SVG picture of the scenario and the plan here");
+    cli.addOption("resolution", "METRES", "motion-checking resolution per robot", "0.05");
+    cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
+                  "4");
+    cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+    cli.addFlag("simplify", "shortcut the solution path (OMPL's PathSimplifier) before timing it");
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
+    cli.addFlag("verbose", "show OMPL's informational messages");
+
+    ProblemOptions options;
+    std::string scenarioFile, plannerName;
+    std::optional<int> robots;
+    double timeLimit = 0.0;
+    long long seed = 1;
+    try
+    {
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
+        {
+            std::cout << cli.usage();
+            return 0;
+        }
+        scenarioFile = cli.get("scenario");
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        plannerName = cli.get("planner");
+        if (!PlannerFactory::instance().has(plannerName))
+            throw UsageError("option --planner: unknown planner '" + plannerName +
+                             "' (known: " + plannerList() + ")");
+        timeLimit = cli.getDouble("time", 0.0, 1e7);
+        seed = cli.getInt("seed", 1, 4294967295LL);
+        options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
+        options.range = cli.getDouble("range", -1.0, 1e6);
+        options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_plan: " << e.what() << "\n(see cdr_plan --help)\n";
+        return 2;
+    }
+    const bool json = cli.flag("json");
+    ompl::msg::setLogLevel(cli.flag("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    // Before anything allocates an RNG: every OMPL RNG derives from this seed.
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+
+    MultiRobotProblemPtr problem;
+    try
+    {
+        problem = ProblemFactory::fromFile(scenarioFile, robots, options);
+    }
+    catch (const ScenarioError& e)
+    {
+        std::cerr << "cdr_plan: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const std::invalid_argument& e)
+    {
+        std::cerr << "cdr_plan: " << scenarioFile << ": " << e.what() << "\n";
+        return 2;
+    }
+    const Scenario& scenario = problem->scenario();
+
+    JsonObject out;
+    out.add("scenario", scenario.name)
+        .add("scenario_file", scenarioFile)
+        .add("robots", problem->robotCount());
+    out.add("planner", plannerName).add("seed", seed).add("time_limit_s", timeLimit);
+    bool solved = false, valid = false;
+    std::optional<double> makespan;
+    std::optional<std::string> violation;
+    std::optional<std::string> error;
+    unsigned int graphStates = 0, pathStates = 0;
+    double planningTime = 0.0;
+    Plan plan;
+    plan.scenario = scenario.name;
+    plan.dimension = scenario.dimension;
+    try
+    {
+        auto& ss = *problem->setup();
+        auto planner = PlannerFactory::instance().create(plannerName, *problem);
+        ss.setPlanner(planner);
+        ss.solve(timeLimit);
+        planningTime = ss.getLastPlanComputationTime();
+        solved = ss.haveExactSolutionPath();
+        ompl::base::PlannerData data(problem->spaceInformation());
+        planner->getPlannerData(data);
+        graphStates = data.numVertices();
+        if (solved)
+        {
+            if (cli.flag("simplify"))
+                ss.simplifySolution();
+            const auto& path = ss.getSolutionPath();
+            pathStates = static_cast<unsigned int>(path.getStateCount());
+            plan = problem->makePlan(path);
+            makespan = plan.makespan;
+            const auto v = problem->validator().firstViolation(plan);
+            valid = !v;
+            if (v)
+                violation = v->describe();
+        }
+    }
+    catch (const std::exception& e)
+    {
+        error = e.what();
+        std::cerr << "cdr_plan: planning failed: " << e.what() << "\n";
+    }
+
+    std::optional<std::string> planFile, svgFile;
+    try
+    {
+        if (solved && valid && cli.has("out"))
+        {
+            writePlan(plan, cli.get("out"));
+            planFile = cli.get("out");
+        }
+        if (cli.has("svg"))
+        {
+            PlanSvgOptions svg;
+            svg.title = scenario.name + ", " + std::to_string(problem->robotCount()) + " robots, " +
+                        plannerName +
+                        (solved ? (valid ? ", makespan " + fixed2(plan.makespan) + " s" : ", INVALID plan")
+                                : ", no solution");
+            // An invalid plan is drawn so it can be inspected, but never written as a plan file.
+            writePlanSvg(scenario, solved ? plan : Plan{scenario.name, scenario.dimension, {}, 0.0},
+                         cli.get("svg"), svg);
+            svgFile = cli.get("svg");
+        }
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "cdr_plan: " << e.what() << "\n";
+        error = e.what();
+    }
+
+    std::cout << scenario.name << " (" << problem->robotCount() << " robots), " << plannerName << ": ";
+    if (!solved)
+        std::cout << "no exact solution in " << planningTime << " s";
+    else if (!valid)
+        std::cout << "solution REJECTED by the validator: " << *violation;
+    else
+        std::cout << "solved in " << planningTime << " s, makespan " << plan.makespan << " s, " << pathStates
+                  << " states";
+    std::cout << "\n";
+    if (solved && !valid)
+        std::cerr << "cdr_plan: the planner's solution is invalid: " << *violation << "\n";
+
+    out.add("solved", solved).add("valid", solved && valid).add("planning_time_s", planningTime);
+    out.addOptional("makespan_s", makespan).add("states", graphStates).add("path_states", pathStates);
+    out.addOptional("violation", violation)
+        .addOptional("plan_file", planFile)
+        .addOptional("svg_file", svgFile);
+    out.addOptional("error", error);
+    if (json)
+        std::cout << out.str() << std::endl;
+    return solved && valid ? 0 : 1;
+}

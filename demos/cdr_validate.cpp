@@ -1,0 +1,104 @@
+// cdr_validate: check a plan file against its scenario with the independent validator.
+
+#include <iostream>
+
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/PlanIO.h"
+#include "ompl_cdr/PlanValidator.h"
+#include "ompl_cdr/ScenarioLoader.h"
+
+using namespace ompl_cdr;
+
+int main(int argc, char** argv)
+{
+    CommandLine cli(
+        "cdr_validate",
+        "Checks a plan against its scenario: starts, goals, speeds, bounds, and no robot-obstacle or "
+        "robot-robot contact along the continuous motion. Reports the first violation.\n"
+        "Exit code: 0 valid, 1 invalid, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N", "team size for a scenario family (default: the plan's robot count)");
+    cli.addOption("plan", "FILE", "plan file (YAML, as written by cdr_plan)", std::nullopt, true);
+    cli.addOption("resolution", "METRES",
+                  "the planner's checking resolution; shapes other than discs and "
+                  "spheres are checked every resolution/4",
+                  "0.05");
+    cli.addOption("angular-speed", "RAD/S", "turn-rate limit for robots whose rotation matters", "1");
+    cli.addOption("goal-angle-tolerance", "RAD", "goal orientation tolerance for such robots", "0.1");
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
+    PlanValidator::Options options;
+    try
+    {
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
+        {
+            std::cout << cli.usage();
+            return 0;
+        }
+        options.resolution = cli.getDouble("resolution", 1e-5, 10.0);
+        options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+        options.goalAngleTolerance = cli.getDouble("goal-angle-tolerance", 0.0, 3.2);
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_validate: " << e.what() << "\n(see cdr_validate --help)\n";
+        return 2;
+    }
+    const std::string scenarioFile = cli.get("scenario"), planFile = cli.get("plan");
+    Plan plan;
+    Scenario scenario;
+    try
+    {
+        plan = readPlan(planFile);
+        std::optional<int> robots;
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        scenario = loadScenario(scenarioFile, robots);
+        // A family file without --robots: take the team size from the plan.
+        if (!robots && scenario.robots.size() != plan.robots.size() && !scenario.family.empty())
+            scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_validate: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const PlanError& e)
+    {
+        std::cerr << "cdr_validate: " << e.what() << "\n";
+        return 2;
+    }
+    catch (const ScenarioError& e)
+    {
+        std::cerr << "cdr_validate: " << e.what() << "\n";
+        return 2;
+    }
+
+    const PlanValidator validator(scenario, options);
+    const auto violation = validator.firstViolation(plan);
+    std::cout << planFile << " on " << scenario.name << " (" << scenario.robots.size() << " robots): "
+              << (violation ? "INVALID, " + violation->describe()
+                            : "valid, makespan " + JsonObject::number(plan.makespan) + " s")
+              << "\n";
+    if (cli.flag("json"))
+    {
+        JsonObject out;
+        out.add("scenario", scenario.name).add("scenario_file", scenarioFile).add("plan_file", planFile);
+        out.add("robots", static_cast<unsigned long>(scenario.robots.size())).add("valid", !violation);
+        out.add("makespan_s", plan.makespan);
+        if (violation)
+        {
+            JsonObject v;
+            v.add("kind", toString(violation->kind))
+                .add("time_s", violation->time)
+                .add("robots", violation->robots);
+            v.add("detail", violation->detail);
+            out.add("violation", v);
+        }
+        else
+            out.addNull("violation");
+        std::cout << out.str() << std::endl;
+    }
+    return violation ? 1 : 0;
+}
