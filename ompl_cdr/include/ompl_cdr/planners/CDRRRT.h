@@ -1,0 +1,194 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_cdr/CollisionChecker.h"
+#include "ompl_cdr/planners/CompositeRegion.h"
+#include "ompl_cdr/planners/CompositeSkeleton.h"
+#include "ompl_cdr/planners/SkeletonRoadmap.h"
+#include "ompl_cdr/skeleton/Skeleton.h"
+#include "ompl_cdr/skeleton/Workspace.h"
+
+namespace ompl_cdr
+{
+class MultiRobotProblem;
+}
+
+namespace ompl_cdr::planners
+{
+/// \brief Composite Dynamic Region-biased RRT (CDR-RRT): a composite RRT over the team's compound space
+/// guided by composite regions that slide along composite skeleton edges; the composite skeleton is built
+/// lazily from MAPF solutions (CBS or PBS) on a refined workspace skeleton (SkeletonRoadmap).
+///
+/// The space must be a CompoundStateSpace of N SE2StateSpace or N SE3StateSpace subspaces (robot i is
+/// subspace i), e.g. MultiRobotSpace. Each iteration samples, with probability `explore`, the whole space,
+/// with probability `goal_bias` the goal, and otherwise every robot inside its own region ball; extends
+/// the nearest tree node so that no robot moves more than `range` metres; and advances the composite
+/// region while it contains the new node. Robots already inside their ball (and robots that wait on the
+/// composite edge) keep their pose from the nearest node. With a collision checker set (a team of discs or
+/// spheres), robots whose own motion would hit an obstacle or another robot are held back so that the
+/// others still move; every motion added to the tree is checked by the space information's motion
+/// validator, so paths are valid whatever the filter does.
+class CDRRRT : public ompl::base::Planner
+{
+public:
+    /// \brief A planner for the team whose robots have bounding radii \a radii (robot i = subspace i),
+    /// guided by \a skeleton. Usable from plain OMPL code; setWorkspace() and setCollisionChecker() add
+    /// optional speed-ups.
+    CDRRRT(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const skeleton::Skeleton> skeleton,
+           std::vector<double> radii);
+    ~CDRRRT() override;
+
+    /// \brief The planner for a problem built by ProblemFactory: the scenario's workspace skeleton (pruned
+    /// to the smallest robot diameter), the checker's robot radii, the workspace and the checker.
+    static std::shared_ptr<CDRRRT> forProblem(const MultiRobotProblem& problem);
+
+    /// \brief Workspace geometry: region samples are rejected per robot against it (cheap clearance test)
+    /// and off-skeleton starts and goals are joined to the roadmap by visible spurs.
+    void setWorkspace(const skeleton::Workspace& workspace);
+    /// \brief Per-robot motion filtering (used when every robot is a disc or sphere): a robot whose own
+    /// swept motion hits an obstacle or another robot stays at the nearest node's pose.
+    void setCollisionChecker(CollisionCheckerPtr checker);
+    /// \brief Marks robots whose orientation matters (not rotation invariant): their orientation is sampled
+    /// instead of being kept.
+    void setRotationMatters(std::vector<bool> matters);
+
+    using ompl::base::Planner::solve;
+    ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+    void clear() override;
+    void setup() override;
+    void getPlannerData(ompl::base::PlannerData& data) const override;
+
+    /// \brief Largest distance (metres) any one robot moves in one extension.
+    void setRange(double range) { range_ = range; }
+    double getRange() const { return range_; }
+    /// \brief Probability of sampling the whole composite space (epsilon).
+    void setExplore(double explore) { explore_ = explore; }
+    double getExplore() const { return explore_; }
+    /// \brief Region ball radius / robot radius.
+    void setRegionFactor(double factor) { regionFactor_ = factor; }
+    double getRegionFactor() const { return regionFactor_; }
+    /// \brief Failed extensions (tau) after which a composite edge is forbidden.
+    void setMaxSampleFails(unsigned int fails) { maxSampleFails_ = fails; }
+    unsigned int getMaxSampleFails() const { return maxSampleFails_; }
+    /// \brief Failed edges from one composite vertex before it is forbidden and growth backtracks.
+    void setMaxEdges(unsigned int edges) { maxEdges_ = edges; }
+    unsigned int getMaxEdges() const { return maxEdges_; }
+    /// \brief Intermediate spacing / mean robot diameter.
+    void setIntermediateFactor(double factor) { intermediateFactor_ = factor; }
+    double getIntermediateFactor() const { return intermediateFactor_; }
+    /// \brief "CBS" or "PBS".
+    void setMapf(const std::string& mapf);
+    std::string getMapf() const { return mapf_; }
+    /// \brief Probability of sampling the goal.
+    void setGoalBias(double bias) { goalBias_ = bias; }
+    double getGoalBias() const { return goalBias_; }
+    /// \brief Roadmap vertex spacing / largest robot diameter.
+    void setRoadmapSpacing(double factor) { roadmapSpacing_ = factor; }
+    double getRoadmapSpacing() const { return roadmapSpacing_; }
+    /// \brief Low-level expansion budget of one MAPF call, in thousands (deterministic).
+    void setMapfBudget(unsigned int kiloExpansions) { mapfBudget_ = kiloExpansions; }
+    unsigned int getMapfBudget() const { return mapfBudget_; }
+    /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
+    void setShareWidth(bool share) { shareWidth_ = share; }
+    bool getShareWidth() const { return shareWidth_; }
+
+    /// \brief The roadmap MAPF runs on (after the first solve()).
+    const std::shared_ptr<const SkeletonRoadmap>& roadmap() const { return roadmap_; }
+    /// \brief The composite skeleton (after the first solve()).
+    const CompositeSkeleton* compositeSkeleton() const { return composite_.get(); }
+
+    // Statistics of the current run (since clear()).
+    std::uint64_t iterations() const { return iterations_; }
+    std::uint64_t regionSamples() const { return regionSamples_; }
+    std::uint64_t compositeEdgesCreated() const { return composite_ ? composite_->edgesCreated() : 0; }
+    std::uint64_t failedEdges() const { return composite_ ? composite_->failedEdges() : 0; }
+    std::uint64_t backtracks() const { return composite_ ? composite_->backtracks() : 0; }
+    std::uint64_t mapfCalls() const { return composite_ ? composite_->mapfCalls() : 0; }
+    double mapfSeconds() const { return composite_ ? composite_->mapfSeconds() : 0.0; }
+    std::uint64_t edgesTraversed() const { return edgesTraversed_; }
+
+private:
+    struct Motion
+    {
+        ompl::base::State* state{nullptr};
+        Motion* parent{nullptr};
+    };
+    enum class Phase
+    {
+        None,   ///< no guidance (MAPF found nothing): plain composite RRT with goal bias
+        Start,  ///< moving from the start configuration onto the start roadmap vertices
+        Edge,   ///< along the front composite edge
+        Goal,   ///< from the goal roadmap vertices to the goal configuration
+        Done    ///< guidance used up: goal-biased sampling
+    };
+
+    void freeMemory();
+    bool initGuidance(const ompl::base::PlannerTerminationCondition& ptc);
+    void startPhase(Phase phase);
+    void applyGrowStatus(CompositeSkeleton::GrowStatus status);
+    void nextRegion();
+    /// Advances the composite region (and on to the next ones) while it contains \a p.
+    void advanceRegion(const std::vector<Eigen::Vector3d>& p);
+    void regionFailed(const ompl::base::PlannerTerminationCondition& ptc);
+
+    Eigen::Vector3d position(const ompl::base::State* state, std::size_t robot) const;
+    void setPosition(ompl::base::State* state, std::size_t robot, const Eigen::Vector3d& p) const;
+    void copyRobot(ompl::base::State* to, const ompl::base::State* from, std::size_t robot) const;
+    void copyRotation(ompl::base::State* to, const ompl::base::State* from, std::size_t robot) const;
+    std::vector<Eigen::Vector3d> positions(const ompl::base::State* state) const;
+    /// Rotation angle of robot \a robot between two states.
+    double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
+    /// Samples robot \a robot in its region ball (rejection against the workspace when known).
+    Eigen::Vector3d sampleInRegion(std::size_t robot);
+    /// Holds back robots whose own motion collides; returns false when nothing moves.
+    bool filterMotion(const ompl::base::State* from, ompl::base::State* to) const;
+
+    std::shared_ptr<const skeleton::Skeleton> skeleton_;
+    std::vector<double> radii_;
+    std::vector<bool> rotationMatters_;
+    std::optional<skeleton::Workspace> workspace_;
+    CollisionCheckerPtr checker_;
+    int dimension_{2};
+
+    double range_{4.0};
+    double explore_{0.05};
+    double regionFactor_{2.0};
+    unsigned int maxSampleFails_{20};
+    unsigned int maxEdges_{10};
+    double intermediateFactor_{10.0};
+    std::string mapf_{"CBS"};
+    double goalBias_{0.05};
+    double roadmapSpacing_{1.5};
+    unsigned int mapfBudget_{500};
+    bool shareWidth_{false};
+
+    ompl::base::StateSamplerPtr sampler_;
+    std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+    ompl::RNG rng_;
+
+    std::shared_ptr<const SkeletonRoadmap> roadmap_;
+    std::unique_ptr<CompositeSkeleton> composite_;
+    std::optional<CompositeRegion> region_;
+    Phase phase_{Phase::None};
+    bool pendingGrow_{false};
+    std::vector<Eigen::Vector3d> startPositions_;
+    std::vector<Eigen::Vector3d> goalPositions_;
+    Motion* lastGoalMotion_{nullptr};
+
+    std::atomic<std::uint64_t> iterations_{0};
+    std::atomic<std::uint64_t> edgesTraversed_{0};
+    std::uint64_t regionSamples_{0};
+};
+}  // namespace ompl_cdr::planners

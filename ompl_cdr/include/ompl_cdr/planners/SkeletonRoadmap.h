@@ -1,0 +1,76 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "ompl_cdr/mapf/Graph.h"
+#include "ompl_cdr/skeleton/Skeleton.h"
+
+namespace ompl_cdr::planners
+{
+/// \brief Settings of SkeletonRoadmap.
+struct SkeletonRoadmapOptions
+{
+    /// Target arc length between roadmap vertices, metres (<= 0: 1.5 x the largest robot diameter).
+    /// Pieces are never shorter than this unless a whole skeleton edge (or the stretch between two split
+    /// points) is, so robots at neighbouring vertices do not touch.
+    double spacing{0.0};
+    /// A start or goal within this distance of the skeleton (<= 0: the robot's radius) is placed on the
+    /// skeleton by splitting the edge there; one farther away gets a private spur vertex of its own.
+    double snapDistance{0.0};
+    /// Whether one robot of the given radius can move straight between two points (e.g. a
+    /// Workspace::segmentFree wrapper). Unset: every straight segment is assumed free.
+    std::function<bool(const Eigen::Vector3d&, const Eigen::Vector3d&, double radius)> segmentFree;
+    /// Clearance at a point (for spur capacities); unset: the skeleton clearance at the spur's far end.
+    std::function<double(const Eigen::Vector3d&)> clearance;
+    /// false (default): a vertex or edge holds one robot at a time wherever it is wide enough for it
+    /// (capacity min(width, largest diameter)): CDR-RRT's regions move robots in lockstep to the
+    /// intermediates, so two robots at one vertex would be asked to stand on the same point. true: the
+    /// paper's capacities, the full width (several robots may share a wide spot).
+    bool shareWidth{false};
+};
+
+/// \brief The refined workspace skeleton CDR-RRT plans MAPF on: the skeleton split at the robots' starts
+/// and goals, every edge subdivided into pieces about `spacing` long, plus a private spur vertex for a
+/// start or goal that lies off the skeleton. Every roadmap vertex and edge carries a position / polyline
+/// and a capacity derived from the skeleton width and the robot sizes.
+class SkeletonRoadmap
+{
+public:
+    /// \brief Builds the roadmap of \a skeleton for robots of \a radii with the given starts and goals.
+    /// Throws std::invalid_argument when a robot's start or goal cannot be connected to the skeleton.
+    SkeletonRoadmap(const skeleton::Skeleton& skeleton, const std::vector<Eigen::Vector3d>& starts,
+                    const std::vector<Eigen::Vector3d>& goals, const std::vector<double>& radii,
+                    const SkeletonRoadmapOptions& options = {});
+
+    /// \brief The MAPF graph (vertex and edge ids are the roadmap's).
+    const std::shared_ptr<const mapf::Graph>& graph() const { return graph_; }
+    std::size_t numVertices() const { return positions_.size(); }
+    std::size_t numEdges() const { return polylines_.size(); }
+    const Eigen::Vector3d& position(mapf::VertexId v) const { return positions_[v]; }
+    /// \brief The polyline of edge \a e travelled from its endpoint \a from.
+    std::vector<Eigen::Vector3d> polyline(mapf::EdgeId e, mapf::VertexId from) const;
+    /// \brief Arc length of edge \a e.
+    double length(mapf::EdgeId e) const { return graph_->edgeLength(e); }
+    mapf::VertexId startVertex(std::size_t robot) const { return startVertex_[robot]; }
+    mapf::VertexId goalVertex(std::size_t robot) const { return goalVertex_[robot]; }
+    double spacing() const { return spacing_; }
+    /// \brief The skeleton after the start/goal splits and the subdivision (without the spurs).
+    const skeleton::Skeleton& refinedSkeleton() const { return refined_; }
+
+private:
+    mapf::VertexId attach(const Eigen::Vector3d& p, double radius, const SkeletonRoadmapOptions& options,
+                          double capCap);
+
+    skeleton::Skeleton refined_;
+    std::shared_ptr<mapf::Graph> graphMutable_;
+    std::shared_ptr<const mapf::Graph> graph_;
+    std::vector<Eigen::Vector3d> positions_;
+    std::vector<std::vector<Eigen::Vector3d>> polylines_;  ///< from the graph's edgeSource to edgeTarget
+    std::vector<mapf::VertexId> startVertex_;
+    std::vector<mapf::VertexId> goalVertex_;
+    double spacing_{0.0};
+};
+}  // namespace ompl_cdr::planners

@@ -1,0 +1,679 @@
+#include "ompl_cdr/planners/CDRRRT.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/WorkspaceSkeleton.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace ompl_cdr::planners
+{
+namespace
+{
+/// Region samples per robot rejected against the workspace before falling back to the ball centre.
+constexpr int kSampleTries = 30;
+
+const ob::State* component(const ob::State* s, std::size_t i)
+{
+    return s->as<ob::CompoundState>()->components[i];
+}
+ob::State* component(ob::State* s, std::size_t i)
+{
+    return s->as<ob::CompoundState>()->components[i];
+}
+}  // namespace
+
+CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton::Skeleton> skeleton,
+               std::vector<double> radii)
+    : ob::Planner(si, "CDRRRT"), skeleton_(std::move(skeleton)), radii_(std::move(radii))
+{
+    specs_.approximateSolutions = false;
+    specs_.directed = true;
+    specs_.multithreaded = false;
+    rotationMatters_.assign(radii_.size(), false);
+
+    declareParam<double>("range", this, &CDRRRT::setRange, &CDRRRT::getRange, "0.:0.1:100.");
+    declareParam<double>("explore", this, &CDRRRT::setExplore, &CDRRRT::getExplore, "0.:.05:1.");
+    declareParam<double>("region_factor", this, &CDRRRT::setRegionFactor, &CDRRRT::getRegionFactor,
+                         "1.:.5:10.");
+    declareParam<unsigned int>("max_sample_fails", this, &CDRRRT::setMaxSampleFails,
+                               &CDRRRT::getMaxSampleFails, "1:1:1000");
+    declareParam<unsigned int>("max_edges", this, &CDRRRT::setMaxEdges, &CDRRRT::getMaxEdges, "1:1:1000");
+    declareParam<double>("intermediate_factor", this, &CDRRRT::setIntermediateFactor,
+                         &CDRRRT::getIntermediateFactor, "0.1:.5:100.");
+    declareParam<std::string>("mapf", this, &CDRRRT::setMapf, &CDRRRT::getMapf);
+    declareParam<double>("goal_bias", this, &CDRRRT::setGoalBias, &CDRRRT::getGoalBias, "0.:.05:1.");
+    declareParam<double>("roadmap_spacing", this, &CDRRRT::setRoadmapSpacing, &CDRRRT::getRoadmapSpacing,
+                         "1.:.1:10.");
+    declareParam<unsigned int>("mapf_budget", this, &CDRRRT::setMapfBudget, &CDRRRT::getMapfBudget,
+                               "1:100:1000000");
+    declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
+
+    addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
+    addPlannerProgressProperty("composite edges INTEGER",
+                               [this] { return std::to_string(edgesTraversed_.load()); });
+}
+
+CDRRRT::~CDRRRT()
+{
+    freeMemory();
+}
+
+std::shared_ptr<CDRRRT> CDRRRT::forProblem(const MultiRobotProblem& problem)
+{
+    const CollisionCheckerPtr& checker = problem.checker();
+    std::vector<double> radii(problem.robotCount());
+    std::vector<bool> matters(problem.robotCount());
+    double smallest = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < radii.size(); ++i)
+    {
+        radii[i] = checker->boundingRadius(i);
+        matters[i] = !checker->isSphere(i);
+        smallest = std::min(smallest, radii[i]);
+    }
+    WorkspaceSkeletonOptions options;
+    options.minWidth = 2.0 * smallest;
+    auto skel = std::make_shared<skeleton::Skeleton>(workspaceSkeleton(problem.scenario(), options));
+    auto planner = std::make_shared<CDRRRT>(problem.spaceInformation(), skel, radii);
+    planner->setWorkspace(problem.scenario().workspace);
+    planner->setCollisionChecker(checker);
+    planner->setRotationMatters(matters);
+    return planner;
+}
+
+void CDRRRT::setWorkspace(const skeleton::Workspace& workspace)
+{
+    workspace_ = workspace;
+}
+
+void CDRRRT::setCollisionChecker(CollisionCheckerPtr checker)
+{
+    checker_ = std::move(checker);
+}
+
+void CDRRRT::setRotationMatters(std::vector<bool> matters)
+{
+    if (matters.size() != radii_.size())
+        throw std::invalid_argument("CDRRRT::setRotationMatters: one flag per robot");
+    rotationMatters_ = std::move(matters);
+}
+
+void CDRRRT::setMapf(const std::string& mapf)
+{
+    std::string name = mapf;
+    for (char& c : name)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    if (name != "CBS" && name != "PBS")
+        throw std::invalid_argument("CDRRRT: mapf must be CBS or PBS, not '" + mapf + "'");
+    mapf_ = name;
+    if (composite_)
+        composite_->setSolver(name);
+}
+
+void CDRRRT::setup()
+{
+    ob::Planner::setup();
+    const auto* compound = si_->getStateSpace()->as<ob::CompoundStateSpace>();
+    if (!si_->getStateSpace()->isCompound() || compound->getSubspaceCount() != radii_.size() ||
+        radii_.empty())
+        throw ompl::Exception(getName(),
+                              "the state space must be a compound of one SE2/SE3 space per robot radius");
+    const int type = compound->getSubspace(0)->getType();
+    if (type == ob::STATE_SPACE_SE2)
+        dimension_ = 2;
+    else if (type == ob::STATE_SPACE_SE3)
+        dimension_ = 3;
+    else
+        throw ompl::Exception(getName(), "robot subspaces must be SE2 or SE3");
+    for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
+        if (compound->getSubspace(i)->getType() != type)
+            throw ompl::Exception(getName(), "all robot subspaces must be of the same type");
+    if (checker_ && checker_->robotCount() != radii_.size())
+        throw ompl::Exception(getName(), "the collision checker has a different number of robots");
+    if (!nn_)
+        nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+    nn_->setDistanceFunction([this](const Motion* a, const Motion* b)
+                             { return si_->distance(a->state, b->state); });
+    if (!sampler_)
+        sampler_ = si_->allocStateSampler();
+}
+
+void CDRRRT::freeMemory()
+{
+    if (nn_)
+    {
+        std::vector<Motion*> motions;
+        nn_->list(motions);
+        for (Motion* m : motions)
+        {
+            if (m->state)
+                si_->freeState(m->state);
+            delete m;
+        }
+        nn_->clear();
+    }
+}
+
+void CDRRRT::clear()
+{
+    ob::Planner::clear();
+    freeMemory();
+    roadmap_.reset();
+    composite_.reset();
+    region_.reset();
+    phase_ = Phase::None;
+    pendingGrow_ = false;
+    lastGoalMotion_ = nullptr;
+    iterations_ = 0;
+    edgesTraversed_ = 0;
+    regionSamples_ = 0;
+}
+
+Eigen::Vector3d CDRRRT::position(const ob::State* state, std::size_t robot) const
+{
+    const ob::State* c = component(state, robot);
+    if (dimension_ == 2)
+    {
+        const auto* s = c->as<ob::SE2StateSpace::StateType>();
+        return {s->getX(), s->getY(), 0.0};
+    }
+    const auto* s = c->as<ob::SE3StateSpace::StateType>();
+    return {s->getX(), s->getY(), s->getZ()};
+}
+
+void CDRRRT::setPosition(ob::State* state, std::size_t robot, const Eigen::Vector3d& p) const
+{
+    ob::State* c = component(state, robot);
+    if (dimension_ == 2)
+    {
+        auto* s = c->as<ob::SE2StateSpace::StateType>();
+        s->setX(p.x());
+        s->setY(p.y());
+        return;
+    }
+    c->as<ob::SE3StateSpace::StateType>()->setXYZ(p.x(), p.y(), p.z());
+}
+
+void CDRRRT::copyRobot(ob::State* to, const ob::State* from, std::size_t robot) const
+{
+    si_->getStateSpace()->as<ob::CompoundStateSpace>()->getSubspace(robot)->copyState(component(to, robot),
+                                                                                      component(from, robot));
+}
+
+void CDRRRT::copyRotation(ob::State* to, const ob::State* from, std::size_t robot) const
+{
+    if (dimension_ == 2)
+        component(to, robot)->as<ob::SE2StateSpace::StateType>()->setYaw(
+            component(from, robot)->as<ob::SE2StateSpace::StateType>()->getYaw());
+    else
+    {
+        const auto& q = component(from, robot)->as<ob::SE3StateSpace::StateType>()->rotation();
+        auto& r = component(to, robot)->as<ob::SE3StateSpace::StateType>()->rotation();
+        r.x = q.x;
+        r.y = q.y;
+        r.z = q.z;
+        r.w = q.w;
+    }
+}
+
+double CDRRRT::rotation(const ob::State* a, const ob::State* b, std::size_t robot) const
+{
+    // SE2 and SE3 are compounds of (position, rotation): the rotation subspace's distance is the angle.
+    const auto* space =
+        si_->getStateSpace()->as<ob::CompoundStateSpace>()->getSubspace(robot)->as<ob::CompoundStateSpace>();
+    return space->getSubspace(1)->distance(component(a, robot)->as<ob::CompoundState>()->components[1],
+                                           component(b, robot)->as<ob::CompoundState>()->components[1]);
+}
+
+std::vector<Eigen::Vector3d> CDRRRT::positions(const ob::State* state) const
+{
+    std::vector<Eigen::Vector3d> out(radii_.size());
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        out[i] = position(state, i);
+    return out;
+}
+
+Eigen::Vector3d CDRRRT::sampleInRegion(std::size_t robot)
+{
+    if (!workspace_)
+        return region_->sample(robot, rng_, dimension_);
+    for (int k = 0; k < kSampleTries; ++k)
+    {
+        const Eigen::Vector3d p = region_->sample(robot, rng_, dimension_);
+        if (workspace_->clearance(p) >= radii_[robot])
+            return p;
+    }
+    return region_->center(robot);
+}
+
+bool CDRRRT::filterMotion(const ob::State* from, ob::State* to) const
+{
+    const std::size_t n = radii_.size();
+    std::vector<Eigen::Vector3d> a(n), b(n);
+    std::vector<char> moving(n, 0);
+    bool any = false;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        a[i] = position(from, i);
+        b[i] = position(to, i);
+        moving[i] = (a[i] - b[i]).squaredNorm() > 0.0 || (rotationMatters_[i] && rotation(from, to, i) > 0.0);
+        any = any || moving[i];
+    }
+    if (!checker_ || !checker_->allSpheres())
+        return any;
+    auto hold = [&](std::size_t i)
+    {
+        moving[i] = 0;
+        b[i] = a[i];
+        copyRobot(to, from, i);
+    };
+    for (std::size_t i = 0; i < n; ++i)
+        if (moving[i] && !checker_->sweptFree(i, a[i], b[i]))
+            hold(i);
+
+    // Robot pairs: sweep and prune over the swept boxes along x; hold back the robot that moves towards
+    // the other (the one behind in a queue), repeat until no moving pair collides.
+    std::vector<std::size_t> order(n);
+    std::vector<double> lo(n), hi(n);
+    for (std::size_t round = 0; round < n; ++round)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            order[i] = i;
+            lo[i] = std::min(a[i].x(), b[i].x()) - radii_[i];
+            hi[i] = std::max(a[i].x(), b[i].x()) + radii_[i];
+        }
+        std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) { return lo[x] < lo[y]; });
+        bool changed = false;
+        for (std::size_t p = 0; p < n; ++p)
+        {
+            const std::size_t i = order[p];
+            for (std::size_t q = p + 1; q < n && lo[order[q]] <= hi[i]; ++q)
+            {
+                const std::size_t j = order[q];
+                if (!moving[i] && !moving[j])
+                    continue;
+                if (checker_->sweptPairFree(i, a[i], b[i], j, a[j], b[j]))
+                    continue;
+                std::size_t victim;
+                if (!moving[i])
+                    victim = j;
+                else if (!moving[j])
+                    victim = i;
+                else
+                {
+                    const double towardsJ = (b[i] - a[i]).dot(a[j] - a[i]);
+                    const double towardsI = (b[j] - a[j]).dot(a[i] - a[j]);
+                    victim = towardsJ >= towardsI ? i : j;
+                }
+                hold(victim);
+                changed = true;
+                if (victim == i)
+                    break;
+            }
+        }
+        if (!changed)
+            break;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+        if (moving[i])
+            return true;
+    return false;
+}
+
+void CDRRRT::startPhase(Phase phase)
+{
+    phase_ = phase;
+    region_.reset();
+    const double spacing = [&]
+    {
+        double mean = 0.0;
+        for (double r : radii_)
+            mean += 2.0 * r;
+        return std::max(1e-6, intermediateFactor_ * mean / static_cast<double>(radii_.size()));
+    }();
+    const std::size_t n = radii_.size();
+    std::vector<std::vector<Eigen::Vector3d>> polylines(n);
+    switch (phase)
+    {
+        case Phase::Start:
+            for (std::size_t i = 0; i < n; ++i)
+                polylines[i] = {startPositions_[i], roadmap_->position(roadmap_->startVertex(i))};
+            break;
+        case Phase::Edge:
+            polylines = composite_->front().polylines;
+            break;
+        case Phase::Goal:
+            for (std::size_t i = 0; i < n; ++i)
+                polylines[i] = {roadmap_->position(roadmap_->goalVertex(i)), goalPositions_[i]};
+            break;
+        case Phase::None:
+        case Phase::Done:
+            return;
+    }
+    region_.emplace(polylines, radii_, regionFactor_, spacing);
+}
+
+void CDRRRT::applyGrowStatus(CompositeSkeleton::GrowStatus status)
+{
+    pendingGrow_ = false;
+    OMPL_DEBUG("%s: MAPF call %lu: %s", getName().c_str(),
+               static_cast<unsigned long>(composite_->mapfCalls()), composite_->lastMapfMessage().c_str());
+    switch (status)
+    {
+        case CompositeSkeleton::GrowStatus::Grown:
+            startPhase(Phase::Edge);
+            break;
+        case CompositeSkeleton::GrowStatus::AtGoal:
+            startPhase(Phase::Goal);
+            break;
+        case CompositeSkeleton::GrowStatus::NoSolution:
+            OMPL_WARN("%s: MAPF finds no way on the skeleton; continuing as composite RRT",
+                      getName().c_str());
+            startPhase(Phase::None);
+            break;
+        case CompositeSkeleton::GrowStatus::Terminated:
+            pendingGrow_ = true;
+            startPhase(Phase::None);
+            break;
+    }
+}
+
+bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
+{
+    const std::size_t n = radii_.size();
+    const ob::State* start = pdef_->getStartState(0);
+    startPositions_ = positions(start);
+    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    if (!goal)
+        throw ompl::Exception(getName(), "the goal must be sampleable (e.g. MultiRobotGoal or GoalState)");
+    ob::State* g = si_->allocState();
+    goal->sampleGoal(g);
+    goalPositions_ = positions(g);
+    si_->freeState(g);
+
+    SkeletonRoadmapOptions options;
+    if (roadmapSpacing_ > 0.0)
+    {
+        double largest = 0.0;
+        for (double r : radii_)
+            largest = std::max(largest, 2.0 * r);
+        options.spacing = roadmapSpacing_ * largest;
+    }
+    options.shareWidth = shareWidth_;
+    if (workspace_)
+    {
+        const skeleton::Workspace* ws = &*workspace_;
+        options.segmentFree = [ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r)
+        { return ws->segmentFree(a, b, r); };
+        options.clearance = [ws](const Eigen::Vector3d& p) { return ws->clearance(p); };
+    }
+    try
+    {
+        roadmap_ =
+            std::make_shared<SkeletonRoadmap>(*skeleton_, startPositions_, goalPositions_, radii_, options);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        OMPL_WARN("%s: no roadmap (%s); planning as composite RRT", getName().c_str(), e.what());
+        phase_ = Phase::None;
+        return false;
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Eigen::Vector3d& s = roadmap_->position(roadmap_->startVertex(i));
+        const Eigen::Vector3d& g = roadmap_->position(roadmap_->goalVertex(i));
+        OMPL_DEBUG(
+            "%s: robot %zu start (%.3f %.3f %.3f) -> vertex %u (%.3f %.3f %.3f); goal vertex %u (%.3f %.3f "
+            "%.3f) -> (%.3f %.3f %.3f)",
+            getName().c_str(), i, startPositions_[i].x(), startPositions_[i].y(), startPositions_[i].z(),
+            roadmap_->startVertex(i), s.x(), s.y(), s.z(), roadmap_->goalVertex(i), g.x(), g.y(), g.z(),
+            goalPositions_[i].x(), goalPositions_[i].y(), goalPositions_[i].z());
+    }
+    composite_ = std::make_unique<CompositeSkeleton>(roadmap_, radii_, mapf_);
+    composite_->setMaxEdges(maxEdges_);
+    composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000);
+    OMPL_INFORM("%s: roadmap of %zu vertices and %zu edges for %zu robots", getName().c_str(),
+                roadmap_->numVertices(), roadmap_->numEdges(), n);
+    const auto status = composite_->grow(composite_->startVertex(), [&ptc] { return ptc.eval(); });
+    applyGrowStatus(status);
+    if (status == CompositeSkeleton::GrowStatus::Grown || status == CompositeSkeleton::GrowStatus::AtGoal)
+        startPhase(Phase::Start);
+    return true;
+}
+
+void CDRRRT::nextRegion()
+{
+    ++edgesTraversed_;
+    switch (phase_)
+    {
+        case Phase::Start:
+            startPhase(composite_->hasEdge() ? Phase::Edge : Phase::Goal);
+            break;
+        case Phase::Edge:
+            composite_->pop();
+            startPhase(composite_->hasEdge() ? Phase::Edge : Phase::Goal);
+            break;
+        case Phase::Goal:
+            startPhase(Phase::Done);
+            break;
+        case Phase::None:
+        case Phase::Done:
+            break;
+    }
+}
+
+void CDRRRT::advanceRegion(const std::vector<Eigen::Vector3d>& p)
+{
+    while (region_ && region_->containsAll(p))
+    {
+        if (region_->atEnd())
+            nextRegion();
+        else
+            region_->advance();
+    }
+}
+
+void CDRRRT::regionFailed(const ob::PlannerTerminationCondition& ptc)
+{
+    OMPL_DEBUG("%s: region failed in phase %d at intermediate %zu/%zu (%u successes, %u failures)",
+               getName().c_str(), static_cast<int>(phase_), region_->index(), region_->steps(),
+               region_->successes(), region_->failures());
+    if (phase_ == Phase::Edge)
+        applyGrowStatus(composite_->failFront([&ptc] { return ptc.eval(); }));
+    else
+        startPhase(phase_);  // the connection moves have no alternative: start them over
+}
+
+ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
+{
+    checkValidity();
+    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    if (!goal)
+    {
+        OMPL_ERROR("%s: the goal must be sampleable", getName().c_str());
+        return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+    }
+    while (const ob::State* st = pis_.nextStart())
+    {
+        auto* motion = new Motion;
+        motion->state = si_->cloneState(st);
+        nn_->add(motion);
+    }
+    if (nn_->size() == 0)
+    {
+        OMPL_ERROR("%s: no valid start state", getName().c_str());
+        return ob::PlannerStatus::INVALID_START;
+    }
+    if (!composite_ && phase_ == Phase::None && !roadmap_)
+        initGuidance(ptc);
+
+    const std::size_t n = radii_.size();
+    Motion* solution = nullptr;
+    auto* rmotion = new Motion;
+    rmotion->state = si_->allocState();
+    ob::State* rstate = rmotion->state;
+    ob::State* xstate = si_->allocState();
+    std::vector<char> sampled(n);
+    const std::function<bool()> terminate = [&ptc] { return ptc.eval(); };
+
+    while (!ptc)
+    {
+        ++iterations_;
+        if (pendingGrow_)
+        {
+            applyGrowStatus(composite_->grow(composite_->growthVertex(), terminate));
+            if (pendingGrow_)
+                break;
+        }
+        const double u = rng_.uniform01();
+        const bool guided = region_ && phase_ != Phase::None && phase_ != Phase::Done;
+        enum class Mode
+        {
+            Explore,
+            Goal,
+            Region
+        } mode;
+        if (!guided)
+            mode = phase_ == Phase::Done ? (u < explore_ ? Mode::Explore : Mode::Goal)
+                                         : (u < goalBias_ ? Mode::Goal : Mode::Explore);
+        else if (u < explore_)
+            mode = Mode::Explore;
+        else if (u < explore_ + goalBias_)
+            mode = Mode::Goal;
+        else
+            mode = Mode::Region;
+
+        if (mode == Mode::Explore)
+            sampler_->sampleUniform(rstate);
+        else if (mode == Mode::Goal)
+            goal->sampleGoal(rstate);
+        else
+        {
+            ++regionSamples_;
+            sampler_->sampleUniform(rstate);  // orientations for robots whose rotation matters
+            for (std::size_t i = 0; i < n; ++i)
+                setPosition(rstate, i, sampleInRegion(i));
+        }
+
+        Motion* nmotion = nn_->nearest(rmotion);
+        if (mode == Mode::Region && region_->containsAll(positions(nmotion->state)))
+        {
+            // The tree already reaches this region (a new region, or one reset after a failure): move it on.
+            advanceRegion(positions(nmotion->state));
+            continue;
+        }
+        // Robots keep their pose where moving them is pointless: inside their ball already (region
+        // sampling), and the rotation of robots for which it does not matter.
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (mode == Mode::Region && region_->contains(i, position(nmotion->state, i)))
+                copyRobot(rstate, nmotion->state, i);
+            else if (!rotationMatters_[i])
+                copyRotation(rstate, nmotion->state, i);
+        }
+
+        // Extend: no robot moves more than range.
+        double longest = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            double travel = (position(nmotion->state, i) - position(rstate, i)).norm();
+            if (rotationMatters_[i])
+                travel += rotation(nmotion->state, rstate, i) * radii_[i];
+            longest = std::max(longest, travel);
+        }
+        ob::State* dstate = rstate;
+        if (longest > range_)
+        {
+            si_->getStateSpace()->interpolate(nmotion->state, rstate, range_ / longest, xstate);
+            dstate = xstate;
+        }
+
+        bool extended = filterMotion(nmotion->state, dstate) && si_->checkMotion(nmotion->state, dstate);
+        Motion* added = nullptr;
+        if (extended)
+        {
+            added = new Motion;
+            added->state = si_->cloneState(dstate);
+            added->parent = nmotion;
+            nn_->add(added);
+            double dist = 0.0;
+            if (goal->isSatisfied(added->state, &dist))
+                solution = added;
+        }
+
+        if (mode == Mode::Region && region_)
+        {
+            if (extended)
+                region_->recordSuccess();
+            else
+                region_->recordFailure();
+        }
+        if (added && region_ && phase_ != Phase::None && phase_ != Phase::Done)
+            advanceRegion(positions(added->state));
+        if (region_ && mode == Mode::Region &&
+            (region_->failures() > maxSampleFails_ || region_->attempts() > 5 * maxSampleFails_))
+            regionFailed(ptc);
+        if (solution)
+            break;
+    }
+
+    si_->freeState(xstate);
+    si_->freeState(rmotion->state);
+    delete rmotion;
+
+    if (!solution)
+        solution = lastGoalMotion_;
+    if (!solution)
+        return ob::PlannerStatus::TIMEOUT;
+    lastGoalMotion_ = solution;
+    std::vector<Motion*> chain;
+    for (Motion* m = solution; m; m = m->parent)
+        chain.push_back(m);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+        path->append((*it)->state);
+    pdef_->addSolutionPath(path, false, 0.0, getName());
+    OMPL_INFORM("%s: solved after %lu iterations, %zu states, %lu composite edges, %lu MAPF calls (%.3f s)",
+                getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
+                static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
+                mapfSeconds());
+    return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void CDRRRT::getPlannerData(ob::PlannerData& data) const
+{
+    ob::Planner::getPlannerData(data);
+    std::vector<Motion*> motions;
+    if (nn_)
+        nn_->list(motions);
+    if (lastGoalMotion_)
+        data.addGoalVertex(ob::PlannerDataVertex(lastGoalMotion_->state));
+    for (const Motion* m : motions)
+    {
+        if (m->parent == nullptr)
+            data.addStartVertex(ob::PlannerDataVertex(m->state));
+        else
+            data.addEdge(ob::PlannerDataVertex(m->parent->state), ob::PlannerDataVertex(m->state));
+    }
+    data.properties["iterations INTEGER"] = std::to_string(iterations_.load());
+    data.properties["composite edges traversed INTEGER"] = std::to_string(edgesTraversed_.load());
+    data.properties["composite edges created INTEGER"] = std::to_string(compositeEdgesCreated());
+    data.properties["failed edges INTEGER"] = std::to_string(failedEdges());
+    data.properties["backtracks INTEGER"] = std::to_string(backtracks());
+    data.properties["mapf calls INTEGER"] = std::to_string(mapfCalls());
+    data.properties["mapf time REAL"] = std::to_string(mapfSeconds());
+}
+}  // namespace ompl_cdr::planners

@@ -1,0 +1,249 @@
+#include "ompl_cdr/planners/CompositeSkeleton.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/PbsSolver.h"
+
+namespace ompl_cdr::planners
+{
+namespace
+{
+constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+
+std::string upper(std::string s)
+{
+    for (char& c : s)
+        c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    return s;
+}
+}  // namespace
+
+std::size_t CompositeSkeleton::TupleHash::operator()(const std::vector<mapf::VertexId>& t) const
+{
+    std::size_t h = 1469598103934665603ULL;
+    for (mapf::VertexId v : t)
+        h = (h ^ v) * 1099511628211ULL;
+    return h;
+}
+
+CompositeSkeleton::CompositeSkeleton(std::shared_ptr<const SkeletonRoadmap> roadmap,
+                                     std::vector<double> radii, const std::string& solver)
+    : roadmap_(std::move(roadmap)), radii_(std::move(radii))
+{
+    setSolver(solver);
+    goalTuple_.resize(radii_.size());
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        goalTuple_[i] = roadmap_->goalVertex(i);
+}
+
+void CompositeSkeleton::setSolver(const std::string& solver)
+{
+    const std::string name = upper(solver);
+    if (name == "CBS")
+    {
+        solver_ = std::make_unique<mapf::CbsSolver>();
+        fallback_ = std::make_unique<mapf::PbsSolver>();
+    }
+    else if (name == "PBS")
+    {
+        solver_ = std::make_unique<mapf::PbsSolver>();
+        fallback_ = std::make_unique<mapf::CbsSolver>();
+    }
+    else
+        throw std::invalid_argument("CDR-RRT: unknown MAPF solver '" + solver + "' (CBS or PBS)");
+    solverName_ = name;
+}
+
+void CompositeSkeleton::clear()
+{
+    vertices_.clear();
+    index_.clear();
+    queue_.clear();
+    constraints_ = mapf::CallerConstraints{};
+    nextId_ = 0;
+    start_ = kNone;
+    growthVertex_ = 0;
+    mapfCalls_ = 0;
+    mapfSeconds_ = 0.0;
+    edgesCreated_ = 0;
+    failedEdges_ = 0;
+    backtracks_ = 0;
+    constraintResets_ = 0;
+}
+
+std::size_t CompositeSkeleton::vertexFor(const std::vector<mapf::VertexId>& tuple, std::size_t predecessor)
+{
+    auto it = index_.find(tuple);
+    if (it != index_.end())
+        return it->second;
+    const std::size_t id = nextId_++;
+    vertices_.emplace(id, Vertex{tuple, predecessor, 0});
+    index_.emplace(tuple, id);
+    return id;
+}
+
+std::size_t CompositeSkeleton::startVertex()
+{
+    if (start_ == kNone)
+    {
+        std::vector<mapf::VertexId> tuple(radii_.size());
+        for (std::size_t i = 0; i < radii_.size(); ++i)
+            tuple[i] = roadmap_->startVertex(i);
+        start_ = vertexFor(tuple, kNone);
+    }
+    return start_;
+}
+
+mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& from,
+                                          const std::function<bool()>& terminate)
+{
+    mapf::Problem problem;
+    problem.graph = roadmap_->graph();
+    problem.objective = mapf::Objective::Makespan;
+    problem.agents.resize(radii_.size());
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        problem.agents[i] = mapf::Agent{from[i], goalTuple_[i], 2.0 * radii_[i]};
+    problem.constraints = constraints_;
+    mapf::Limits limits;
+    limits.maxLowLevelExpansions = budget_;
+    limits.terminate = terminate;
+
+    const auto t0 = std::chrono::steady_clock::now();
+    ++mapfCalls_;
+    mapf::Result result = solver_->solve(problem, limits);
+    if (result.status == mapf::Status::GaveUp && result.reason != mapf::StopReason::Terminated)
+    {
+        // The other solver often succeeds where one gives up (PBS on dense teams, CBS where PBS's
+        // greedy priorities dead-end).
+        ++mapfCalls_;
+        mapf::Limits fallbackLimits = limits;
+        fallbackLimits.maxLowLevelExpansions = 20 * budget_;
+        result = fallback_->solve(problem, fallbackLimits);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    mapfSeconds_ += seconds;
+    lastMessage_ = mapf::toString(result.status) + " (" + mapf::toString(result.reason) + ", makespan " +
+                   std::to_string(result.makespan) + ", " + std::to_string(seconds) + " s) " + result.message;
+    return result;
+}
+
+void CompositeSkeleton::collectGarbage(std::size_t from)
+{
+    std::unordered_set<std::size_t> live;
+    auto keepChain = [&](std::size_t v)
+    {
+        while (v != kNone && live.insert(v).second)
+            v = vertices_.at(v).predecessor;
+    };
+    keepChain(from);
+    if (start_ != kNone)
+        keepChain(start_);
+    for (const CompositeEdge& e : queue_)
+    {
+        keepChain(e.source);
+        keepChain(e.target);
+    }
+    for (auto it = vertices_.begin(); it != vertices_.end();)
+    {
+        if (live.count(it->first) == 0)
+        {
+            index_.erase(it->second.tuple);
+            it = vertices_.erase(it);
+        }
+        else
+            ++it;
+    }
+}
+
+CompositeSkeleton::GrowStatus CompositeSkeleton::grow(std::size_t from,
+                                                      const std::function<bool()>& terminate)
+{
+    queue_.clear();
+    for (;;)
+    {
+        growthVertex_ = from;
+        if (isGoal(from))
+        {
+            collectGarbage(from);
+            return GrowStatus::AtGoal;
+        }
+        mapf::Result result = solveMapf(tuple(from), terminate);
+        if (result.status == mapf::Status::GaveUp && result.reason == mapf::StopReason::Terminated)
+            return GrowStatus::Terminated;
+        if (result.solved())
+        {
+            const mapf::Time makespan = static_cast<mapf::Time>(result.makespan);
+            std::size_t previous = from;
+            std::vector<mapf::VertexId> at = tuple(from);
+            std::vector<mapf::VertexId> next(at.size());
+            for (mapf::Time t = 0; t < makespan; ++t)
+            {
+                CompositeEdge edge;
+                edge.edges.resize(at.size());
+                edge.polylines.resize(at.size());
+                bool moves = false;
+                for (std::size_t i = 0; i < at.size(); ++i)
+                {
+                    next[i] = result.paths[i].at(t + 1);
+                    edge.edges[i] = result.paths[i].edgeAt(t);
+                    if (edge.edges[i] == mapf::kNoEdge)
+                        edge.polylines[i] = {roadmap_->position(at[i])};
+                    else
+                    {
+                        edge.polylines[i] = roadmap_->polyline(edge.edges[i], at[i]);
+                        moves = true;
+                    }
+                }
+                if (!moves)
+                    continue;
+                edge.source = previous;
+                edge.target = vertexFor(next, previous);
+                previous = edge.target;
+                at = next;
+                queue_.push_back(std::move(edge));
+                ++edgesCreated_;
+            }
+            collectGarbage(from);
+            return GrowStatus::Grown;
+        }
+        // No solution from here under the constraints: give up on this vertex and go back one, or at the
+        // start forget the constraints (the tree has grown since, so old failures may now succeed).
+        if (from != start_)
+        {
+            constraints_.jointPositions.push_back(mapf::ForbiddenJointPosition::allAgents(tuple(from)));
+            ++backtracks_;
+            from = vertices_.at(from).predecessor;
+            ++vertices_.at(from).failures;
+        }
+        else if (!constraints_.empty())
+        {
+            constraints_ = mapf::CallerConstraints{};
+            ++constraintResets_;
+        }
+        else
+            return GrowStatus::NoSolution;
+    }
+}
+
+CompositeSkeleton::GrowStatus CompositeSkeleton::failFront(const std::function<bool()>& terminate)
+{
+    const CompositeEdge& edge = queue_.front();
+    std::size_t v = edge.source;
+    constraints_.jointMoves.push_back(mapf::ForbiddenJointMove::allAgents(tuple(v), tuple(edge.target)));
+    ++failedEdges_;
+    ++vertices_.at(v).failures;
+    while (vertices_.at(v).failures > maxEdges_ && v != start_)
+    {
+        constraints_.jointPositions.push_back(mapf::ForbiddenJointPosition::allAgents(tuple(v)));
+        ++backtracks_;
+        v = vertices_.at(v).predecessor;
+        ++vertices_.at(v).failures;
+    }
+    return grow(v, terminate);
+}
+}  // namespace ompl_cdr::planners
