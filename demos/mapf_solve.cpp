@@ -33,6 +33,7 @@ Solves a multi-agent path finding instance and checks the solution.
   --no-prioritize      CBS without conflict prioritisation
   --no-bypass          CBS without bypass
   --no-heuristic       CBS without the cardinal-conflict heuristic
+  --no-target          CBS without target reasoning
   --prover-states N    joint-space budget of the infeasibility prover (default 200000, 0 = off)
   --paths              print each agent's path (vertex per time step)
   --json               print one JSON object as the last line
@@ -157,6 +158,8 @@ int main(int argc, char** argv)
                 cbsOptions.bypass = false;
             else if (arg == "--no-heuristic")
                 cbsOptions.heuristic = false;
+            else if (arg == "--no-target")
+                cbsOptions.targetReasoning = false;
             else if (arg == "--prover-states")
                 cbsOptions.proverStates = pbsOptions.proverStates =
                     static_cast<std::size_t>(parseInteger(arg, value(), 0));

@@ -25,7 +25,8 @@ VARIANTS = {
     "no-bypass": ["--no-bypass"],
     "no-heuristic": ["--no-heuristic"],
     "no-prioritize": ["--no-prioritize"],
-    "plain": ["--no-prioritize", "--no-bypass", "--no-heuristic"],
+    "no-target": ["--no-target"],
+    "plain": ["--no-prioritize", "--no-bypass", "--no-heuristic", "--no-target"],
 }
 
 
@@ -45,7 +46,9 @@ def parse_args():
                    help="once a solver fails a (map, scenario) at k, count larger k as failed without running")
     p.add_argument("--no-counts", action="store_true", help="only the headline checks")
     p.add_argument("--ablation", action="store_true", help="also run CBS variants without each improvement")
-    p.add_argument("--ablation-cases", default="random-32-32-10:1:20,30,40;warehouse-10-20-10-2-1:1:20,30,40,50",
+    p.add_argument("--ablation-cases",
+                   default="random-32-32-10:1:50,60;random-32-32-20:1:30,40;den312d:1:30,40;"
+                           "warehouse-10-20-10-2-1:1:60,70",
                    help="map:scenario:ks;... for the ablation")
     p.add_argument("--seed", type=int, default=1, help="passed to mapf_solve (the solvers are deterministic)")
     p.add_argument("--out", help="write the Markdown report here (default: stdout)")

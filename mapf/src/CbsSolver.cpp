@@ -24,10 +24,13 @@ struct CtConstraint
 {
     enum class Kind : std::uint8_t
     {
-        Consumption,  ///< must not consume vertex a
-        Presence,     ///< must not be at vertex a
-        Edge,         ///< must not traverse edge
-        Step          ///< must not step from a to b (through edge)
+        Consumption,      ///< must not consume vertex a
+        Presence,         ///< must not be at vertex a
+        Edge,             ///< must not traverse edge
+        Step,             ///< must not step from a to b (through edge)
+        ConsumptionFrom,  ///< must not consume vertex a at any time >= time
+        ArrivalAfter,     ///< final arrival after time
+        ArrivalBy         ///< final arrival no later than time
     };
     std::uint32_t agent;
     Kind kind;
@@ -36,6 +39,41 @@ struct CtConstraint
     EdgeId edge;
     Time time;
 };
+
+/// One child of a split: the constraints it adds and the agent whose path they invalidate.
+struct Branch
+{
+    std::vector<CtConstraint> constraints;
+    std::uint32_t replan;
+};
+
+void applyConstraint(const CtConstraint& c, ConstraintTable& table)
+{
+    switch (c.kind)
+    {
+        case CtConstraint::Kind::Consumption:
+            table.forbidConsumption(c.a, c.time);
+            break;
+        case CtConstraint::Kind::Presence:
+            table.forbidPresence(c.a, c.time);
+            break;
+        case CtConstraint::Kind::Edge:
+            table.forbidEdge(c.edge, c.time);
+            break;
+        case CtConstraint::Kind::Step:
+            table.forbidStep(c.a, c.b, c.edge, c.time);
+            break;
+        case CtConstraint::Kind::ConsumptionFrom:
+            table.forbidConsumptionFrom(c.a, c.time);
+            break;
+        case CtConstraint::Kind::ArrivalAfter:
+            table.forbidArrivalUntil(c.time);
+            break;
+        case CtConstraint::Kind::ArrivalBy:
+            table.requireArrivalBy(c.time);
+            break;
+    }
+}
 
 struct CtNode
 {
@@ -186,6 +224,11 @@ private:
     std::uint64_t costOf(const std::vector<PathPtr>& paths) const;
     std::vector<Conflict> detect(const std::vector<PathPtr>& paths, OccupancyTable& table) const;
     CtConstraint constraintFor(const Conflict& c, std::uint32_t agent) const;
+    /// For a vertex conflict of two agents on the goal of one that is already parked there (b), the
+    /// parked agent; otherwise -1. Target reasoning splits it into "b arrives after t" and "b arrives by
+    /// t and the other never consumes that vertex from t on", which partition the solutions.
+    std::int64_t parkedTarget(const Conflict& c) const;
+    std::vector<Branch> branchesFor(const Conflict& c) const;
 
     const Problem& problem_;
     const CbsOptions& options_;
@@ -251,23 +294,8 @@ void CbsSearch::buildTable(std::uint64_t node, std::uint32_t agent, ConstraintTa
     for (std::int64_t i = static_cast<std::int64_t>(node); i >= 0; i = nodes_[i].parent)
         for (const CtConstraint& c : nodes_[i].constraints)
         {
-            if (c.agent != agent)
-                continue;
-            switch (c.kind)
-            {
-                case CtConstraint::Kind::Consumption:
-                    table.forbidConsumption(c.a, c.time);
-                    break;
-                case CtConstraint::Kind::Presence:
-                    table.forbidPresence(c.a, c.time);
-                    break;
-                case CtConstraint::Kind::Edge:
-                    table.forbidEdge(c.edge, c.time);
-                    break;
-                case CtConstraint::Kind::Step:
-                    table.forbidStep(c.a, c.b, c.edge, c.time);
-                    break;
-            }
+            if (c.agent == agent)
+                applyConstraint(c, table);
         }
 }
 
@@ -357,8 +385,57 @@ bool CbsSearch::cardinalFor(std::uint32_t agent, const Conflict& c, std::uint64_
     return false;
 }
 
+std::int64_t CbsSearch::parkedTarget(const Conflict& c) const
+{
+    if (!options_.targetReasoning || problem_.exemptStartAndGoalOccupancy ||
+        c.type != Conflict::Type::Vertex || c.agents.size() != 2)
+        return -1;
+    for (int k = 0; k < 2; ++k)
+    {
+        const std::uint32_t b = c.agents[k];
+        const std::uint32_t a = c.agents[1 - k];
+        if (problem_.agents[b].goal == c.resource && paths_[b]->cost() <= c.time &&
+            !(problem_.agents[a].goal == c.resource && paths_[a]->cost() <= c.time))
+            return b;
+    }
+    return -1;
+}
+
+std::vector<Branch> CbsSearch::branchesFor(const Conflict& c) const
+{
+    std::vector<Branch> branches;
+    const std::int64_t parked = parkedTarget(c);
+    if (parked >= 0)
+    {
+        const auto b = static_cast<std::uint32_t>(parked);
+        const std::uint32_t a = c.agents[0] == b ? c.agents[1] : c.agents[0];
+        const VertexId g = c.resource;
+        branches.push_back({{CtConstraint{b, CtConstraint::Kind::ArrivalAfter, g, 0, kNoEdge, c.time}}, b});
+        branches.push_back({{CtConstraint{b, CtConstraint::Kind::ArrivalBy, g, 0, kNoEdge, c.time},
+                             CtConstraint{a, CtConstraint::Kind::ConsumptionFrom, g, 0, kNoEdge, c.time}},
+                            a});
+        return branches;
+    }
+    for (std::uint32_t agent : c.agents)
+        branches.push_back({{constraintFor(c, agent)}, agent});
+    return branches;
+}
+
 int CbsSearch::classify(const Conflict& c, std::uint64_t nodeG)
 {
+    const std::int64_t parked = parkedTarget(c);
+    if (parked >= 0)
+    {
+        // Arriving after t costs the parked agent (for makespan only if that passes the bound); the
+        // other pays when every path within its bound is there at t.
+        const std::uint32_t a = c.agents[0] == parked ? c.agents[1] : c.agents[0];
+        const bool parkedPays = !makespan_ || static_cast<std::uint64_t>(c.time) + 1 > nodeG;
+        const Mdd* mdd = mddFor(a, nodeG);
+        const bool otherPays = !mdd->empty() && mdd->onlyVertex(c.time, c.resource);
+        if (parkedPays && otherPays)
+            return kCardinal;
+        return parkedPays || otherPays ? kSemiCardinal : kNonCardinal;
+    }
     std::size_t cardinal = 0;
     for (std::uint32_t a : c.agents)
         cardinal += cardinalFor(a, c, nodeG) ? 1 : 0;
@@ -565,25 +642,13 @@ Result CbsSearch::run()
             const CtNode& parent = nodes_[id];
             std::vector<CtNode> children;
             bool bypassed = false;
-            for (std::uint32_t agent : conflict.agents)
+            for (const Branch& branch : branchesFor(conflict))
             {
-                const CtConstraint constraint = constraintFor(conflict, agent);
+                const std::uint32_t agent = branch.replan;
                 buildTable(id, agent, table_);
-                switch (constraint.kind)
-                {
-                    case CtConstraint::Kind::Consumption:
-                        table_.forbidConsumption(constraint.a, constraint.time);
-                        break;
-                    case CtConstraint::Kind::Presence:
-                        table_.forbidPresence(constraint.a, constraint.time);
-                        break;
-                    case CtConstraint::Kind::Edge:
-                        table_.forbidEdge(constraint.edge, constraint.time);
-                        break;
-                    case CtConstraint::Kind::Step:
-                        table_.forbidStep(constraint.a, constraint.b, constraint.edge, constraint.time);
-                        break;
-                }
+                for (const CtConstraint& c : branch.constraints)
+                    if (c.agent == agent)
+                        applyConstraint(c, table_);
                 LowLevelResult r = plan(agent, table_, parent.g);
                 if (r.outcome == LowLevelResult::Outcome::Aborted)
                 {
@@ -598,7 +663,7 @@ Result CbsSearch::run()
                 paths_[agent] = path;
                 CtNode child;
                 child.parent = static_cast<std::int64_t>(id);
-                child.constraints.push_back(constraint);
+                child.constraints = branch.constraints;
                 child.updates.emplace_back(agent, path);
                 child.g =
                     makespan_ ? std::max(parent.g, static_cast<std::uint64_t>(path->cost())) : costOf(paths_);

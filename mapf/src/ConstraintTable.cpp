@@ -10,6 +10,9 @@ void ConstraintTable::clear()
         return;
     empty_ = true;
     lastTime_ = -1;
+    arrivalUntil_ = -1;
+    arrivalBy_ = kForever;
+    consumptionFrom_.clear();
     presence_.clear();
     consumption_.clear();
     presenceFrom_.clear();
@@ -51,6 +54,26 @@ void ConstraintTable::forbidConsumption(VertexId v, Time t)
     touch(t);
     consumption_.insert(key(v, static_cast<std::uint32_t>(t)));
     consumptionList_.emplace_back(v, t);
+}
+
+void ConstraintTable::forbidConsumptionFrom(VertexId v, Time from)
+{
+    touch(from);
+    auto [it, inserted] = consumptionFrom_.emplace(v, from);
+    if (!inserted)
+        it->second = std::min(it->second, from);
+}
+
+void ConstraintTable::forbidArrivalUntil(Time t)
+{
+    touch(t);
+    arrivalUntil_ = std::max(arrivalUntil_, t);
+}
+
+void ConstraintTable::requireArrivalBy(Time t)
+{
+    empty_ = false;
+    arrivalBy_ = std::min(arrivalBy_, t);
 }
 
 void ConstraintTable::forbidEdge(EdgeId e, Time t)
@@ -99,7 +122,15 @@ bool ConstraintTable::presenceForbidden(VertexId v, Time t) const
 
 bool ConstraintTable::consumptionForbidden(VertexId v, Time t) const
 {
-    return !consumption_.empty() && consumption_.count(key(v, static_cast<std::uint32_t>(t)));
+    if (!consumption_.empty() && consumption_.count(key(v, static_cast<std::uint32_t>(t))))
+        return true;
+    if (!consumptionFrom_.empty())
+    {
+        const auto it = consumptionFrom_.find(v);
+        if (it != consumptionFrom_.end() && t >= it->second)
+            return true;
+    }
+    return false;
 }
 
 bool ConstraintTable::stepForbidden(VertexId from, VertexId to, EdgeId edge, Time t) const
@@ -130,10 +161,10 @@ bool ConstraintTable::stepForbidden(VertexId from, VertexId to, EdgeId edge, Tim
 
 Time ConstraintTable::lastParkBlock(VertexId goal, bool exempt) const
 {
-    Time last = -1;
+    Time last = arrivalUntil_;
     if (empty_)
         return last;
-    if (presenceFrom_.count(goal))
+    if (presenceFrom_.count(goal) || (!exempt && consumptionFrom_.count(goal)))
         return kForever;
     for (const auto& [v, t] : presenceList_)
         if (v == goal)

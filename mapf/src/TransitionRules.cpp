@@ -19,6 +19,7 @@ TransitionRules::TransitionRules(const Graph& graph, const LowLevelQuery& query,
                 startDistance_ = std::min(startDistance_, distances[a.vertex] + 1);
 
     lastParkBlock_ = query.constraints ? query.constraints->lastParkBlock(query.goal, query.exempt) : -1;
+    arrivalBy_ = query.constraints ? query.constraints->arrivalDeadline() : kForever;
     if (!query.exempt && !fitsVertex(query.goal))
         lastParkBlock_ = kInfinite;
     if (!query.exempt && useSoft_ && lastParkBlock_ != kInfinite)
@@ -50,6 +51,9 @@ TransitionRules::TransitionRules(const Graph& graph, const LowLevelQuery& query,
         else if (exceedsCapacity(forever.hard + forever.soft + query.size, capacity))
             softParkForever_ = 1;
     }
+
+    if (lastParkBlock_ >= arrivalBy_)
+        lastParkBlock_ = kInfinite;  // it would have to arrive after its deadline
 
     Time last = query.constraints ? query.constraints->lastTime() : -1;
     if (query.occupancy)

@@ -37,7 +37,7 @@ public:
     std::uint32_t edgeConflicts(EdgeId e, Time t) const;
 
     /// Whether the agent may arrive at its goal at \a t and stay forever.
-    bool canPark(Time t) const { return t > lastParkBlock_; }
+    bool canPark(Time t) const { return t > lastParkBlock_ && t <= arrivalBy_; }
     Time lastParkBlock() const { return lastParkBlock_; }
     /// Soft conflicts of staying at the goal after \a t.
     std::uint32_t parkConflicts(Time t) const;
@@ -51,7 +51,8 @@ public:
         if (d == UINT32_MAX)
             return kInfinite;
         const Time parkWait = lastParkBlock_ + 1 - t;
-        return std::max(static_cast<Time>(d), parkWait);
+        const Time h = std::max(static_cast<Time>(d), parkWait);
+        return t + h > arrivalBy_ ? kInfinite : h;
     }
     const LowLevelQuery& query() const { return query_; }
 
@@ -63,6 +64,7 @@ private:
     bool useSoft_;
     std::uint32_t startDistance_;
     Time lastParkBlock_{-1};
+    Time arrivalBy_{kForever};
     Time stationary_{0};
     std::vector<Time> softParkTimes_;  ///< sorted
     std::uint32_t softParkForever_{0};

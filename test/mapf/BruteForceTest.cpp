@@ -105,7 +105,9 @@ Stats runSuite(unsigned seed, int instances, bool unit, bool constraints, bool e
         // CBS is exponential in the worst case: on a few congested tiny trees it needs more nodes than
         // the test allows. It may then give up at that limit, never for another reason.
         if (r.status == Status::GaveUp)
+        {
             EXPECT_EQ(r.reason, StopReason::HighLevelLimit) << describe(p);
+        }
         if (r.status == Status::Solved)
         {
             ++stats.cbsSolved;

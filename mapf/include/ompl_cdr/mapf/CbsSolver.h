@@ -17,6 +17,10 @@ struct CbsOptions
     /// \brief Admissible high-level heuristic: a minimum set of agents hitting every cardinal conflict
     /// (the CG heuristic generalised to capacity conflicts); for makespan 1 if any cardinal conflict.
     bool heuristic{true};
+    /// \brief Target reasoning: a conflict with an agent already parked at its goal is split by that
+    /// agent's arrival time (after the conflict, or by it with the other agent kept off the goal from
+    /// then on) instead of one time step at a time. Not used under the start/goal exemption.
+    bool targetReasoning{true};
     /// \brief State budget of FeasibilityProver's joint search (0: cheap checks only).
     std::size_t proverStates{200000};
 };

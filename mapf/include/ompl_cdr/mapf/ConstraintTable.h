@@ -24,17 +24,25 @@ public:
     void forbidPresence(VertexId v, Time t);
     void forbidPresenceFrom(VertexId v, Time from);
     void forbidConsumption(VertexId v, Time t);
+    void forbidConsumptionFrom(VertexId v, Time from);
     void forbidEdge(EdgeId e, Time t);
     /// \brief Forbids the step from \a from to \a to at \a t (a wait when from == to; \a edge may be
     /// kAnyEdge).
     void forbidStep(VertexId from, VertexId to, EdgeId edge, Time t);
     void forbidStepFrom(VertexId from, VertexId to, EdgeId edge, Time fromTime);
+    /// \brief The agent's final arrival at its goal must come after \a t.
+    void forbidArrivalUntil(Time t);
+    /// \brief The agent's final arrival at its goal must come no later than \a t.
+    void requireArrivalBy(Time t);
 
     bool presenceForbidden(VertexId v, Time t) const;
     bool consumptionForbidden(VertexId v, Time t) const;
     /// \brief Whether the step (from -> to through \a edge, kNoEdge for a wait) at \a t is forbidden by a
     /// step or edge constraint.
     bool stepForbidden(VertexId from, VertexId to, EdgeId edge, Time t) const;
+
+    /// \brief The latest allowed final arrival (kForever when unconstrained).
+    Time arrivalDeadline() const { return arrivalBy_; }
 
     /// \brief The largest time at which any constraint starts or applies (-1 when none); beyond it the
     /// table is the same at every time.
@@ -59,6 +67,9 @@ private:
 
     bool empty_{true};
     Time lastTime_{-1};
+    Time arrivalUntil_{-1};
+    Time arrivalBy_{kForever};
+    std::unordered_map<VertexId, Time> consumptionFrom_;
     std::unordered_set<std::uint64_t> presence_;     ///< (v, t)
     std::unordered_set<std::uint64_t> consumption_;  ///< (v, t)
     std::unordered_map<VertexId, Time> presenceFrom_;
