@@ -123,8 +123,8 @@ int main(int argc, char** argv)
         "robot) on collision-free teams of growing size at constant density, through the spatial hash "
         "and through all pairs. Exit code: 0 done, 2 bad input.");
     cli.addOption("robots", "N,N,...", "team sizes", "10,50,100");
-    cli.addOption("states", "K", "distinct free team placements per size", "200");
-    cli.addOption("repeats", "R", "timed passes over the placements (the fastest pass is reported)", "20");
+    cli.addOption("states", "K", "distinct free team placements per size", "20");
+    cli.addOption("repeats", "R", "timed passes over the placements (the fastest pass is reported)", "100");
     cli.addOption("density", "PER_M2", "robots per square metre", "0.25");
     cli.addOption("pitch", "METRES", "spacing of the 0.4 m pillars", "3");
     cli.addOption("radius", "METRES", "robot (disc) radius", "0.15");

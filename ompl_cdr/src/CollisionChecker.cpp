@@ -375,7 +375,7 @@ std::uint64_t cellKey(std::int64_t x, std::int64_t y, std::int64_t z)
 bool CollisionChecker::robotPairsFree(const std::vector<Eigen::Isometry3d>& poses, ObjectList& objects) const
 {
     const std::size_t n = robots_.size();
-    constexpr std::size_t allPairsBelow = 8;  // a hash costs more than a few dozen distance tests
+    constexpr std::size_t allPairsBelow = 16;  // below this, sorting costs more than testing every pair
     if (n < allPairsBelow)
     {
         for (std::size_t a = 0; a + 1 < n; ++a)

@@ -184,7 +184,8 @@ std::vector<std::string> CommandLine::getList(const std::string& name) const
     while (true)
     {
         const std::size_t comma = text.find(',', begin);
-        const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+        const std::string item =
+            text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
         if (item.empty())
             throw UsageError("option --" + name + ": empty item in '" + text + "'");
         items.push_back(item);

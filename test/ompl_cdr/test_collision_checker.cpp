@@ -98,25 +98,27 @@ TEST(FoundationCollisionChecker, SafetyMarginGrowsRobots)
 
 TEST(FoundationCollisionChecker, SpatialHashAgreesWithAllPairs)
 {
-    // 14 robots in a 5 x 5 corner: many near misses and contacts, checked by hash and by brute force.
+    // 24 robots (enough for the hash) in a 7 x 7 corner: many near misses and contacts, checked by the
+    // spatial hash and by brute force.
     Scenario s = room2(10, 10);
-    for (int i = 0; i < 14; ++i)
-        s.robots.push_back(robot("r" + std::to_string(i), i % 4 == 3 ? box(0.3, 0.1) : disc(0.15 + 0.01 * i),
+    constexpr int n = 24;
+    for (int i = 0; i < n; ++i)
+        s.robots.push_back(robot("r" + std::to_string(i), i % 4 == 3 ? box(0.3, 0.1) : disc(0.1 + 0.005 * i),
                                  pose2(1, 1), pose2(9, 9)));
     CollisionChecker c(s, 0.0);
     std::mt19937 rng(7);
-    std::uniform_real_distribution<double> u(0.5, 5.0), yaw(-M_PI, M_PI);
+    std::uniform_real_distribution<double> u(0.5, 7.5), yaw(-M_PI, M_PI);
     int valid = 0, invalid = 0;
     for (int trial = 0; trial < 3000; ++trial)
     {
         std::vector<Eigen::Isometry3d> poses;
-        for (int i = 0; i < 14; ++i)
+        for (int i = 0; i < n; ++i)
             poses.push_back(at(u(rng), u(rng), yaw(rng)));
         bool expected = true;
-        for (int a = 0; a < 14 && expected; ++a)
+        for (int a = 0; a < n && expected; ++a)
         {
             expected = c.robotValid(a, poses[a]);
-            for (int b = a + 1; b < 14 && expected; ++b)
+            for (int b = a + 1; b < n && expected; ++b)
                 expected = c.pairFree(a, poses[a], b, poses[b]);
         }
         ASSERT_EQ(c.isValid(poses), expected) << "trial " << trial;
