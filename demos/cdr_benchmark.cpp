@@ -117,6 +117,11 @@ int main(int argc, char** argv)
         std::cerr << "cdr_benchmark: " << scenarioFile << ": " << e.what() << "\n";
         return 2;
     }
+    catch (const std::exception& e)  // e.g. a robot model the problem cannot be built for
+    {
+        std::cerr << "cdr_benchmark: " << scenarioFile << ": cannot build the problem: " << e.what() << "\n";
+        return 2;
+    }
     const Scenario& scenario = problem->scenario();
     const unsigned int n = problem->robotCount();
     // ompl_benchmark_statistics keeps only the last word of the experiment name: no spaces.

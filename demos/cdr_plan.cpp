@@ -112,6 +112,11 @@ int main(int argc, char** argv)
         std::cerr << "cdr_plan: " << scenarioFile << ": " << e.what() << "\n";
         return 2;
     }
+    catch (const std::exception& e)  // e.g. a robot model the problem cannot be built for
+    {
+        std::cerr << "cdr_plan: " << scenarioFile << ": cannot build the problem: " << e.what() << "\n";
+        return 2;
+    }
     const Scenario& scenario = problem->scenario();
 
     JsonObject out;

@@ -74,6 +74,11 @@ int main(int argc, char** argv)
         std::cerr << "cdr_validate: " << e.what() << "\n";
         return 2;
     }
+    catch (const std::exception& e)
+    {
+        std::cerr << "cdr_validate: " << e.what() << "\n";
+        return 2;
+    }
 
     const PlanValidator validator(scenario, options);
     const auto violation = validator.firstViolation(plan);
