@@ -64,36 +64,54 @@ std::vector<Conflict> ConflictDetector::detectFilled(const std::vector<const Pat
                 continue;
         }
         times.clear();
-        for (const auto& e : transient)
-            times.push_back(e.time);
-        for (const auto& e : parked)
-            times.push_back(e.time);
-        std::sort(times.begin(), times.end());
-        times.erase(std::unique(times.begin(), times.end()), times.end());
+        if (parked.empty())
+        {
+            // Only the times at which two or more agents meet (or one does not fit) can overload.
+            const double capacity = g.vertexCapacity(v);
+            for (std::size_t i = 0; i < transient.size();)
+            {
+                std::size_t j = i + 1;
+                while (j < transient.size() && transient[j].time == transient[i].time)
+                    ++j;
+                if (j - i > 1 || exceedsCapacity(transient[i].size, capacity))
+                    times.push_back(transient[i].time);
+                i = j;
+            }
+        }
+        else
+        {
+            for (const auto& e : transient)
+                times.push_back(e.time);
+            for (const auto& e : parked)
+                times.push_back(e.time);
+            std::sort(times.begin(), times.end());
+            times.erase(std::unique(times.begin(), times.end()), times.end());
+        }
         const double capacity = g.vertexCapacity(v);
+        auto first = transient.begin();
         for (Time t : times)
         {
+            // Sum first; build the agent list only for an overload (rare).
+            while (first != transient.end() && first->time < t)
+                ++first;
             double load = 0.0;
+            auto last = first;
+            for (; last != transient.end() && last->time == t; ++last)
+                load += last->size;
+            for (const auto& e : parked)
+                if (e.time <= t)
+                    load += e.size;
+            if (!exceedsCapacity(load, capacity))
+                continue;
             Conflict c;
             c.type = Conflict::Type::Vertex;
             c.time = t;
             c.resource = v;
-            const auto first =
-                std::lower_bound(transient.begin(), transient.end(), t,
-                                 [](const OccupancyTable::Entry& e, Time x) { return e.time < x; });
-            for (auto it = first; it != transient.end() && it->time == t; ++it)
-            {
-                load += it->size;
+            for (auto it = first; it != last; ++it)
                 c.agents.push_back(it->agent);
-            }
             for (const auto& e : parked)
                 if (e.time <= t)
-                {
-                    load += e.size;
                     c.agents.push_back(e.agent);
-                }
-            if (!exceedsCapacity(load, capacity))
-                continue;
             std::sort(c.agents.begin(), c.agents.end());
             conflicts.push_back(std::move(c));
         }

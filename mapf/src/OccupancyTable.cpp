@@ -138,7 +138,10 @@ OccupancyTable::Load OccupancyTable::vertexLoad(VertexId v, Time t, std::size_t 
     const auto& list = vertexEntries(v);
     if (!list.empty())
     {
-        auto it = std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
+        auto it = list.size() <= 8 ? list.begin()
+                                   : std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
+        while (it != list.end() && it->time < t)
+            ++it;
         for (; it != list.end() && it->time == t; ++it)
         {
             if (it->agent == self)
@@ -161,7 +164,10 @@ OccupancyTable::Load OccupancyTable::edgeLoad(EdgeId e, Time t, std::size_t self
     const auto& list = edgeEntries(e);
     if (list.empty())
         return load;
-    auto it = std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
+    auto it = list.size() <= 8 ? list.begin()
+                               : std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
+    while (it != list.end() && it->time < t)
+        ++it;
     for (; it != list.end() && it->time == t; ++it)
     {
         if (it->agent == self)

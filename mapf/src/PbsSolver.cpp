@@ -53,6 +53,9 @@ private:
     };
     std::uint64_t costOf(const std::vector<PathPtr>& paths) const;
     std::vector<Conflict> detect(const std::vector<PathPtr>& paths);
+    /// Makes table_ hold exactly \a paths, touching only the agents whose path object changed.
+    void syncTable(const std::vector<PathPtr>& paths);
+    void replaceInTable(std::uint32_t agent, const PathPtr& path);
     /// The constraints on \a agent: the caller's, plus joint constraints whose other agents all have
     /// higher priority (their paths decide when the agent's part is forbidden).
     void buildTable(const PbsNode& node, std::uint32_t agent, ConstraintTable& table) const;
@@ -69,6 +72,7 @@ private:
     SpaceTimeAStar astar_;
     bool makespan_;
     OccupancyTable table_;
+    std::vector<PathPtr> tablePaths_;  ///< what table_ holds
     ConstraintTable constraints_;
     std::uint64_t lowLevelCalls_{0};
     std::uint64_t generated_{0};
@@ -85,12 +89,29 @@ std::uint64_t PbsSearch::costOf(const std::vector<PathPtr>& paths) const
     return makespan_ ? makespan : soc;
 }
 
+void PbsSearch::replaceInTable(std::uint32_t agent, const PathPtr& path)
+{
+    if (tablePaths_[agent] == path)
+        return;
+    if (tablePaths_[agent])
+        table_.removePath(agent, *tablePaths_[agent]);
+    table_.addPath(agent, *path, problem_.agents[agent].size, problem_.exemptStartAndGoalOccupancy);
+    tablePaths_[agent] = path;
+}
+
+void PbsSearch::syncTable(const std::vector<PathPtr>& paths)
+{
+    for (std::uint32_t i = 0; i < paths.size(); ++i)
+        replaceInTable(i, paths[i]);
+}
+
 std::vector<Conflict> PbsSearch::detect(const std::vector<PathPtr>& paths)
 {
+    syncTable(paths);
     std::vector<const Path*> raw(paths.size());
     for (std::size_t i = 0; i < paths.size(); ++i)
         raw[i] = paths[i].get();
-    return detector_.detect(raw, table_);
+    return detector_.detectFilled(raw, table_);
 }
 
 void PbsSearch::buildTable(const PbsNode& node, std::uint32_t agent, ConstraintTable& table) const
@@ -200,9 +221,7 @@ PbsSearch::Replan PbsSearch::prioritize(PbsNode& node, std::uint32_t hi, std::ui
     std::stable_sort(affected.begin(), affected.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return rank[a] < rank[b]; });
 
-    table_.clear();
-    for (std::uint32_t i = 0; i < n; ++i)
-        table_.addPath(i, *node.paths[i], problem_.agents[i].size, problem_.exemptStartAndGoalOccupancy);
+    syncTable(node.paths);
     for (std::uint32_t x : affected)
     {
         buildTable(node, x, constraints_);
@@ -223,9 +242,8 @@ PbsSearch::Replan PbsSearch::prioritize(PbsNode& node, std::uint32_t hi, std::ui
             return Replan::Aborted;
         if (!r.found())
             return Replan::Failed;
-        table_.removePath(x, *node.paths[x]);
         node.paths[x] = std::make_shared<const Path>(std::move(r.path));
-        table_.addPath(x, *node.paths[x], problem_.agents[x].size, problem_.exemptStartAndGoalOccupancy);
+        replaceInTable(x, node.paths[x]);
     }
     node.cost = costOf(node.paths);
     return Replan::Ok;
@@ -255,6 +273,7 @@ Result PbsSearch::run()
     root->higher.assign(n, AgentSet(n));
     root->paths.resize(n);
     table_.clear();
+    tablePaths_.assign(n, nullptr);
     for (std::uint32_t i = 0; i < n; ++i)
     {
         buildTable(*root, i, constraints_);
@@ -280,7 +299,7 @@ Result PbsSearch::run()
             return finish(result);
         }
         root->paths[i] = std::make_shared<const Path>(std::move(r.path));
-        table_.addPath(i, *root->paths[i], problem_.agents[i].size, problem_.exemptStartAndGoalOccupancy);
+        replaceInTable(i, root->paths[i]);
     }
     root->cost = costOf(root->paths);
     result.lowerBound = static_cast<double>(root->cost);
