@@ -92,3 +92,12 @@ TEST(Checker, RejectsCallerConstraintViolations)
     two.constraints.jointPositions.back() = ForbiddenJointPosition::allAgents({0, 2});
     EXPECT_TRUE(valid(two, paths));
 }
+
+TEST(Checker, CompositeStepsOfPaddedPaths)
+{
+    const std::vector<Path> paths = {Path{{0, 1, 2}, {0, 1}}, Path{{3}, {}}};
+    EXPECT_EQ(configurationAt(paths, 1), (std::vector<VertexId>{1, 3}));
+    EXPECT_EQ(configurationAt(paths, 9), (std::vector<VertexId>{2, 3}));
+    EXPECT_EQ(stepAt(paths, 1), (std::vector<EdgeId>{1, kNoEdge}));
+    EXPECT_EQ(stepAt(paths, 2), (std::vector<EdgeId>{kNoEdge, kNoEdge}));
+}

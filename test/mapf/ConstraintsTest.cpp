@@ -21,10 +21,7 @@ CheckReport check(const Problem& p, const Result& r)
 
 std::vector<VertexId> configuration(const std::vector<Path>& paths, Time t)
 {
-    std::vector<VertexId> c;
-    for (const Path& p : paths)
-        c.push_back(p.at(t));
-    return c;
+    return configurationAt(paths, t);
 }
 
 /// A 3x3 grid of unit capacities.

@@ -29,4 +29,26 @@ struct Path
     bool operator==(const Path& other) const { return vertices == other.vertices && edges == other.edges; }
     bool operator!=(const Path& other) const { return !(*this == other); }
 };
+
+/// \brief The joint position (one vertex per agent) at time \a t of padded paths: the composite
+/// vertex CDR-RRT reads off a solution.
+inline std::vector<VertexId> configurationAt(const std::vector<Path>& paths, Time t)
+{
+    std::vector<VertexId> c;
+    c.reserve(paths.size());
+    for (const Path& p : paths)
+        c.push_back(p.at(t));
+    return c;
+}
+
+/// \brief The edges (kNoEdge for a waiting agent) every agent uses between \a t and \a t + 1: the
+/// composite edge from configurationAt(t) to configurationAt(t + 1).
+inline std::vector<EdgeId> stepAt(const std::vector<Path>& paths, Time t)
+{
+    std::vector<EdgeId> e;
+    e.reserve(paths.size());
+    for (const Path& p : paths)
+        e.push_back(p.edgeAt(t));
+    return e;
+}
 }  // namespace ompl_cdr::mapf
