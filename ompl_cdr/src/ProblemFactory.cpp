@@ -28,7 +28,7 @@ MultiRobotProblem::MultiRobotProblem(const Scenario& scenario, const ProblemOpti
     // OMPL's own resolution (a fraction of the extent) only drives PathGeometric::interpolate and the
     // like; make it about `resolution` metres of one robot's translation, as our motion validator uses.
     const Eigen::Vector3d diag = scenario_.workspace.bounds.max - scenario_.workspace.bounds.min;
-    const double extent = diag.head(scenario_.dimension).norm();
+    const double extent = scenario_.dimension == 2 ? diag.head<2>().norm() : diag.norm();
     si->setStateValidityCheckingResolution(std::min(1.0, options_.resolution / std::max(extent, 1e-9)));
 
     ob::ScopedState<> start(space_);
