@@ -271,6 +271,93 @@ TEST(CurvatureSkeleton3D, MazeIsConnectedWithItsLoopAndReachesBothEnds)
     EXPECT_FALSE(skeleton.shortestPath(from, to).empty());
 }
 
+TEST(CurvatureSkeleton3D, NarrowTunnelOutOfARoomIsMeshedFinerAndKeepsItsWidth)
+{
+    // A 2 m room and, through a solid block, a 0.4 m square tunnel closed at the far end.
+    const Workspace ws =
+        workspace3(box3(0, 0, 0, 4, 2, 2), {box3(2, 0, 0, 4, 0.8, 2), box3(2, 1.2, 0, 4, 2, 2),
+                                            box3(2, 0.8, 0, 4, 1.2, 0.8), box3(2, 0.8, 1.2, 4, 1.2, 2)});
+    CurvatureSkeletonStats stats;
+    const Skeleton skeleton = computeCurvatureSkeleton3D(ws, fastOptions(), &stats);
+    expectInFreeSpace(skeleton, ws);
+    EXPECT_EQ(skeleton.numComponents(), 1u);
+    EXPECT_GT(stats.narrowFaces, 0u);
+    EXPECT_NEAR(stats.narrowEdgeLength, std::max(0.2 * 0.4, 0.25 * stats.edgeLength), 1e-9);
+    EXPECT_LT(stats.narrowEdgeLength, stats.edgeLength);
+    // The tunnel's part of the skeleton: centred, 0.4 wide, reaching about its half width from the end.
+    double maxX = 0.0;
+    for (const SkeletonEdge& e : skeleton.edges())
+        for (std::size_t i = 0; i < e.points.size(); ++i)
+            if (e.points[i].x() > 2.3)
+            {
+                maxX = std::max(maxX, e.points[i].x());
+                EXPECT_LT(std::hypot(e.points[i].y() - 1.0, e.points[i].z() - 1.0), 0.02)
+                    << e.points[i].transpose();
+                EXPECT_GT(e.clearances[i], 0.19);
+            }
+    EXPECT_GT(maxX, 4.0 - 0.2 - 0.02);
+}
+
+/// The geometry of scenarios/maze_cross_3d.yaml (family maze_cross_3d, tunnel_width 0.5, bay_depth 2): a
+/// 14 x 7 x 7 block of 0.5 m cells pierced by a one-cell tunnel with 8 turns, between two 2 m bays.
+Workspace mazeCross3d()
+{
+    const int nx = 14, ny = 7, nz = 7;
+    const double cell = 0.5, x0 = -0.5 * nx * cell;
+    const std::vector<Eigen::Vector3i> waypoints{{0, 1, 1}, {3, 1, 1}, {3, 5, 1},  {3, 5, 5},  {7, 5, 5},
+                                                 {7, 1, 5}, {7, 1, 3}, {10, 1, 3}, {10, 3, 3}, {13, 3, 3}};
+    std::vector<bool> open(nx * ny * nz, false);
+    auto at = [&](const Eigen::Vector3i& c) { return c.x() + nx * (c.y() + ny * c.z()); };
+    for (std::size_t w = 0; w + 1 < waypoints.size(); ++w)
+        for (Eigen::Vector3i c = waypoints[w];; c += (waypoints[w + 1] - c).cwiseSign())
+        {
+            open[at(c)] = true;
+            if (c == waypoints[w + 1])
+                break;
+        }
+    std::vector<Box> boxes;
+    for (int z = 0; z < nz; ++z)
+        for (int y = 0; y < ny; ++y)
+            for (int x = 0; x < nx;)
+            {
+                if (open[at({x, y, z})])
+                {
+                    ++x;
+                    continue;
+                }
+                int end = x;
+                while (end < nx && !open[at({end, y, z})])
+                    ++end;
+                boxes.push_back(
+                    box3(x0 + x * cell, y * cell, z * cell, x0 + end * cell, (y + 1) * cell, (z + 1) * cell));
+                x = end;
+            }
+    return workspace3(box3(x0 - 2.0, 0, 0, -x0 + 2.0, ny * cell, nz * cell), boxes);
+}
+
+TEST(CurvatureSkeleton3D, MazeCross3dConnectsBothBaysThroughTheTunnel)
+{
+    const Workspace ws = mazeCross3d();
+    const Skeleton skeleton = computeCurvatureSkeleton3D(ws);  // the default options, as the planners use
+    expectInFreeSpace(skeleton, ws);
+    EXPECT_EQ(skeleton.numComponents(), 1u);
+    // From the middle of the left bay to the middle of the right one (where the robots start) along the
+    // skeleton, through the 0.5 m tunnel.
+    const std::size_t left = skeleton.nearestVertex({-4.5, 1.75, 1.75});
+    const std::size_t right = skeleton.nearestVertex({4.5, 1.75, 1.75});
+    EXPECT_LT(skeleton.vertex(left).position.x(), -3.5);
+    EXPECT_GT(skeleton.vertex(right).position.x(), 3.5);
+    const std::vector<std::size_t> path = skeleton.shortestPath(left, right);
+    ASSERT_GE(path.size(), 2u);
+    double narrowest = std::numeric_limits<double>::infinity();
+    for (std::size_t e = 0; e < skeleton.numEdges(); ++e)
+        narrowest = std::min(narrowest, skeleton.edge(e).width());
+    EXPECT_NEAR(narrowest, 0.5, 0.03);
+    // Every tunnel cell is passed close to its centre line.
+    EXPECT_LT(distanceToSkeleton(skeleton, {-3.25, 0.75, 0.75}), 0.1);  // the tunnel's first cell
+    EXPECT_LT(distanceToSkeleton(skeleton, {3.25, 1.75, 1.75}), 0.1);   // and its last
+}
+
 TEST(CurvatureSkeleton3D, Deterministic)
 {
     const Workspace ws =

@@ -34,6 +34,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <string>
 
@@ -279,30 +280,64 @@ std::vector<Mesh> freeSpaceSurfaces(const Workspace& workspace, const CurvatureS
     return surfaces;
 }
 
-double autoEdgeLength(const Workspace& workspace, const std::vector<Mesh>& surfaces,
-                      const CurvatureSkeletonOptions& options)
+double budgetEdgeLength(const std::vector<Mesh>& surfaces, const CurvatureSkeletonOptions& options)
 {
     double area = 0.0;
     for (const Mesh& m : surfaces)
         area += PMP::area(m);
     // A closed mesh of near-equilateral triangles of side L has about area / (0.866 L^2) vertices.
-    const double fromBudget =
-        std::sqrt(area / (0.866 * static_cast<double>(std::max<std::size_t>(options.targetVertices, 100))));
-    const double gap = detail::narrowestGap(workspace, detail::clippedObstacles(workspace));
-    // Narrow passages get a finer mesh, but never more than about four times the vertex budget.
-    return std::max(std::min(fromBudget, options.maxEdgeToGap * gap), 0.5 * fromBudget);
+    return std::sqrt(area /
+                     (0.866 * static_cast<double>(std::max<std::size_t>(options.targetVertices, 100))));
 }
 
-void remesh(Mesh& mesh, double edgeLength, const CurvatureSkeletonOptions& options)
+void remeshFaces(Mesh& mesh, const std::vector<FaceIndex>& faces, double edgeLength,
+                 const CurvatureSkeletonOptions& options)
 {
+    // The box edges and corners stay sharp: they are where the free space really is.
     auto sharp = mesh.add_property_map<Mesh::Edge_index, bool>("e:sharp", false).first;
     PMP::detect_sharp_edges(mesh, options.sharpEdgeAngle, sharp);
-    PMP::isotropic_remeshing(mesh.faces(), edgeLength, mesh,
+    PMP::isotropic_remeshing(faces, edgeLength, mesh,
                              CGAL::parameters::number_of_iterations(options.remeshIterations)
                                  .edge_is_constrained_map(sharp)
                                  .protect_constraints(false));
     mesh.remove_property_map(sharp);
     mesh.collect_garbage();
+}
+
+/// Uniform remeshing at \a edgeLength, then the faces of narrow passages again, finer. Returns the
+/// finer length (0 if nothing was refined) and counts the refined faces in \a narrowFaces.
+double remesh(const Workspace& workspace, Mesh& mesh, double edgeLength,
+              const CurvatureSkeletonOptions& options, std::size_t& narrowFaces)
+{
+    remeshFaces(mesh, std::vector<FaceIndex>(mesh.faces().begin(), mesh.faces().end()), edgeLength, options);
+    if (options.narrowEdgeToWidth <= 0.0)
+        return 0.0;
+
+    // A face's passage width: straight across the free space from its centroid (normals leave it).
+    std::vector<FaceIndex> narrow;
+    double narrowest = std::numeric_limits<double>::infinity();
+    for (FaceIndex f : mesh.faces())
+    {
+        const auto h = mesh.halfedge(f);
+        const Eigen::Vector3d a = toEigen(mesh.point(mesh.source(h)));
+        const Eigen::Vector3d b = toEigen(mesh.point(mesh.target(h)));
+        const Eigen::Vector3d c = toEigen(mesh.point(mesh.target(mesh.next(h))));
+        const Eigen::Vector3d normal = (b - a).cross(c - a);
+        if (normal.norm() <= 0.0)
+            continue;
+        const double width = detail::freeRayLength(workspace, (a + b + c) / 3.0, -normal.normalized());
+        if (options.narrowEdgeToWidth * width < 0.8 * edgeLength)
+        {
+            narrow.push_back(f);
+            narrowest = std::min(narrowest, width);
+        }
+    }
+    narrowFaces = narrow.size();
+    if (narrow.empty())
+        return 0.0;
+    const double fine = std::max(options.narrowEdgeToWidth * narrowest, 0.25 * edgeLength);
+    remeshFaces(mesh, narrow, fine, options);
+    return fine;
 }
 
 /// Runs the flow to convergence (CGAL's contract_until_convergence, counting iterations) and appends
@@ -366,12 +401,16 @@ Skeleton computeCurvatureSkeleton3D(const Workspace& workspace, const CurvatureS
     s.booleanSeconds = secondsSince(start);
 
     start = Clock::now();
-    const double edgeLength = options.targetEdgeLength > 0.0 ? options.targetEdgeLength
-                                                             : autoEdgeLength(workspace, surfaces, options);
+    const double edgeLength =
+        options.targetEdgeLength > 0.0 ? options.targetEdgeLength : budgetEdgeLength(surfaces, options);
     s.edgeLength = edgeLength;
     for (Mesh& surface : surfaces)
     {
-        remesh(surface, edgeLength, options);
+        std::size_t narrowFaces = 0;
+        const double fine = remesh(workspace, surface, edgeLength, options, narrowFaces);
+        if (fine > 0.0)
+            s.narrowEdgeLength = s.narrowEdgeLength > 0.0 ? std::min(s.narrowEdgeLength, fine) : fine;
+        s.narrowFaces += narrowFaces;
         s.surfaceVertices += surface.number_of_vertices();
         s.surfaceFaces += surface.number_of_faces();
     }
@@ -387,7 +426,7 @@ Skeleton computeCurvatureSkeleton3D(const Workspace& workspace, const CurvatureS
     start = Clock::now();
     CurvatureSkeletonOptions resolved = options;
     if (resolved.sampleSpacing <= 0.0)
-        resolved.sampleSpacing = 0.5 * edgeLength;
+        resolved.sampleSpacing = 0.5 * (s.narrowEdgeLength > 0.0 ? s.narrowEdgeLength : edgeLength);
     Skeleton skeleton = curveGraphToSkeleton(workspace, graph, resolved);
     s.graphSeconds = secondsSince(start);
 

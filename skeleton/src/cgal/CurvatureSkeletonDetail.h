@@ -20,9 +20,10 @@ std::vector<Box> clippedObstacles(const Workspace& workspace,
 /// outside the bounds, so that it can be climbed out of. Boxes only (3D workspaces have no polygons).
 double signedClearance(const Workspace& workspace, const Eigen::Vector3d& p);
 
-/// \brief The smallest positive free gap along an axis between two facing obstacle faces (or an obstacle
-/// face and the bounds) whose projections overlap: an estimate of the narrowest passage.
-double narrowestGap(const Workspace& workspace, const std::vector<Box>& obstacles);
+/// \brief How far the ray from \a origin along the unit vector \a direction runs through free space before
+/// it enters an obstacle or leaves the bounds (obstacles the origin lies on and the ray leaves are ignored).
+double freeRayLength(const Workspace& workspace, const Eigen::Vector3d& origin,
+                     const Eigen::Vector3d& direction);
 
 /// \brief Indices (into \a obstacles) of the boxes whose cluster of face-touching boxes touches no face
 /// of the bounds: each such cluster floats in free space and makes an inner void.

@@ -76,42 +76,41 @@ double signedClearance(const Workspace& workspace, const Eigen::Vector3d& p)
     return best;
 }
 
-double narrowestGap(const Workspace& workspace, const std::vector<Box>& obstacles)
+double freeRayLength(const Workspace& workspace, const Eigen::Vector3d& origin,
+                     const Eigen::Vector3d& direction)
 {
-    const Box& bounds = workspace.bounds;
-    double best = (bounds.max - bounds.min).minCoeff();
-    // Faces looking up axis a (the bounds' min face and the obstacles' max faces) against faces
-    // looking down it (the bounds' max face and the obstacles' min faces).
-    std::vector<Box> lower(obstacles), upper(obstacles);
-    lower.push_back(bounds);
-    upper.push_back(bounds);
-    for (int a = 0; a < 3; ++a)
+    const double eps = 1e-9 * std::max(1.0, (workspace.bounds.max - workspace.bounds.min).norm());
+    double length = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < 3; ++i)
+        if (direction[i] != 0.0)
+            length = std::min(
+                length,
+                ((direction[i] > 0.0 ? workspace.bounds.max[i] : workspace.bounds.min[i]) - origin[i]) /
+                    direction[i]);
+    for (const Box& box : workspace.boxes)
     {
-        const int b = (a + 1) % 3, c = (a + 2) % 3;
-        for (std::size_t i = 0; i < lower.size(); ++i)
+        // Slab test.
+        double enter = -std::numeric_limits<double>::infinity();
+        double exit = std::numeric_limits<double>::infinity();
+        for (int i = 0; i < 3 && enter <= exit; ++i)
         {
-            const double from = i + 1 == lower.size() ? bounds.min[a] : lower[i].max[a];
-            for (std::size_t j = 0; j < upper.size(); ++j)
+            if (direction[i] == 0.0)
             {
-                const double to = j + 1 == upper.size() ? bounds.max[a] : upper[j].min[a];
-                const double gap = to - from;
-                if (gap <= 0.0 || gap >= best)
-                    continue;
-                const double ob = overlap(lower[i].min[b], lower[i].max[b], upper[j].min[b], upper[j].max[b]);
-                const double oc = overlap(lower[i].min[c], lower[i].max[c], upper[j].min[c], upper[j].max[c]);
-                if (ob <= 0.0 || oc <= 0.0)
-                    continue;
-                // A slit another obstacle fills is no passage.
-                Eigen::Vector3d middle;
-                middle[a] = 0.5 * (from + to);
-                middle[b] = std::max(lower[i].min[b], upper[j].min[b]) + 0.5 * ob;
-                middle[c] = std::max(lower[i].min[c], upper[j].min[c]) + 0.5 * oc;
-                if (workspace.isFree(middle))
-                    best = gap;
+                if (origin[i] < box.min[i] || origin[i] > box.max[i])
+                    exit = -std::numeric_limits<double>::infinity();
+                continue;
             }
+            double t0 = (box.min[i] - origin[i]) / direction[i];
+            double t1 = (box.max[i] - origin[i]) / direction[i];
+            if (t0 > t1)
+                std::swap(t0, t1);
+            enter = std::max(enter, t0);
+            exit = std::min(exit, t1);
         }
+        if (enter <= exit && exit > eps)
+            length = std::min(length, std::max(enter, 0.0));
     }
-    return best;
+    return std::max(length, 0.0);
 }
 
 std::vector<std::size_t> floatingObstacles(const Workspace& workspace, const std::vector<Box>& obstacles)

@@ -19,14 +19,15 @@ namespace ompl_cdr::skeleton
 struct CurvatureSkeletonOptions
 {
     // ---- free-space surface ----
-    /// Target edge length of the isotropic remeshing; 0 derives it from \a targetVertices.
+    /// Edge length of the isotropic remeshing; 0 derives it from \a targetVertices.
     double targetEdgeLength{0.0};
-    /// With targetEdgeLength = 0: the number of surface vertices to aim for (MCF time grows with it).
-    std::size_t targetVertices{4000};
-    /// With targetEdgeLength = 0: the derived length is at most this fraction of the narrowest passage
-    /// (the smallest free gap between obstacles and bounds along an axis), so narrow tunnels keep
-    /// enough vertices around their cross-section.
-    double maxEdgeToGap{0.2};
+    /// With targetEdgeLength = 0: the number of surface vertices to aim for before narrow passages are
+    /// refined (MCF time grows with the vertex count).
+    std::size_t targetVertices{3000};
+    /// Narrow passages are remeshed finer, at this fraction of their width (measured from each face
+    /// straight across the free space), so that MCF has enough vertices around their cross-section;
+    /// at most four times finer than targetEdgeLength. <= 0 keeps the mesh uniform.
+    double narrowEdgeToWidth{0.2};
     unsigned remeshIterations{3};
     /// Dihedral angle (degrees) above which a surface edge is a sharp feature kept by the remeshing.
     double sharpEdgeAngle{60.0};
@@ -70,6 +71,8 @@ struct CurvatureSkeletonStats
     std::size_t surfaceVertices{0};  ///< after remeshing, all components
     std::size_t surfaceFaces{0};
     double edgeLength{0.0};        ///< the remeshing target used
+    double narrowEdgeLength{0.0};  ///< the finer target of the narrow passages (0: none refined)
+    std::size_t narrowFaces{0};    ///< faces in narrow passages, remeshed finer
     std::size_t mcfIterations{0};  ///< the largest over components
     std::size_t curvePoints{0};    ///< points of the raw MCF curve skeleton
     double booleanSeconds{0.0};
