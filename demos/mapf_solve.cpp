@@ -34,7 +34,7 @@ Solves a multi-agent path finding instance and checks the solution.
   --no-bypass          CBS without bypass
   --no-heuristic       CBS without the cardinal-conflict heuristic
   --no-target          CBS without target reasoning
-  --prover-states N    joint-space budget of the infeasibility prover (default 200000, 0 = off)
+  --prover-states N    joint-space budget of the infeasibility prover (default 20000, 0 = off)
   --paths              print each agent's path (vertex per time step)
   --json               print one JSON object as the last line
   --help               this text

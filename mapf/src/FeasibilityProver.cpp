@@ -25,11 +25,16 @@ public:
         : problem_(problem), graph_(*problem.graph), maxStates_(maxStates), budget_(budget)
     {
         const std::size_t n = problem.agents.size();
+        // Successor enumeration is the real cost: bound it too.
+        maxWork_ = 20 * maxStates;
+        unlimited_.assign(graph_.numVertices(), 0);
+        vertexLoad_.assign(graph_.numVertices(), 0.0);
+        edgeLoad_.assign(graph_.numEdges(), 0.0);
         if (problem.exemptStartAndGoalOccupancy)
             for (const Agent& a : problem.agents)
             {
-                unlimited_.insert(a.start);
-                unlimited_.insert(a.goal);
+                unlimited_[a.start] = 1;
+                unlimited_[a.goal] = 1;
             }
         bits_ = 1;
         while ((std::size_t{1} << bits_) < graph_.numVertices())
@@ -87,8 +92,8 @@ public:
                                   overflow = true;
                           }
                       });
-            if (overflow)
-                return false;
+            if (overflow || work_ > maxWork_)
+                return false;  // out of budget: no verdict
         }
         return true;
     }
@@ -116,6 +121,9 @@ private:
     template <typename Visit>
     void enumerate(const std::vector<VertexId>& from, std::vector<VertexId>& to, std::size_t i, Visit&& visit)
     {
+        if (work_ > maxWork_)
+            return;
+        ++work_;
         const std::size_t n = from.size();
         if (i == n)
         {
@@ -128,7 +136,7 @@ private:
         {
             if (forbiddenVertex_[i].count(v) || (e != kNoEdge && forbiddenEdge_[i].count(e)))
                 return;
-            const bool limited = !unlimited_.count(v);
+            const bool limited = !unlimited_[v];
             if (limited && !fits(vertexLoad_[v] + agent.size, graph_.vertexCapacity(v)))
                 return;
             if (e != kNoEdge && !fits(edgeLoad_[e] + agent.size, graph_.edgeCapacity(e)))
@@ -178,13 +186,15 @@ private:
     std::size_t maxStates_;
     SearchBudget& budget_;
     std::size_t bits_;
-    std::unordered_set<VertexId> unlimited_;
+    std::vector<char> unlimited_;
+    std::size_t work_{0};
+    std::size_t maxWork_;
     std::vector<std::unordered_set<VertexId>> forbiddenVertex_;
     std::vector<std::unordered_set<EdgeId>> forbiddenEdge_;
     std::vector<const ForbiddenJointMove*> moves_;
     std::vector<const ForbiddenJointPosition*> positions_;
-    std::map<VertexId, double> vertexLoad_;
-    std::map<EdgeId, double> edgeLoad_;
+    std::vector<double> vertexLoad_;
+    std::vector<double> edgeLoad_;
 };
 }  // namespace
 

@@ -22,7 +22,7 @@ struct CbsOptions
     /// then on) instead of one time step at a time. Not used under the start/goal exemption.
     bool targetReasoning{true};
     /// \brief State budget of FeasibilityProver's joint search (0: cheap checks only).
-    std::size_t proverStates{200000};
+    std::size_t proverStates{20000};
 };
 
 /// \brief Conflict-Based Search, optimal for the problem's objective (sum of costs or makespan).

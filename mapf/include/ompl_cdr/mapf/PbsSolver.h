@@ -10,7 +10,7 @@ namespace ompl_cdr::mapf
 struct PbsOptions
 {
     /// \brief State budget of FeasibilityProver's joint search (0: cheap checks only).
-    std::size_t proverStates{200000};
+    std::size_t proverStates{20000};
 };
 
 /// \brief Priority-Based Search (Ma et al., AAAI 2019): depth-first search over partial priority
