@@ -294,8 +294,16 @@ Result PbsSearch::run()
         }
         if (!r.found())
         {
-            result.status = Status::NoSolution;
             result.message = "agent " + std::to_string(i) + " has no path under the caller's constraints";
+            if (callers_.conservative(i))
+            {
+                // Its forbidden goal wait was imposed for all time, which is stricter than asked.
+                result.status = Status::GaveUp;
+                result.reason = StopReason::SearchExhausted;
+                result.message += " as PBS imposes them";
+            }
+            else
+                result.status = Status::NoSolution;
             return finish(result);
         }
         root->paths[i] = std::make_shared<const Path>(std::move(r.path));

@@ -14,6 +14,7 @@ CallerIndex::CallerIndex(const Problem& problem, bool keepGoalWaits) : problem_(
     soloPositions_.resize(n);
     soloPositionTimes_.resize(n);
     jointMoves_.resize(n);
+    conservative_.assign(n, 0);
     jointPositions_.resize(n);
     const auto& cc = problem.constraints;
     for (const auto& c : cc.vertices)
@@ -26,10 +27,12 @@ CallerIndex::CallerIndex(const Problem& problem, bool keepGoalWaits) : problem_(
         if (c.moves.size() == 1)
         {
             const AgentMove& m = c.moves.front();
-            if (keepGoalWaits && m.from == m.to && m.from == problem.agents[m.agent].goal)
+            const bool goalWait = m.from == m.to && m.from == problem.agents[m.agent].goal;
+            if (keepGoalWaits && goalWait)
                 jointMoves_[m.agent].push_back(k);
             else
             {
+                conservative_[m.agent] = conservative_[m.agent] || goalWait;
                 soloMoves_[m.agent].push_back(&m);
                 soloMoveTimes_[m.agent].push_back(c.time);
             }

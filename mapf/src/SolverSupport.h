@@ -21,6 +21,9 @@ public:
 
     /// Adds the constraints that concern \a agent alone.
     void addTo(std::size_t agent, ConstraintTable& table) const;
+    /// Whether addTo() is stricter than the caller's constraints for \a agent (a converted goal wait),
+    /// so that "no path" for it proves nothing.
+    bool conservative(std::size_t agent) const { return conservative_[agent] != 0; }
     /// Joint constraints listing \a agent together with others (indices into the caller's lists).
     const std::vector<std::size_t>& jointMovesOf(std::size_t agent) const { return jointMoves_[agent]; }
     const std::vector<std::size_t>& jointPositionsOf(std::size_t agent) const
@@ -36,6 +39,7 @@ private:
     std::vector<std::vector<Time>> soloMoveTimes_;
     std::vector<std::vector<const AgentPosition*>> soloPositions_;
     std::vector<std::vector<Time>> soloPositionTimes_;
+    std::vector<char> conservative_;
     std::vector<std::vector<std::size_t>> jointMoves_;
     std::vector<std::vector<std::size_t>> jointPositions_;
 };

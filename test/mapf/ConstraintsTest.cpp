@@ -148,6 +148,13 @@ TEST(CallerConstraints, ForbiddenWaitAtOwnGoalOnlyCountsBeforeTheMakespan)
         const Result r = CbsSolver().solve(p);
         EXPECT_TRUE(check(p, r).valid);
         EXPECT_EQ(BruteForce::optimum(p), objective == Objective::SumOfCosts ? r.sumOfCosts : r.makespan);
+        // PBS bans that wait for all time (conservative): it may give up, but must not claim a proof.
+        const Result q = PbsSolver().solve(p);
+        EXPECT_NE(q.status, Status::NoSolution);
+        if (q.status == Status::Solved)
+        {
+            EXPECT_TRUE(SolutionChecker::check(p, q.paths).valid);
+        }
     }
 }
 
