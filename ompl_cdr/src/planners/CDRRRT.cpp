@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -59,6 +60,7 @@ CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton
                          "1.:.1:10.");
     declareParam<unsigned int>("mapf_budget", this, &CDRRRT::setMapfBudget, &CDRRRT::getMapfBudget,
                                "1:100:1000000");
+    declareParam<double>("mapf_time", this, &CDRRRT::setMapfTime, &CDRRRT::getMapfTime, "0.1:1.:600.");
     declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
@@ -146,8 +148,6 @@ void CDRRRT::setup()
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b)
                              { return si_->distance(a->state, b->state); });
-    if (!sampler_)
-        sampler_ = si_->allocStateSampler();
 }
 
 void CDRRRT::freeMemory()
@@ -243,6 +243,31 @@ std::vector<Eigen::Vector3d> CDRRRT::positions(const ob::State* state) const
     for (std::size_t i = 0; i < radii_.size(); ++i)
         out[i] = position(state, i);
     return out;
+}
+
+void CDRRRT::sampleUniform(ob::State* state, std::size_t robot)
+{
+    // Drawn from rng_ alone (not an OMPL sampler with its own generator), so setSeed() fixes the run.
+    const ob::StateSpacePtr& space = si_->getStateSpace()->as<ob::CompoundStateSpace>()->getSubspace(robot);
+    ob::State* c = component(state, robot);
+    if (dimension_ == 2)
+    {
+        const ob::RealVectorBounds& b = space->as<ob::SE2StateSpace>()->getBounds();
+        auto* s = c->as<ob::SE2StateSpace::StateType>();
+        s->setXY(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]));
+        s->setYaw(rng_.uniformReal(-M_PI, M_PI));
+        return;
+    }
+    const ob::RealVectorBounds& b = space->as<ob::SE3StateSpace>()->getBounds();
+    auto* s = c->as<ob::SE3StateSpace::StateType>();
+    s->setXYZ(rng_.uniformReal(b.low[0], b.high[0]), rng_.uniformReal(b.low[1], b.high[1]),
+              rng_.uniformReal(b.low[2], b.high[2]));
+    double q[4];
+    rng_.quaternion(q);
+    s->rotation().x = q[0];
+    s->rotation().y = q[1];
+    s->rotation().z = q[2];
+    s->rotation().w = q[3];
 }
 
 Eigen::Vector3d CDRRRT::sampleInRegion(std::size_t robot)
@@ -445,6 +470,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     composite_ = std::make_unique<CompositeSkeleton>(roadmap_, radii_, mapf_);
     composite_->setMaxEdges(maxEdges_);
     composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000);
+    composite_->setTimeLimit(mapfTime_);
     OMPL_INFORM("%s: roadmap of %zu vertices and %zu edges for %zu robots", getName().c_str(),
                 roadmap_->numVertices(), roadmap_->numEdges(), n);
     const auto status = composite_->grow(composite_->startVertex(), [&ptc] { return ptc.eval(); });
@@ -491,6 +517,13 @@ void CDRRRT::regionFailed(const ob::PlannerTerminationCondition& ptc)
     OMPL_DEBUG("%s: region failed in phase %d at intermediate %zu/%zu (%u successes, %u failures)",
                getName().c_str(), static_cast<int>(phase_), region_->index(), region_->steps(),
                region_->successes(), region_->failures());
+    if (phase_ == Phase::Edge && std::getenv("CDR_DEBUG_EDGES"))
+        for (std::size_t i = 0; i < radii_.size(); ++i)
+        {
+            const auto& pl = composite_->front().polylines[i];
+            OMPL_DEBUG("  robot %zu: (%.2f %.2f) -> (%.2f %.2f) [%zu points]", i, pl.front().x(),
+                       pl.front().y(), pl.back().x(), pl.back().y(), pl.size());
+        }
     if (phase_ == Phase::Edge)
         applyGrowStatus(composite_->failFront([&ptc] { return ptc.eval(); }));
     else
@@ -557,15 +590,19 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             mode = Mode::Region;
 
         if (mode == Mode::Explore)
-            sampler_->sampleUniform(rstate);
+            for (std::size_t i = 0; i < n; ++i)
+                sampleUniform(rstate, i);
         else if (mode == Mode::Goal)
             goal->sampleGoal(rstate);
         else
         {
             ++regionSamples_;
-            sampler_->sampleUniform(rstate);  // orientations for robots whose rotation matters
             for (std::size_t i = 0; i < n; ++i)
+            {
+                if (rotationMatters_[i])
+                    sampleUniform(rstate, i);  // for the orientation
                 setPosition(rstate, i, sampleInRegion(i));
+            }
         }
 
         Motion* nmotion = nn_->nearest(rmotion);

@@ -44,15 +44,21 @@ CompositeSkeleton::CompositeSkeleton(std::shared_ptr<const SkeletonRoadmap> road
 void CompositeSkeleton::setSolver(const std::string& solver)
 {
     const std::string name = upper(solver);
+    // No joint-space feasibility proofs: a failed call is handled like an unsolvable one (forbid the
+    // vertex, back up), and the prover's joint search costs far more than it saves on big teams.
+    mapf::CbsOptions cbs;
+    cbs.proverStates = 0;
+    mapf::PbsOptions pbs;
+    pbs.proverStates = 0;
     if (name == "CBS")
     {
-        solver_ = std::make_unique<mapf::CbsSolver>();
-        fallback_ = std::make_unique<mapf::PbsSolver>();
+        solver_ = std::make_unique<mapf::CbsSolver>(cbs);
+        fallback_ = std::make_unique<mapf::PbsSolver>(pbs);
     }
     else if (name == "PBS")
     {
-        solver_ = std::make_unique<mapf::PbsSolver>();
-        fallback_ = std::make_unique<mapf::CbsSolver>();
+        solver_ = std::make_unique<mapf::PbsSolver>(pbs);
+        fallback_ = std::make_unique<mapf::CbsSolver>(cbs);
     }
     else
         throw std::invalid_argument("CDR-RRT: unknown MAPF solver '" + solver + "' (CBS or PBS)");
@@ -111,6 +117,7 @@ mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& fro
     problem.constraints = constraints_;
     mapf::Limits limits;
     limits.maxLowLevelExpansions = budget_;
+    limits.timeSeconds = timeLimit_;
     limits.terminate = terminate;
 
     const auto t0 = std::chrono::steady_clock::now();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -22,8 +23,11 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
                                  const std::vector<Eigen::Vector3d>& starts,
                                  const std::vector<Eigen::Vector3d>& goals, const std::vector<double>& radii,
                                  const SkeletonRoadmapOptions& options)
-    : refined_(skeleton)
+    : refined_(skeleton.simplified())
 {
+    // Simplified first: vertices only at junctions and dead ends, so that the subdivision below does not
+    // leave short pieces next to degree-2 vertices of the input (robots on both ends of a piece shorter
+    // than a diameter would touch while MAPF thinks them apart).
     const std::size_t n = radii.size();
     if (starts.size() != n || goals.size() != n)
         throw std::invalid_argument("SkeletonRoadmap: starts, goals and radii differ in size");
@@ -78,26 +82,117 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
             refined_.splitEdge(e, length / static_cast<double>(pieces));
     }
 
-    // 3. The MAPF graph.
+    // 3. Contract pieces shorter than a diameter (left between a split point and a junction): robots on
+    //    both ends would touch while MAPF sees two separate places. The kept end is a start/goal vertex if
+    //    either is one, else the one of higher degree; the other end's edges are extended to it.
+    const std::size_t nv = refined_.numVertices();
+    std::vector<char> fixed(nv, 0);
+    for (const Attachment& a : attachments)
+        if (a.onSkeleton)
+            fixed[a.vertex] = 1;
+    struct Piece
+    {
+        std::size_t u, v;
+        std::vector<Eigen::Vector3d> points;
+        std::vector<double> clearances;
+        bool alive{true};
+    };
+    std::vector<Piece> pieces;
+    for (const auto& e : refined_.edges())
+        pieces.push_back(Piece{e.source, e.target, e.points, e.clearances});
+    std::vector<std::size_t> degree(nv, 0);
+    for (const Piece& p : pieces)
+    {
+        ++degree[p.u];
+        ++degree[p.v];
+    }
+    std::vector<std::size_t> alias(nv);
+    for (std::size_t v = 0; v < nv; ++v)
+        alias[v] = v;
+    auto pieceLength = [](const Piece& p)
+    {
+        double l = 0.0;
+        for (std::size_t i = 1; i < p.points.size(); ++i)
+            l += (p.points[i] - p.points[i - 1]).norm();
+        return l;
+    };
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+    {
+        Piece& short_ = pieces[k];
+        if (!short_.alive || short_.u == short_.v || pieceLength(short_) >= maxDiameter * 1.05)
+            continue;
+        if (fixed[short_.u] && fixed[short_.v])
+            continue;
+        const bool keepU = fixed[short_.u] || (!fixed[short_.v] && degree[short_.u] >= degree[short_.v]);
+        const std::size_t keep = keepU ? short_.u : short_.v;
+        const std::size_t gone = keepU ? short_.v : short_.u;
+        // The short piece travelled from gone to keep.
+        std::vector<Eigen::Vector3d> bridge = short_.points;
+        std::vector<double> bridgeClear = short_.clearances;
+        if (keepU)  // stored u -> v is keep -> gone
+        {
+            std::reverse(bridge.begin(), bridge.end());
+            std::reverse(bridgeClear.begin(), bridgeClear.end());
+        }
+        short_.alive = false;
+        for (Piece& p : pieces)
+        {
+            if (!p.alive)
+                continue;
+            if (p.u == gone)
+            {
+                // gone -> ... becomes keep -> gone -> ...
+                std::vector<Eigen::Vector3d> pts(bridge.rbegin(), bridge.rend());
+                std::vector<double> cl(bridgeClear.rbegin(), bridgeClear.rend());
+                pts.insert(pts.end(), p.points.begin() + 1, p.points.end());
+                cl.insert(cl.end(), p.clearances.begin() + 1, p.clearances.end());
+                p.points = std::move(pts);
+                p.clearances = std::move(cl);
+                p.u = keep;
+            }
+            if (p.v == gone)
+            {
+                // ... -> gone becomes ... -> gone -> keep
+                p.points.insert(p.points.end(), bridge.begin() + 1, bridge.end());
+                p.clearances.insert(p.clearances.end(), bridgeClear.begin() + 1, bridgeClear.end());
+                p.v = keep;
+            }
+            if (p.u == p.v)
+                p.alive = false;  // a parallel twin of the contracted piece: a loop now, drop it
+        }
+        degree[keep] += degree[gone] - 2;
+        alias[gone] = keep;
+    }
+    for (std::size_t v = 0; v < nv; ++v)
+        while (alias[alias[v]] != alias[v])
+            alias[v] = alias[alias[v]];
+    for (Attachment& a : attachments)
+        if (a.onSkeleton)
+            a.vertex = alias[a.vertex];
+
+    // 4. The MAPF graph over the surviving vertices.
     auto capacity = [&](double width) { return options.shareWidth ? width : std::min(width, maxDiameter); };
     graphMutable_ = std::make_shared<mapf::Graph>();
-    for (std::size_t v = 0; v < refined_.numVertices(); ++v)
+    std::vector<mapf::VertexId> id(nv, mapf::kNoVertex);
+    for (std::size_t v = 0; v < nv; ++v)
     {
-        graphMutable_->addVertex(capacity(2.0 * refined_.vertex(v).clearance));
+        if (alias[v] != v)
+            continue;
+        id[v] = graphMutable_->addVertex(capacity(2.0 * refined_.vertex(v).clearance));
         positions_.push_back(refined_.vertex(v).position);
     }
-    for (std::size_t e = 0; e < refined_.numEdges(); ++e)
+    for (const Piece& p : pieces)
     {
-        const skeleton::SkeletonEdge& edge = refined_.edge(e);
-        if (edge.source == edge.target)
-            continue;  // a zero-length loop left over: waiting is implicit
-        graphMutable_->addEdge(static_cast<mapf::VertexId>(edge.source),
-                               static_cast<mapf::VertexId>(edge.target), capacity(edge.width()),
-                               edge.length());
-        polylines_.push_back(edge.points);
+        if (!p.alive || p.u == p.v)
+            continue;
+        double minClear = std::numeric_limits<double>::infinity();
+        for (double c : p.clearances)
+            minClear = std::min(minClear, c);
+        graphMutable_->addEdge(id[p.u], id[p.v], capacity(2.0 * minClear), pieceLength(p));
+        polylines_.push_back(p.points);
     }
 
-    // 4. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
+    // 5. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
     //    visible roadmap vertex wide enough for the robot. Coincident spur points share one vertex.
     std::vector<std::pair<Eigen::Vector3d, mapf::VertexId>> spurs;
     std::vector<mapf::VertexId> attached(2 * n);
@@ -106,7 +201,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         const Attachment& a = attachments[k];
         if (a.onSkeleton)
         {
-            attached[k] = static_cast<mapf::VertexId>(a.vertex);
+            attached[k] = id[a.vertex];
             continue;
         }
         auto same =
@@ -126,6 +221,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
             throw std::invalid_argument("SkeletonRoadmap: robot " + std::to_string(k % n) + "'s " +
                                         (k < n ? "start" : "goal") +
                                         " sees no skeleton vertex wide enough for it");
+        target = alias[target];
         const Eigen::Vector3d& q = refined_.vertex(target).position;
         double clearance = refined_.vertex(target).clearance;
         if (options.clearance)
@@ -140,8 +236,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         const double pointClearance = options.clearance ? options.clearance(a.position) : clearance;
         const mapf::VertexId v = graphMutable_->addVertex(capacity(2.0 * pointClearance));
         positions_.push_back(a.position);
-        graphMutable_->addEdge(v, static_cast<mapf::VertexId>(target), capacity(2.0 * clearance),
-                               (q - a.position).norm());
+        graphMutable_->addEdge(v, id[target], capacity(2.0 * clearance), (q - a.position).norm());
         polylines_.push_back({a.position, q});
         spurs.emplace_back(a.position, v);
         attached[k] = v;

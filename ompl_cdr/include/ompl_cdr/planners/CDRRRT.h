@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
-#include <ompl/base/StateSampler.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -64,6 +63,10 @@ public:
     /// instead of being kept.
     void setRotationMatters(std::vector<bool> matters);
 
+    /// \brief Seeds the planner's random numbers (its only source of randomness): the same seed on the same
+    /// problem gives the same tree and path, also within one process.
+    void setSeed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
+
     using ompl::base::Planner::solve;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
     void clear() override;
@@ -100,6 +103,9 @@ public:
     /// \brief Low-level expansion budget of one MAPF call, in thousands (deterministic).
     void setMapfBudget(unsigned int kiloExpansions) { mapfBudget_ = kiloExpansions; }
     unsigned int getMapfBudget() const { return mapfBudget_; }
+    /// \brief Wall-clock cap of one MAPF solver call, seconds (safety net behind mapf_budget).
+    void setMapfTime(double seconds) { mapfTime_ = seconds; }
+    double getMapfTime() const { return mapfTime_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -152,6 +158,8 @@ private:
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
+    /// Robot \a robot's pose uniformly within its subspace's bounds.
+    void sampleUniform(ompl::base::State* state, std::size_t robot);
     /// Holds back robots whose own motion collides; returns false when nothing moves.
     bool filterMotion(const ompl::base::State* from, ompl::base::State* to) const;
 
@@ -167,14 +175,14 @@ private:
     double regionFactor_{2.0};
     unsigned int maxSampleFails_{20};
     unsigned int maxEdges_{10};
-    double intermediateFactor_{10.0};
+    double intermediateFactor_{1.0};
     std::string mapf_{"CBS"};
     double goalBias_{0.05};
     double roadmapSpacing_{1.5};
     unsigned int mapfBudget_{500};
+    double mapfTime_{5.0};
     bool shareWidth_{false};
 
-    ompl::base::StateSamplerPtr sampler_;
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     ompl::RNG rng_;
 

@@ -57,6 +57,9 @@ public:
     /// \brief Low-level expansion budget of one call of the selected solver (a deterministic limit); when it
     /// gives up, the other solver gets 20 times as much.
     void setExpansionBudget(std::uint64_t budget) { budget_ = budget; }
+    /// \brief Wall-clock cap of one solver call in seconds: a safety net behind the expansion budget (a
+    /// solver that hits it makes the run depend on the machine's speed).
+    void setTimeLimit(double seconds) { timeLimit_ = seconds; }
 
     /// \brief Forgets every vertex, edge and constraint.
     void clear();
@@ -77,6 +80,8 @@ public:
     const CompositeEdge& front() const { return queue_.front(); }
     void pop() { queue_.pop_front(); }
     std::size_t queued() const { return queue_.size(); }
+    /// \brief The queued edges, front first.
+    const std::deque<CompositeEdge>& queue() const { return queue_; }
     /// \brief The vertex the last re-plan started from.
     std::size_t growthVertex() const { return growthVertex_; }
 
@@ -117,6 +122,7 @@ private:
     std::unique_ptr<mapf::Solver> fallback_;
     unsigned int maxEdges_{10};
     std::uint64_t budget_{500000};
+    double timeLimit_{10.0};
 
     std::vector<mapf::VertexId> goalTuple_;
     std::unordered_map<std::size_t, Vertex> vertices_;
