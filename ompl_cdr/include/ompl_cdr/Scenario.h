@@ -54,14 +54,14 @@ struct Robot
 struct Scenario
 {
     std::string name;
-    std::string file;                      ///< the file it was loaded from
-    int dimension{2};                      ///< 2 (SE2 robots) or 3 (SE3 robots)
+    std::string file;  ///< the file it was loaded from
+    int dimension{2};  ///< 2 (SE2 robots) or 3 (SE3 robots)
     skeleton::Workspace workspace;
     std::vector<Robot> robots;
-    double goalTolerance{0.05};            ///< per-robot position tolerance at the goal, metres
+    double goalTolerance{0.05};               ///< per-robot position tolerance at the goal, metres
     std::optional<std::string> skeletonFile;  ///< a precomputed skeleton shipped with the scenario
-    std::string description;               ///< free text from the file, if any
-    std::string family;                    ///< the family type when generated from a family, else empty
+    std::string description;                  ///< free text from the file, if any
+    std::string family;                       ///< the family type when generated from a family, else empty
 };
 
 /// \brief Thrown for bad scenario input. what() names the file, the key and, where known, the line.

@@ -25,7 +25,7 @@ Eigen::Vector3d pointAtArcLength(const std::vector<Eigen::Vector3d>& polyline,
 }  // namespace
 
 Region::Region(const std::vector<Eigen::Vector3d>& polyline, std::size_t steps, double radius)
-  : radius_(radius)
+    : radius_(radius)
 {
     if (polyline.empty())
         throw std::invalid_argument("Region: empty polyline");
@@ -35,8 +35,8 @@ Region::Region(const std::vector<Eigen::Vector3d>& polyline, std::size_t steps, 
     const double length = cumulative.back();
     intermediates_.reserve(steps + 1);
     for (std::size_t k = 0; k <= steps; ++k)
-        intermediates_.push_back(
-            steps == 0 ? polyline.back() : pointAtArcLength(polyline, cumulative, length * k / steps));
+        intermediates_.push_back(steps == 0 ? polyline.back()
+                                            : pointAtArcLength(polyline, cumulative, length * k / steps));
 }
 
 std::size_t Region::stepsFor(double length, double spacing)
