@@ -1,0 +1,273 @@
+// CDR-RRT: solves narrow-passage scenarios with validated plans, is deterministic for a seed, advances
+// composite regions in lockstep, never re-proposes a failed composite edge, and epsilon = 1 never samples
+// a region.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/CDRRRT.h"
+#include "ompl_cdr/planners/CompositeRegion.h"
+#include "ompl_cdr/planners/CompositeSkeleton.h"
+#include "ompl_cdr/planners/SkeletonRoadmap.h"
+
+namespace
+{
+using ompl_cdr::planners::CDRRRT;
+using ompl_cdr::planners::CompositeRegion;
+using ompl_cdr::planners::CompositeSkeleton;
+using ompl_cdr::planners::SkeletonRoadmap;
+
+std::string scenarioPath(const std::string& name)
+{
+    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+struct PlanRun
+{
+    bool solved{false};
+    bool valid{false};
+    std::string violation;
+    std::vector<std::vector<double>> states;
+    std::uint64_t regionSamples{0};
+    std::uint64_t iterations{0};
+};
+
+PlanRun plan(const std::string& scenario, std::optional<int> robots, std::uint32_t seed, double seconds,
+         double explore = -1.0, std::uint64_t maxIterations = 0)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto problem = ompl_cdr::ProblemFactory::fromFile(scenarioPath(scenario), robots);
+    auto planner = CDRRRT::forProblem(*problem);
+    planner->setSeed(seed);
+    if (explore >= 0.0)
+        planner->setExplore(explore);
+    auto& ss = *problem->setup();
+    ss.setPlanner(planner);
+    ss.setup();
+    ompl::base::PlannerStatus status;
+    if (maxIterations > 0)
+        status = planner->solve(
+            ompl::base::PlannerTerminationCondition([&] { return planner->iterations() >= maxIterations; }));
+    else
+        status = ss.solve(seconds);
+    PlanRun run;
+    run.regionSamples = planner->regionSamples();
+    run.iterations = planner->iterations();
+    run.solved = status == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    if (!run.solved)
+        return run;
+    auto& path = *ss.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    const auto violation = problem->validator().firstViolation(problem->makePlan(path));
+    run.valid = !violation;
+    if (violation)
+        run.violation = violation->describe();
+    const auto& space = problem->spaceInformation()->getStateSpace();
+    for (std::size_t i = 0; i < path.getStateCount(); ++i)
+    {
+        std::vector<double> values;
+        space->copyToReals(values, path.getState(i));
+        run.states.push_back(values);
+    }
+    return run;
+}
+
+bool haveScenarios()
+{
+    return std::filesystem::exists(scenarioPath("inlet")) &&
+           std::filesystem::exists(scenarioPath("hallway_cross"));
+}
+}  // namespace
+
+TEST(CDRRRT, SolvesInletWithValidPlan)
+{
+    if (!haveScenarios())
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    const PlanRun run = plan("inlet", std::nullopt, 1, 30.0);
+    ASSERT_TRUE(run.solved);
+    EXPECT_TRUE(run.valid) << run.violation;
+}
+
+TEST(CDRRRT, SolvesHallwayCrossWithFourRobots)
+{
+    if (!haveScenarios())
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    for (std::uint32_t seed : {1u, 2u})
+    {
+        const PlanRun run = plan("hallway_cross", 4, seed, 30.0);
+        ASSERT_TRUE(run.solved) << "seed " << seed;
+        EXPECT_TRUE(run.valid) << "seed " << seed << ": " << run.violation;
+    }
+}
+
+TEST(CDRRRT, SameSeedSamePlan)
+{
+    if (!haveScenarios())
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    const PlanRun a = plan("hallway_cross", 4, 7, 30.0);
+    const PlanRun b = plan("hallway_cross", 4, 7, 30.0);
+    ASSERT_TRUE(a.solved);
+    ASSERT_TRUE(b.solved);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.states, b.states);
+}
+
+TEST(CDRRRT, ExploreOneNeverSamplesARegion)
+{
+    if (!haveScenarios())
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    const PlanRun whole = plan("inlet", std::nullopt, 3, 0.0, 1.0, 500);
+    EXPECT_EQ(whole.regionSamples, 0u);
+    EXPECT_GT(whole.iterations, 0u);
+    // The counter does count: with epsilon = 0 every guided iteration samples a region.
+    const PlanRun guided = plan("inlet", std::nullopt, 3, 0.0, 0.0, 20);
+    EXPECT_GT(guided.regionSamples, 0u);
+}
+
+// The paper's Fig. "adv": two point robots on 1D skeletons. Both regions advance by the same number of
+// intermediates and stop at the first one whose region no longer contains q_new.
+TEST(CompositeRegion, AdvancesInLockstepUntilQNewIsLeftBehind)
+{
+    const double r = 0.05;
+    // Robot 0 travels 4 m along x, robot 1 2 m along y: 4 pieces each (spacing 1), so robot 1's
+    // intermediates are half as far apart.
+    CompositeRegion region({{{0, 0, 0}, {4, 0, 0}}, {{0, 0, 0}, {0, 2, 0}}}, {r, r}, 2.0, 1.0);
+    ASSERT_EQ(region.steps(), 4u);
+    EXPECT_DOUBLE_EQ(region.center(1).y(), 0.0);
+
+    // q_new at both robots' first intermediates (within the reach R - r = r): one step, then left behind.
+    std::vector<Eigen::Vector3d> q = {{0.02, 0, 0}, {0, 0.01, 0}};
+    EXPECT_EQ(region.advancePast(q), 1u);
+    EXPECT_EQ(region.region(0).index(), region.region(1).index());
+    EXPECT_DOUBLE_EQ(region.center(0).x(), 1.0);
+    EXPECT_DOUBLE_EQ(region.center(1).y(), 0.5);
+    EXPECT_FALSE(region.containsAll(q));
+
+    // Only robot 0 has reached its second intermediate: the composite region does not contain q_new.
+    q = {{1.0, 0, 0}, {0, 0.2, 0}};
+    EXPECT_EQ(region.advancePast(q), 0u);
+    EXPECT_EQ(region.index(), 1u);
+
+    // Both there: one more step, and both regions move on together.
+    q = {{1.01, 0, 0}, {0, 0.49, 0}};
+    EXPECT_EQ(region.advancePast(q), 1u);
+    EXPECT_EQ(region.region(0).index(), 2u);
+    EXPECT_EQ(region.region(1).index(), 2u);
+    EXPECT_DOUBLE_EQ(region.center(0).x(), 2.0);
+    EXPECT_DOUBLE_EQ(region.center(1).y(), 1.0);
+
+    // At the end the region stays at its last intermediate.
+    q = {{2.0, 0, 0}, {0, 1.0, 0}};
+    EXPECT_EQ(region.advancePast(q), 1u);
+    q = {{3.0, 0, 0}, {0, 1.5, 0}};
+    EXPECT_EQ(region.advancePast(q), 1u);
+    q = {{4.0, 0, 0}, {0, 2.0, 0}};
+    EXPECT_EQ(region.advancePast(q), 0u);
+    EXPECT_TRUE(region.atEnd());
+    EXPECT_TRUE(region.containsAll(q));
+}
+
+TEST(CompositeRegion, SamplesInsideTheAcceptedBall)
+{
+    CompositeRegion region({{{0, 0, 0}, {1, 0, 0}}}, {0.1}, 2.5, 0.5);
+    ompl::RNG rng(5);
+    for (int k = 0; k < 200; ++k)
+    {
+        const Eigen::Vector3d p = region.sample(0, rng, 2);
+        EXPECT_TRUE(region.contains(0, p));
+        EXPECT_EQ(p.z(), 0.0);
+    }
+}
+
+namespace
+{
+/// A square ring of side 2 (corridor 0.5 wide around a block): two ways from a corner to the opposite one.
+ompl_cdr::skeleton::Skeleton squareRing()
+{
+    ompl_cdr::skeleton::Skeleton s;
+    const Eigen::Vector3d c[4] = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
+    for (const auto& p : c)
+        s.addVertex(p, 0.25);
+    for (int i = 0; i < 4; ++i)
+        s.addEdge(i, (i + 1) % 4, {c[i], c[(i + 1) % 4]}, {0.25, 0.25});
+    return s;
+}
+}  // namespace
+
+TEST(SkeletonRoadmap, SplitsAtStartsAndSubdivides)
+{
+    const auto skel = squareRing();
+    SkeletonRoadmap roadmap(skel, {{1.0, 0.0, 0}, {0, 0, 0}}, {{1.0, 2.0, 0}, {2, 2, 0}}, {0.15, 0.15});
+    // Starts on the skeleton become roadmap vertices at the start.
+    EXPECT_LT((roadmap.position(roadmap.startVertex(0)) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-9);
+    EXPECT_LT((roadmap.position(roadmap.goalVertex(1)) - Eigen::Vector3d(2, 2, 0)).norm(), 1e-9);
+    // Pieces are longer than a diameter (robots on neighbouring vertices never touch) and at most twice
+    // the spacing (1.5 x diameter).
+    for (std::size_t e = 0; e < roadmap.numEdges(); ++e)
+    {
+        EXPECT_GE(roadmap.length(e), 1.05 * 0.3 - 1e-9);
+        EXPECT_LE(roadmap.length(e), 2.0 * roadmap.spacing() + 1e-9);
+        // One robot at a time (the corridor is 0.5 wide, two robots need 0.6).
+        EXPECT_DOUBLE_EQ(roadmap.graph()->edgeCapacity(e), 0.3);
+    }
+}
+
+TEST(CompositeSkeleton, FailedEdgeIsNotProposedAgain)
+{
+    const auto skel = squareRing();
+    auto roadmap = std::make_shared<SkeletonRoadmap>(skel, std::vector<Eigen::Vector3d>{{0, 0, 0}, {2, 0, 0}},
+                                                     std::vector<Eigen::Vector3d>{{2, 2, 0}, {0, 2, 0}},
+                                                     std::vector<double>{0.15, 0.15});
+    CompositeSkeleton composite(roadmap, {0.15, 0.15}, "CBS");
+    const auto never = [] { return false; };
+    ASSERT_EQ(composite.grow(composite.startVertex(), never), CompositeSkeleton::GrowStatus::Grown);
+
+    std::vector<std::pair<std::vector<ompl_cdr::mapf::VertexId>, std::vector<ompl_cdr::mapf::VertexId>>>
+        failed;
+    for (int round = 0; round < 3; ++round)
+    {
+        ASSERT_TRUE(composite.hasEdge());
+        const auto& front = composite.front();
+        failed.emplace_back(composite.tuple(front.source), composite.tuple(front.target));
+        const auto status = composite.failFront(never);
+        ASSERT_EQ(status, CompositeSkeleton::GrowStatus::Grown) << "round " << round;
+        EXPECT_EQ(composite.failedEdges(), static_cast<std::uint64_t>(round + 1));
+        // No edge of the new MAPF solution makes a forbidden joint step.
+        for (const auto& e : composite.queue())
+            for (const auto& [from, to] : failed)
+                EXPECT_FALSE(composite.tuple(e.source) == from && composite.tuple(e.target) == to)
+                    << "round " << round << ": a failed composite edge came back";
+    }
+    EXPECT_EQ(composite.constraints().jointMoves.size(), 3u);
+}
+
+TEST(CompositeSkeleton, BacktracksAfterTooManyFailedEdges)
+{
+    const auto skel = squareRing();
+    auto roadmap =
+        std::make_shared<SkeletonRoadmap>(skel, std::vector<Eigen::Vector3d>{{0, 0, 0}},
+                                          std::vector<Eigen::Vector3d>{{2, 2, 0}}, std::vector<double>{0.15});
+    CompositeSkeleton composite(roadmap, {0.15}, "PBS");
+    composite.setMaxEdges(1);
+    const auto never = [] { return false; };
+    ASSERT_EQ(composite.grow(composite.startVertex(), never), CompositeSkeleton::GrowStatus::Grown);
+    // Walk one edge forward, then fail twice from the second vertex: it gets forbidden and growth
+    // goes back to the start.
+    const std::size_t start = composite.front().source;
+    composite.pop();
+    ASSERT_TRUE(composite.hasEdge());
+    const std::size_t second = composite.front().source;
+    ASSERT_NE(second, start);
+    composite.failFront(never);
+    EXPECT_EQ(composite.backtracks(), 0u);
+    EXPECT_EQ(composite.growthVertex(), second);
+    composite.failFront(never);
+    EXPECT_EQ(composite.backtracks(), 1u);
+    EXPECT_EQ(composite.growthVertex(), start);
+    EXPECT_EQ(composite.constraints().jointPositions.size(), 1u);
+}
