@@ -5,6 +5,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <stdexcept>
 
+#include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/DRRRT.h"
 
 namespace og = ompl::geometric;
@@ -30,6 +31,8 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("PRM", "Composite PRM",
                 [](const MultiRobotProblem& p) { return std::make_shared<og::PRM>(p.spaceInformation()); });
     factory.add("DRRRT", "DR-RRT", &DRRRT::forProblem);
+    factory.add("CDRRRT", "CDR-RRT",
+                [](const MultiRobotProblem& p) { return planners::CDRRRT::forProblem(p); });
 }
 }  // namespace
 
