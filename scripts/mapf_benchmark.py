@@ -53,6 +53,8 @@ def parse_args():
     p.add_argument("--seed", type=int, default=1, help="passed to mapf_solve (the solvers are deterministic)")
     p.add_argument("--out", help="write the Markdown report here (default: stdout)")
     p.add_argument("--raw", help="append every JSON record to this file")
+    p.add_argument("--from-raw", help="build the tables from the records of an earlier --raw file instead of "
+                                      "running mapf_solve (same arguments otherwise)")
     return p.parse_args()
 
 
@@ -60,9 +62,22 @@ class Runner:
     def __init__(self, args):
         self.args = args
         self.raw = open(args.raw, "a") if args.raw else None
+        self.recorded = {}
+        if args.from_raw:
+            with open(args.from_raw) as f:
+                for line in f:
+                    r = json.loads(line)
+                    self.recorded.setdefault((r["map"], r["scen"], r["k"], r["solver"], r["variant"]), r)
+        self.records = []
 
     def run(self, map_name, scen, k, solver, extra=()):
         a = self.args
+        if a.from_raw:
+            key = (map_name, scen, k, solver, " ".join(extra) or "full")
+            if key not in self.recorded:
+                sys.exit("mapf_benchmark: %s has no record %s" % (a.from_raw, key))
+            self.records.append(self.recorded[key])
+            return self.recorded[key]
         base = os.path.join(a.data, map_name)
         cmd = [a.bin, "--map", os.path.join(base, map_name + ".map"),
                "--scen", os.path.join(base, "%s-random-%d.scen" % (map_name, scen)),
@@ -82,6 +97,7 @@ class Runner:
             self.raw.flush()
         sys.stderr.write("%-24s scen %d k %3d %s %-14s %-11s %7.3f s\n" % (
             map_name, scen, k, solver, record["variant"], record["status"], record["runtime_s"]))
+        self.records.append(record)
         return record
 
 
@@ -129,6 +145,30 @@ def counts(runner, maps, solvers, scens, ks):
     return out
 
 
+def quality(runner, maps):
+    """PBS against the CBS optimum wherever both solved, and PBS against the bound at the largest k."""
+    full = {}
+    for r in runner.records:
+        if r["variant"] == "full":
+            full[(r["map"], r["scen"], r["k"], r["solver"])] = r
+    out = ["### PBS solution quality (from the runs above)", "",
+           "| map | instances both solved | PBS soc / CBS optimum: mean | max | PBS soc / bound at the largest k: "
+           "min | max | PBS cpu (s) at the largest k: max |",
+           "|---|---|---|---|---|---|---|"]
+    kmax = max(k for (_, _, k, _) in full) if full else 0
+    for m in maps:
+        ratios = [full[(m, s, k, "pbs")]["soc"] / full[(m, s, k, "cbs")]["soc"]
+                  for (mm, s, k, solver) in full if mm == m and solver == "cbs"
+                  and (m, s, k, "pbs") in full and full[(m, s, k, "pbs")]["solved"] and full[(m, s, k, "cbs")]["solved"]]
+        top = [full[key] for key in full if key[0] == m and key[2] == kmax and key[3] == "pbs" and full[key]["solved"]]
+        bounds = [r["soc"] / r["lower_bound"] for r in top if r["lower_bound"] > 0]
+        out.append("| %s | %d | %s | %s | %s | %s | %s |" % (
+            m, len(ratios), "%.4f" % (sum(ratios) / len(ratios)) if ratios else "-",
+            "%.4f" % max(ratios) if ratios else "-", "%.4f" % min(bounds) if bounds else "-",
+            "%.4f" % max(bounds) if bounds else "-", "%.3f" % max(r["cpu_s"] for r in top) if top else "-"))
+    return out
+
+
 def ablation(runner):
     out = ["### CBS improvements (each switched off in turn; time limit %g s)" % runner.args.time, "",
            "| map | scen | agents | variant | status | soc | high-level expanded | runtime (s) |",
@@ -159,6 +199,7 @@ def main():
     if not args.no_counts:
         lines += counts(runner, maps, args.solvers.split(","), [int(s) for s in args.scens.split(",")],
                         [int(k) for k in args.ks.split(",")]) + [""]
+        lines += quality(runner, maps) + [""]
     if args.ablation:
         lines += ablation(runner) + [""]
     text = "\n".join(lines)
