@@ -158,8 +158,7 @@ int main(int argc, char** argv)
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     std::mt19937 rng(static_cast<std::uint32_t>(seed));
-    JsonObject out;
-    std::vector<std::string> rows;
+    std::vector<JsonObject> rows;
     std::cout << std::fixed << std::setprecision(2);
     std::cout << "robots  obstacles  hash_us  per_robot_us  all_pairs_us  si_isValid_us\n";
     for (int n : sizes)
@@ -208,16 +207,13 @@ int main(int argc, char** argv)
         JsonObject row;
         row.add("robots", n).add("obstacles", static_cast<unsigned long>(c.obstacleObjectCount()));
         row.add("hash_us", hash).add("all_pairs_us", pairs).add("ompl_is_valid_us", viaOmpl);
-        rows.push_back(row.str());
+        rows.push_back(row);
     }
     if (cli.flag("json"))
     {
-        std::string list = "[";
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            list += (i ? "," : "") + rows[i];
-        std::cout << "{\"states\":" << states << ",\"repeats\":" << repeats
-                  << ",\"density\":" << JsonObject::number(density) << ",\"results\":" << list << "]}"
-                  << std::endl;
+        JsonObject out;
+        out.add("states", states).add("repeats", repeats).add("density", density).add("results", rows);
+        std::cout << out.str() << std::endl;
     }
     return 0;
 }

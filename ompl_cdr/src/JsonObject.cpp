@@ -107,6 +107,13 @@ JsonObject& JsonObject::add(const std::string& key, const std::vector<std::strin
         list += (i ? "," : "") + quote(value[i]);
     return raw(key, list + "]");
 }
+JsonObject& JsonObject::add(const std::string& key, const std::vector<JsonObject>& value)
+{
+    std::string list = "[";
+    for (std::size_t i = 0; i < value.size(); ++i)
+        list += (i ? "," : "") + value[i].str();
+    return raw(key, list + "]");
+}
 JsonObject& JsonObject::addOptional(const std::string& key, const std::optional<std::string>& value)
 {
     return value ? add(key, *value) : addNull(key);

@@ -83,9 +83,11 @@ TEST(FoundationJson, OneLineEscapedOrdered)
     JsonObject o;
     o.add("name", "x\ny").add("n", 3).add("ok", true).add("t", 0.1).add("inf", std::nan("")).add("v", inner);
     o.addOptional("none", std::optional<double>{});
+    o.add("rows", std::vector<JsonObject>{inner, JsonObject().add("n", 1)});
     EXPECT_EQ(o.str(),
               "{\"name\":\"x\\ny\",\"n\":3,\"ok\":true,\"t\":0.1,\"inf\":null,"
-              "\"v\":{\"kind\":\"robot_contact\",\"robots\":[\"a\",\"b\\\"c\"]},\"none\":null}");
+              "\"v\":{\"kind\":\"robot_contact\",\"robots\":[\"a\",\"b\\\"c\"]},\"none\":null,"
+              "\"rows\":[{\"kind\":\"robot_contact\",\"robots\":[\"a\",\"b\\\"c\"]},{\"n\":1}]}");
     for (double x : {1.0 / 3.0, 0.1, 1e-300, 123456789.125, -2.5})
         EXPECT_EQ(std::stod(JsonObject::number(x)), x);
     EXPECT_EQ(JsonObject::number(0.5), "0.5");

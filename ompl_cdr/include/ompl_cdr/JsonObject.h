@@ -24,6 +24,8 @@ public:
     JsonObject& add(const std::string& key, const JsonObject& value);
     /// \brief A list of strings.
     JsonObject& add(const std::string& key, const std::vector<std::string>& value);
+    /// \brief A list of objects.
+    JsonObject& add(const std::string& key, const std::vector<JsonObject>& value);
     /// \brief The value, or null when empty.
     JsonObject& addOptional(const std::string& key, const std::optional<std::string>& value);
     JsonObject& addOptional(const std::string& key, const std::optional<double>& value);
