@@ -19,6 +19,13 @@ void CommandLine::addOption(const std::string& name, const std::string& valueNam
     specs_[name] = Spec{valueName, help, std::move(defaultValue), false, required};
 }
 
+void CommandLine::addRepeatable(const std::string& name, const std::string& valueName,
+                                const std::string& help, bool required)
+{
+    order_.push_back(name);
+    specs_[name] = Spec{valueName, help, std::nullopt, false, required, true};
+}
+
 void CommandLine::addFlag(const std::string& name, const std::string& help)
 {
     order_.push_back(name);
@@ -55,7 +62,7 @@ void CommandLine::parse(int argc, const char* const* argv)
         auto it = specs_.find(name);
         if (it == specs_.end())
             throw UsageError("unknown option --" + name);
-        if (values_.count(name))
+        if (values_.count(name) && !it->second.repeatable)
             throw UsageError("option --" + name + " given twice");
         if (it->second.isFlag)
         {
@@ -74,6 +81,8 @@ void CommandLine::parse(int argc, const char* const* argv)
         }
         if (values_[name].empty())
             throw UsageError("option --" + name + " needs a non-empty value");
+        if (it->second.repeatable)
+            repeatedValues_[name].push_back(values_[name]);
     }
     if (help_)
         return;
@@ -90,7 +99,7 @@ std::string CommandLine::usage() const
     {
         const Spec& s = specs_.at(name);
         const std::string item = "--" + name + (s.isFlag ? "" : " " + s.valueName);
-        out << " " << (s.required ? item : "[" + item + "]");
+        out << " " << (s.required ? item : "[" + item + "]") << (s.repeatable ? "..." : "");
     }
     out << "\n\n" << summary_ << "\n\nOptions:\n";
     for (const auto& name : order_)
@@ -104,6 +113,8 @@ std::string CommandLine::usage() const
         out << left << s.help;
         if (s.defaultValue)
             out << " (default: " << *s.defaultValue << ")";
+        if (s.repeatable)
+            out << " (repeatable)";
         out << "\n";
     }
     out << "  --help                    Show this help and exit.\n";
@@ -166,6 +177,14 @@ long long CommandLine::toInt(const std::string& name, const std::string& text, l
 long long CommandLine::getInt(const std::string& name, long long lo, long long hi) const
 {
     return toInt(name, get(name), lo, hi);
+}
+
+std::vector<std::string> CommandLine::getAll(const std::string& name) const
+{
+    if (!spec(name).repeatable)
+        throw std::logic_error("CommandLine: --" + name + " is not repeatable");
+    auto it = repeatedValues_.find(name);
+    return it == repeatedValues_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::vector<long long> CommandLine::getIntList(const std::string& name, long long lo, long long hi) const

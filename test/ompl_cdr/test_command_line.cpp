@@ -76,6 +76,28 @@ TEST(FoundationCommandLine, RejectsBadInput)
     EXPECT_NE(errorOf({"--scenario", "a", "--json=1"}).find("no value"), std::string::npos);
 }
 
+TEST(FoundationCommandLine, RepeatableOptionKeepsEveryValueInOrder)
+{
+    CommandLine cli("prog", "summary");
+    cli.addRepeatable("config", "SPEC", "a configuration", true);
+    cli.addOption("seed", "K", "seed", "1");
+    const char* args[] = {"prog", "--config", "a:x=1", "--config=b", "--seed", "3"};
+    cli.parse(6, args);
+    EXPECT_EQ(cli.getAll("config"), (std::vector<std::string>{"a:x=1", "b"}));
+    EXPECT_NE(cli.usage().find("--config SPEC..."), std::string::npos);
+
+    CommandLine missing("prog", "summary");
+    missing.addRepeatable("config", "SPEC", "a configuration", true);
+    const char* none[] = {"prog"};
+    EXPECT_THROW(missing.parse(1, none), UsageError);
+    // Only options declared repeatable may repeat.
+    CommandLine twice("prog", "summary");
+    twice.addRepeatable("config", "SPEC", "a configuration");
+    twice.addOption("seed", "K", "seed");
+    const char* seeds[] = {"prog", "--seed", "1", "--seed", "2"};
+    EXPECT_THROW(twice.parse(5, seeds), UsageError);
+}
+
 TEST(FoundationJson, OneLineEscapedOrdered)
 {
     JsonObject inner;

@@ -25,6 +25,9 @@ public:
     /// \brief An option taking a value, e.g. `--time 30`. \a defaultValue is shown in --help.
     void addOption(const std::string& name, const std::string& valueName, const std::string& help,
                    std::optional<std::string> defaultValue = std::nullopt, bool required = false);
+    /// \brief An option that may be given several times, e.g. `--config A --config B`; read with getAll().
+    void addRepeatable(const std::string& name, const std::string& valueName, const std::string& help,
+                       bool required = false);
     /// \brief A boolean flag, e.g. `--json`.
     void addFlag(const std::string& name, const std::string& help);
 
@@ -45,6 +48,8 @@ public:
     double getDouble(const std::string& name, double lo, double hi) const;
     /// \brief The value as an integer in [\a lo, \a hi]; throws UsageError naming the option otherwise.
     long long getInt(const std::string& name, long long lo, long long hi) const;
+    /// \brief Every value of a repeatable option, in the order given.
+    std::vector<std::string> getAll(const std::string& name) const;
     /// \brief The value split at commas (empty items are an error).
     std::vector<std::string> getList(const std::string& name) const;
     /// \brief The value split at commas, each an integer in [\a lo, \a hi].
@@ -58,6 +63,7 @@ private:
         std::optional<std::string> defaultValue;
         bool isFlag{false};
         bool required{false};
+        bool repeatable{false};
     };
     const Spec& spec(const std::string& name) const;
     static long long toInt(const std::string& name, const std::string& text, long long lo, long long hi);
@@ -66,7 +72,8 @@ private:
     std::string summary_;
     std::vector<std::string> order_;
     std::map<std::string, Spec> specs_;
-    std::map<std::string, std::string> values_;
+    std::map<std::string, std::string> values_;  // the last value of a repeatable option
+    std::map<std::string, std::vector<std::string>> repeatedValues_;
     bool help_{false};
 };
 }  // namespace ompl_cdr
