@@ -1,143 +1,74 @@
 // cdr_skeleton: computes (or loads) a scenario's workspace skeleton and reports, draws and saves it.
-#include <cstdio>
-#include <cstdlib>
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
 #include "ompl_cdr/skeleton/SkeletonIO.h"
 #include "ompl_cdr/skeleton/SkeletonSvg.h"
 
-namespace
-{
-const char* kUsage =
-    "Usage: cdr_skeleton --scenario FILE [--robots N] [--svg FILE] [--out FILE] [--min-width W]\n"
-    "                    [--compute] [--json]\n"
-    "Computes the workspace skeleton of a scenario (2D medial axis, or 3D mean-curvature skeleton in a\n"
-    "build with CGAL), or loads the scenario's precomputed skeleton file.\n"
-    "  --scenario FILE  scenario YAML (required)\n"
-    "  --robots N       team size for a scenario family (the family's default otherwise)\n"
-    "  --svg FILE       draw the workspace, the robots and the skeleton coloured by width\n"
-    "  --out FILE       save the skeleton in the text format of docs/skeleton.md\n"
-    "  --min-width W    remove the parts of edges narrower than W metres\n"
-    "  --compute        compute even if the scenario ships a skeleton file\n"
-    "  --json           print one JSON object as the last line\n"
-    "Exit codes: 0 ok, 2 bad input.\n";
-
-std::string jsonString(const std::string& s)
-{
-    std::string out = "\"";
-    for (char c : s)
-    {
-        if (c == '"' || c == '\\')
-            out += '\\', out += c;
-        else if (static_cast<unsigned char>(c) < 0x20)
-        {
-            char buffer[8];
-            std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
-            out += buffer;
-        }
-        else
-            out += c;
-    }
-    return out + "\"";
-}
-
-std::string number(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
-int badInput(const std::string& message)
-{
-    std::cerr << "cdr_skeleton: " << message << "\n";
-    return 2;
-}
-}  // namespace
+using namespace ompl_cdr;
 
 int main(int argc, char** argv)
 {
-    std::string scenarioFile, svgFile, outFile;
+    CommandLine cli("cdr_skeleton",
+                    "Computes the workspace skeleton of a scenario (2D medial axis, or 3D mean-curvature "
+                    "skeleton in a build with CGAL), or loads the scenario's precomputed skeleton file.\n"
+                    "Exit code: 0 ok, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    cli.addOption("svg", "FILE", "draw the workspace, the robots and the skeleton coloured by width");
+    cli.addOption("out", "FILE", "save the skeleton in the text format of docs/skeleton.md");
+    cli.addOption("min-width", "METRES", "remove the parts of edges narrower than this", "0");
+    cli.addFlag("compute", "compute even if the scenario ships a skeleton file");
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
+
     std::optional<int> robots;
-    bool json = false;
-    ompl_cdr::WorkspaceSkeletonOptions options;
-    for (int i = 1; i < argc; ++i)
+    WorkspaceSkeletonOptions options;
+    try
     {
-        const std::string arg = argv[i];
-        auto value = [&]() -> std::optional<std::string>
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
         {
-            if (i + 1 >= argc)
-                return std::nullopt;
-            return std::string(argv[++i]);
-        };
-        if (arg == "--help" || arg == "-h")
-        {
-            std::cout << kUsage;
+            std::cout << cli.usage();
             return 0;
         }
-        else if (arg == "--json")
-            json = true;
-        else if (arg == "--compute")
-            options.usePrecomputed = false;
-        else if (arg == "--scenario" || arg == "--svg" || arg == "--out" || arg == "--robots" ||
-                 arg == "--min-width")
-        {
-            const auto v = value();
-            if (!v)
-                return badInput(arg + " needs a value\n" + kUsage);
-            if (arg == "--scenario")
-                scenarioFile = *v;
-            else if (arg == "--svg")
-                svgFile = *v;
-            else if (arg == "--out")
-                outFile = *v;
-            else
-            {
-                char* end = nullptr;
-                const double x = std::strtod(v->c_str(), &end);
-                if (end == v->c_str() || *end != '\0')
-                    return badInput(arg + ": '" + *v + "' is not a number");
-                if (arg == "--robots")
-                {
-                    if (x < 1 || x != static_cast<int>(x))
-                        return badInput("--robots: '" + *v + "' is not a positive integer");
-                    robots = static_cast<int>(x);
-                }
-                else
-                {
-                    if (!(x >= 0.0))
-                        return badInput("--min-width: must not be negative");
-                    options.minWidth = x;
-                }
-            }
-        }
-        else
-            return badInput("unknown argument '" + arg + "'\n" + kUsage);
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        options.minWidth = cli.getDouble("min-width", 0.0, 1e6);
+        options.usePrecomputed = !cli.flag("compute");
     }
-    if (scenarioFile.empty())
-        return badInput(std::string("--scenario is required\n") + kUsage);
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_skeleton: " << e.what() << "\n(see cdr_skeleton --help)\n";
+        return 2;
+    }
+    const std::string scenarioFile = cli.get("scenario");
+    const std::string svgFile = cli.has("svg") ? cli.get("svg") : "";
+    const std::string outFile = cli.has("out") ? cli.get("out") : "";
 
-    ompl_cdr::Scenario scenario;
-    ompl_cdr::WorkspaceSkeletonInfo info;
+    Scenario scenario;
+    WorkspaceSkeletonInfo info;
     ompl_cdr::skeleton::Skeleton skeleton;
     try
     {
-        scenario = ompl_cdr::loadScenario(scenarioFile, robots);
-        skeleton = ompl_cdr::workspaceSkeleton(scenario, options, &info);
+        scenario = loadScenario(scenarioFile, robots);
+        skeleton = workspaceSkeleton(scenario, options, &info);
     }
-    catch (const ompl_cdr::ScenarioError& e)
+    catch (const ScenarioError& e)  // already names the file and field
     {
-        return badInput(e.what());
+        std::cerr << "cdr_skeleton: " << e.what() << "\n";
+        return 2;
     }
     catch (const std::exception& e)
     {
-        return badInput(scenarioFile + ": " + e.what());
+        std::cerr << "cdr_skeleton: " << scenarioFile << ": " << e.what() << "\n";
+        return 2;
     }
 
     try
@@ -149,7 +80,7 @@ int main(int argc, char** argv)
             ompl_cdr::skeleton::SkeletonSvgOptions svg;
             svg.title = scenario.name + " skeleton";
             double diameter = 0.0;
-            for (const ompl_cdr::Robot& r : scenario.robots)
+            for (const Robot& r : scenario.robots)
             {
                 const double radius = r.geometry.boundingRadius(scenario.dimension);
                 diameter = std::max(diameter, 2 * radius);
@@ -162,34 +93,37 @@ int main(int argc, char** argv)
     }
     catch (const std::exception& e)
     {
-        return badInput(e.what());
+        std::cerr << "cdr_skeleton: " << e.what() << "\n";
+        return 2;
     }
 
     std::cout << "scenario " << scenario.name << " (" << scenario.file << "), " << scenario.robots.size()
               << " robots, " << scenario.dimension << "D\n";
-    std::cout << "skeleton from " << ompl_cdr::toString(info.source)
-              << (info.file.empty() ? "" : " " + info.file) << " in " << number(info.seconds)
-              << " s: " << skeleton.numVertices() << " vertices, " << skeleton.numEdges() << " edges, "
-              << skeleton.numComponents() << " components, cycle rank " << skeleton.cycleRank() << ", width "
-              << number(skeleton.minWidth()) << " .. " << number(skeleton.maxWidth()) << " m, length "
-              << number(skeleton.totalLength()) << " m\n";
+    // The stream's default 6 significant digits are what a reader wants here; --json has them all.
+    std::cout << "skeleton from " << toString(info.source) << (info.file.empty() ? "" : " " + info.file)
+              << " in " << info.seconds << " s: " << skeleton.numVertices() << " vertices, "
+              << skeleton.numEdges() << " edges, " << skeleton.numComponents() << " components, cycle rank "
+              << skeleton.cycleRank() << ", width " << skeleton.minWidth() << " .. " << skeleton.maxWidth()
+              << " m, length " << skeleton.totalLength() << " m\n";
     if (!outFile.empty())
         std::cout << "saved " << outFile << "\n";
     if (!svgFile.empty())
         std::cout << "drew " << svgFile << "\n";
-    if (json)
+    if (cli.flag("json"))
     {
-        std::ostringstream j;
-        j << "{\"scenario\":" << jsonString(scenario.name) << ",\"file\":" << jsonString(scenario.file)
-          << ",\"robots\":" << scenario.robots.size() << ",\"dimension\":" << scenario.dimension
-          << ",\"source\":" << jsonString(ompl_cdr::toString(info.source))
-          << ",\"vertices\":" << skeleton.numVertices() << ",\"edges\":" << skeleton.numEdges()
-          << ",\"components\":" << skeleton.numComponents() << ",\"cycle_rank\":" << skeleton.cycleRank()
-          << ",\"min_width\":" << number(skeleton.minWidth())
-          << ",\"max_width\":" << number(skeleton.maxWidth())
-          << ",\"total_length\":" << number(skeleton.totalLength())
-          << ",\"build_time_s\":" << number(info.seconds) << "}";
-        std::cout << j.str() << std::endl;
+        JsonObject out;
+        out.add("scenario", scenario.name).add("file", scenario.file);
+        out.add("robots", scenario.robots.size()).add("dimension", scenario.dimension);
+        out.add("source", toString(info.source));
+        out.add("vertices", skeleton.numVertices())
+            .add("edges", skeleton.numEdges())
+            .add("components", skeleton.numComponents())
+            .add("cycle_rank", static_cast<long long>(skeleton.cycleRank()));
+        out.add("min_width", skeleton.minWidth())
+            .add("max_width", skeleton.maxWidth())
+            .add("total_length", skeleton.totalLength())
+            .add("build_time_s", info.seconds);
+        std::cout << out.str() << std::endl;
     }
     return 0;
 }
