@@ -1,111 +1,67 @@
 // cdr_skeleton_bench: times the 2D medial-axis skeleton of scenarios (compute only, after loading).
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <ctime>
 #include <exception>
 #include <iostream>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/skeleton/MedialAxis2D.h"
 
-namespace
-{
-const char* kUsage =
-    "Usage: cdr_skeleton_bench --scenario FILE [--robots N[,N...]] [--repeat K] [--json]\n"
-    "Times MedialAxis2D on the scenario's workspace (2D only), K runs per team size after one warm-up run,\n"
-    "and reports the median, minimum and maximum wall time with the split into obstacle union, Voronoi\n"
-    "construction and graph work (of the median run), and the median process CPU time.\n"
-    "  --scenario FILE   scenario YAML (required)\n"
-    "  --robots LIST     comma-separated team sizes (the family's default otherwise)\n"
-    "  --repeat K        timed runs per team size (default 20)\n"
-    "  --json            print one JSON object as the last line\n"
-    "Exit codes: 0 ok, 2 bad input.\n";
-
-int badInput(const std::string& message)
-{
-    std::cerr << "cdr_skeleton_bench: " << message << "\n";
-    return 2;
-}
-
-std::string number(double v)
-{
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%.6g", v);
-    return buffer;
-}
-
-bool parsePositive(const std::string& text, int& value)
-{
-    char* end = nullptr;
-    const long v = std::strtol(text.c_str(), &end, 10);
-    if (end == text.c_str() || *end != '\0' || v < 1 || v > 1000000)
-        return false;
-    value = static_cast<int>(v);
-    return true;
-}
-}  // namespace
-
 int main(int argc, char** argv)
 {
-    std::string scenarioFile;
+    using namespace ompl_cdr;
+    CommandLine cli(
+        "cdr_skeleton_bench",
+        "Times MedialAxis2D on the scenario's workspace (2D only), K runs per team size after one "
+        "warm-up run, and reports the median, minimum and maximum wall time with the split into "
+        "obstacle union, Voronoi construction and graph work (of the median run), and the median "
+        "process CPU time.\nExit code: 0 ok, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N,N,...", "team sizes (default: the family's default)");
+    cli.addOption("repeat", "K", "timed runs per team size", "20");
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
     std::vector<std::optional<int>> teams;
-    int repeat = 20;
-    bool json = false;
-    for (int i = 1; i < argc; ++i)
+    int repeat = 0;
+    try
     {
-        const std::string arg = argv[i];
-        if (arg == "--help" || arg == "-h")
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
         {
-            std::cout << kUsage;
+            std::cout << cli.usage();
             return 0;
         }
-        if (arg == "--json")
-        {
-            json = true;
-            continue;
-        }
-        if (arg != "--scenario" && arg != "--robots" && arg != "--repeat")
-            return badInput("unknown argument '" + arg + "'\n" + kUsage);
-        if (i + 1 >= argc)
-            return badInput(arg + " needs a value");
-        const std::string value = argv[++i];
-        if (arg == "--scenario")
-            scenarioFile = value;
-        else if (arg == "--repeat")
-        {
-            if (!parsePositive(value, repeat))
-                return badInput("--repeat: '" + value + "' is not a positive integer");
-        }
-        else
-        {
-            std::stringstream list(value);
-            for (std::string item; std::getline(list, item, ',');)
-            {
-                int n = 0;
-                if (!parsePositive(item, n))
-                    return badInput("--robots: '" + item + "' is not a positive integer");
-                teams.push_back(n);
-            }
-        }
+        if (cli.given("robots"))
+            for (long long n : cli.getIntList("robots", 1, 100000))
+                teams.push_back(static_cast<int>(n));
+        repeat = static_cast<int>(cli.getInt("repeat", 1, 1000000));
     }
-    if (scenarioFile.empty())
-        return badInput(std::string("--scenario is required\n") + kUsage);
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_skeleton_bench: " << e.what() << "\n(see cdr_skeleton_bench --help)\n";
+        return 2;
+    }
+    const std::string scenarioFile = cli.get("scenario");
+    const auto badInput = [](const std::string& message)
+    {
+        std::cerr << "cdr_skeleton_bench: " << message << "\n";
+        return 2;
+    };
     if (teams.empty())
         teams.push_back(std::nullopt);
 
-    std::ostringstream runs;
-    for (std::size_t t = 0; t < teams.size(); ++t)
+    std::vector<JsonObject> runs;
+    for (const std::optional<int>& team : teams)
     {
-        ompl_cdr::Scenario scenario;
+        Scenario scenario;
         try
         {
-            scenario = ompl_cdr::loadScenario(scenarioFile, teams[t]);
+            scenario = loadScenario(scenarioFile, team);
         }
         catch (const std::exception& e)
         {
@@ -140,28 +96,36 @@ int main(int argc, char** argv)
         const auto& median = samples[samples.size() / 2];
         std::sort(cpu.begin(), cpu.end());
         const double cpuMedian = cpu[cpu.size() / 2];
-        std::cout << scenario.name << " robots " << scenario.robots.size() << ": obstacles "
-                  << scenario.workspace.boxes.size() + scenario.workspace.polygons.size() << ", segments "
-                  << median.second.inputSegments << ", skeleton " << skeleton.numVertices() << " vertices "
-                  << skeleton.numEdges() << " edges cycle rank " << skeleton.cycleRank() << "; time median "
-                  << number(median.first * 1e3) << " ms (min " << number(samples.front().first * 1e3)
-                  << ", max " << number(samples.back().first * 1e3) << "; union "
-                  << number(median.second.unionSeconds * 1e3) << ", voronoi "
-                  << number(median.second.voronoiSeconds * 1e3) << ", graph "
-                  << number(median.second.graphSeconds * 1e3) << "), CPU time median "
-                  << number(cpuMedian * 1e3) << " ms, over " << repeat << " runs\n";
-        runs << (t ? "," : "") << "{\"robots\":" << scenario.robots.size()
-             << ",\"obstacles\":" << scenario.workspace.boxes.size() + scenario.workspace.polygons.size()
-             << ",\"segments\":" << median.second.inputSegments << ",\"vertices\":" << skeleton.numVertices()
-             << ",\"edges\":" << skeleton.numEdges() << ",\"cycle_rank\":" << skeleton.cycleRank()
-             << ",\"median_s\":" << number(median.first) << ",\"min_s\":" << number(samples.front().first)
-             << ",\"max_s\":" << number(samples.back().first) << ",\"cpu_median_s\":" << number(cpuMedian)
-             << ",\"union_s\":" << number(median.second.unionSeconds)
-             << ",\"voronoi_s\":" << number(median.second.voronoiSeconds)
-             << ",\"graph_s\":" << number(median.second.graphSeconds) << "}";
+        const std::size_t obstacles = scenario.workspace.boxes.size() + scenario.workspace.polygons.size();
+        // The stream's default 6 significant digits; --json has them all.
+        std::cout << scenario.name << " robots " << scenario.robots.size() << ": obstacles " << obstacles
+                  << ", segments " << median.second.inputSegments << ", skeleton " << skeleton.numVertices()
+                  << " vertices " << skeleton.numEdges() << " edges cycle rank " << skeleton.cycleRank()
+                  << "; time median " << median.first * 1e3 << " ms (min " << samples.front().first * 1e3
+                  << ", max " << samples.back().first * 1e3 << "; union " << median.second.unionSeconds * 1e3
+                  << ", voronoi " << median.second.voronoiSeconds * 1e3 << ", graph "
+                  << median.second.graphSeconds * 1e3 << "), CPU time median " << cpuMedian * 1e3
+                  << " ms, over " << repeat << " runs\n";
+        JsonObject run;
+        run.add("robots", scenario.robots.size()).add("obstacles", obstacles);
+        run.add("segments", median.second.inputSegments)
+            .add("vertices", skeleton.numVertices())
+            .add("edges", skeleton.numEdges())
+            .add("cycle_rank", static_cast<long long>(skeleton.cycleRank()));
+        run.add("median_s", median.first)
+            .add("min_s", samples.front().first)
+            .add("max_s", samples.back().first)
+            .add("cpu_median_s", cpuMedian);
+        run.add("union_s", median.second.unionSeconds)
+            .add("voronoi_s", median.second.voronoiSeconds)
+            .add("graph_s", median.second.graphSeconds);
+        runs.push_back(run);
     }
-    if (json)
-        std::cout << "{\"scenario\":\"" << scenarioFile << "\",\"repeat\":" << repeat << ",\"runs\":["
-                  << runs.str() << "]}" << std::endl;
+    if (cli.flag("json"))
+    {
+        JsonObject out;
+        out.add("scenario", scenarioFile).add("repeat", repeat).add("runs", runs);
+        std::cout << out.str() << std::endl;
+    }
     return 0;
 }
