@@ -59,22 +59,7 @@ int main(int argc, char** argv)
         if (!robots && scenario.robots.size() != plan.robots.size() && !scenario.family.empty())
             scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
     }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_validate: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const PlanError& e)
-    {
-        std::cerr << "cdr_validate: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const ScenarioError& e)
-    {
-        std::cerr << "cdr_validate: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception& e)
+    catch (const std::exception& e)  // UsageError, PlanError and ScenarioError name the option or file
     {
         std::cerr << "cdr_validate: " << e.what() << "\n";
         return 2;
