@@ -6,6 +6,7 @@
 #
 #   scripts/compare.sh [--preset paper|scaling|quick] [--runs R] [--time S] [--jobs J] [--out DIR]
 #                      [--list] [--cell K] [--no-run]
+#     --cells "S N P; S N P; ..."  an explicit cell list instead of a preset's (e.g. a reduced sweep)
 #     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2; CDRRRT, RRT, RRTConnect, PRM)
 #                scaling: track and warehouse_1m at N = 10, 25, 50, 100, 128, CDRRRT alone
 #                quick: a small smoke sweep
@@ -18,10 +19,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1
+preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1 explicit=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
+    --cells) explicit=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --time) cap=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
@@ -29,12 +31,13 @@ while [ $# -gt 0 ]; do
     --list) list=1; shift ;;
     --cell) cell=$2; shift 2 ;;
     --no-run) run=0; shift ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
 
 cells() {
+  if [ -n "$explicit" ]; then echo "$explicit" | tr ';' '\n' | sed 's/^ *//;/^$/d'; return; fi
   case "$preset" in
     paper)
       for s in hallway_cross hallway_flow track warehouse_1m warehouse_2m warehouse_4m open_cross maze_cross_3d; do
