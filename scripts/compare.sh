@@ -13,17 +13,19 @@
 #     --runs     runs per cell (paper 10, scaling 5, quick 3)        --time  cap per run, s (60, 600, 10)
 #     --jobs     cells at once (default 1: timings of concurrent cells disturb each other on 2 cores)
 #     --out      output folder (default results/<preset>): logs/, <preset>.db, tables and plots
+#     --bin DIR  where cdr_benchmark is (default build/bin)
 #     --list     print the cell list (one "scenario robots planner" per line) and exit
 #     --cell K   run only cell K (1-based) of the list: one Slurm array task = one cell
 #     --no-run   only merge the logs already in --out and make tables and plots
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1 explicit=""
+preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1 explicit="" bin=build/bin
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
     --cells) explicit=$2; shift 2 ;;
+    --bin) bin=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --time) cap=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
@@ -31,7 +33,7 @@ while [ $# -gt 0 ]; do
     --list) list=1; shift ;;
     --cell) cell=$2; shift 2 ;;
     --no-run) run=0; shift ;;
-    -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -64,11 +66,11 @@ mkdir -p "$out/logs"
 run_cell() {  # scenario robots planner
   local log="$out/logs/$1_$2_$3.log"
   [ -s "$log" ] && return 0  # resumable: a finished cell is not rerun
-  build/bin/cdr_benchmark --scenario "scenarios/$1.yaml" --robots "$2" --planners "$3" --runs "$runs" \
+  "$bin/cdr_benchmark" --scenario "scenarios/$1.yaml" --robots "$2" --planners "$3" --runs "$runs" \
     --time "$cap" --seed 1 --out "$log.tmp" > "$out/logs/$1_$2_$3.stdout" 2>&1 && mv "$log.tmp" "$log" \
     || echo "compare.sh: cell $1 $2 $3 failed (see $out/logs/$1_$2_$3.stdout)" >&2
 }
-export -f run_cell; export out runs cap
+export -f run_cell; export out runs cap bin
 
 if [ "$run" = 1 ]; then
   if [ -n "$cell" ]; then
