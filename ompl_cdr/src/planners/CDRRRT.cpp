@@ -558,6 +558,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
     ob::State* rstate = rmotion->state;
+    si_->copyState(rstate, pdef_->getStartState(0));  // region samples leave some orientations as they are
     ob::State* xstate = si_->allocState();
     std::vector<char> sampled(n);
     const std::function<bool()> terminate = [&ptc] { return ptc.eval(); };

@@ -30,6 +30,9 @@ struct SkeletonRoadmapOptions
     /// intermediates, so two robots at one vertex would be asked to stand on the same point. true: the
     /// paper's capacities, the full width (several robots may share a wide spot).
     bool shareWidth{false};
+    /// Add side pockets (needs \a clearance): a vertex one spacing off each roadmap vertex that has room
+    /// for it, along each axis, so that robots can let others pass in open areas.
+    bool pockets{true};
 };
 
 /// \brief The refined workspace skeleton CDR-RRT plans MAPF on: the skeleton split at the robots' starts
