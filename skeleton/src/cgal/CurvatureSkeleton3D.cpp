@@ -247,8 +247,8 @@ std::vector<Mesh> freeSpaceSurfaces(const Workspace& workspace, const CurvatureS
         for (std::size_t i : floating)
             named.push_back(original[i]);
         std::ostringstream message;
-        message << "computeCurvatureSkeleton3D: the free space has " << voids
-                << " inner void(s): an obstacle floats inside it";
+        message << "computeCurvatureSkeleton3D: the free space has an inner void (" << voids
+                << " closed surface(s) inside it): an obstacle floats in free space";
         if (!named.empty())
             message << " (" << describeBoxes(workspace, named) << ")";
         else
@@ -326,7 +326,7 @@ double remesh(const Workspace& workspace, Mesh& mesh, double edgeLength,
         if (normal.norm() <= 0.0)
             continue;
         const double width = detail::freeRayLength(workspace, (a + b + c) / 3.0, -normal.normalized());
-        if (options.narrowEdgeToWidth * width < 0.8 * edgeLength)
+        if (options.narrowEdgeToWidth * width < edgeLength)
         {
             narrow.push_back(f);
             narrowest = std::min(narrowest, width);
@@ -396,46 +396,70 @@ Skeleton computeCurvatureSkeleton3D(const Workspace& workspace, const CurvatureS
     s = CurvatureSkeletonStats{};
 
     auto start = Clock::now();
-    std::vector<Mesh> surfaces = freeSpaceSurfaces(workspace, options);
-    s.freeComponents = surfaces.size();
+    const std::vector<Mesh> freeSurfaces = freeSpaceSurfaces(workspace, options);
+    s.freeComponents = freeSurfaces.size();
     s.booleanSeconds = secondsSince(start);
 
-    start = Clock::now();
-    const double edgeLength =
-        options.targetEdgeLength > 0.0 ? options.targetEdgeLength : budgetEdgeLength(surfaces, options);
-    s.edgeLength = edgeLength;
-    for (Mesh& surface : surfaces)
+    double edgeLength =
+        options.targetEdgeLength > 0.0 ? options.targetEdgeLength : budgetEdgeLength(freeSurfaces, options);
+    for (std::size_t attempt = 1;; ++attempt)
     {
-        std::size_t narrowFaces = 0;
-        const double fine = remesh(workspace, surface, edgeLength, options, narrowFaces);
-        if (fine > 0.0)
-            s.narrowEdgeLength = s.narrowEdgeLength > 0.0 ? std::min(s.narrowEdgeLength, fine) : fine;
-        s.narrowFaces += narrowFaces;
-        s.surfaceVertices += surface.number_of_vertices();
-        s.surfaceFaces += surface.number_of_faces();
+        // A mesh too coarse for some passage can make the flow cut through an obstacle; a finer one
+        // is tried before giving up.
+        s.attempts = attempt;
+        s.edgeLength = edgeLength;
+        s.narrowEdgeLength = 0.0;
+        s.narrowFaces = s.surfaceVertices = s.surfaceFaces = 0;
+        start = Clock::now();
+        std::vector<Mesh> surfaces = freeSurfaces;
+        for (Mesh& surface : surfaces)
+        {
+            std::size_t narrowFaces = 0;
+            const double fine = remesh(workspace, surface, edgeLength, options, narrowFaces);
+            if (fine > 0.0)
+                s.narrowEdgeLength = s.narrowEdgeLength > 0.0 ? std::min(s.narrowEdgeLength, fine) : fine;
+            s.narrowFaces += narrowFaces;
+            s.surfaceVertices += surface.number_of_vertices();
+            s.surfaceFaces += surface.number_of_faces();
+        }
+        s.remeshSeconds += secondsSince(start);
+
+        start = Clock::now();
+        CurveGraph graph;
+        s.mcfIterations = 0;
+        for (const Mesh& surface : surfaces)
+            s.mcfIterations = std::max(s.mcfIterations, skeletonize(surface, options, graph));
+        s.curvePoints = graph.points.size();
+        s.mcfSeconds += secondsSince(start);
+
+        start = Clock::now();
+        CurvatureSkeletonOptions resolved = options;
+        if (resolved.sampleSpacing <= 0.0)
+            resolved.sampleSpacing = 0.5 * (s.narrowEdgeLength > 0.0 ? s.narrowEdgeLength : edgeLength);
+        try
+        {
+            Skeleton skeleton = curveGraphToSkeleton(workspace, graph, resolved);
+            if (skeleton.numComponents() != surfaces.size())
+                throw CurvatureSkeletonError("computeCurvatureSkeleton3D: the mean-curvature skeleton has " +
+                                             std::to_string(skeleton.numComponents()) +
+                                             " components but the free space " +
+                                             std::to_string(surfaces.size()) + "; refusing a wrong skeleton");
+            s.graphSeconds += secondsSince(start);
+            return skeleton;
+        }
+        catch (const CurvatureSkeletonError& e)
+        {
+            s.graphSeconds += secondsSince(start);
+            if (attempt >= std::max<std::size_t>(options.maxAttempts, 1))
+            {
+                std::ostringstream message;
+                message << e.what() << " (" << attempt << " attempt(s), finest surface edge length "
+                        << (s.narrowEdgeLength > 0.0 ? s.narrowEdgeLength : edgeLength)
+                        << "; try a smaller targetEdgeLength)";
+                throw CurvatureSkeletonError(message.str());
+            }
+            edgeLength *= options.retryEdgeFactor;
+        }
     }
-    s.remeshSeconds = secondsSince(start);
-
-    start = Clock::now();
-    CurveGraph graph;
-    for (const Mesh& surface : surfaces)
-        s.mcfIterations = std::max(s.mcfIterations, skeletonize(surface, options, graph));
-    s.curvePoints = graph.points.size();
-    s.mcfSeconds = secondsSince(start);
-
-    start = Clock::now();
-    CurvatureSkeletonOptions resolved = options;
-    if (resolved.sampleSpacing <= 0.0)
-        resolved.sampleSpacing = 0.5 * (s.narrowEdgeLength > 0.0 ? s.narrowEdgeLength : edgeLength);
-    Skeleton skeleton = curveGraphToSkeleton(workspace, graph, resolved);
-    s.graphSeconds = secondsSince(start);
-
-    if (skeleton.numComponents() != surfaces.size())
-        throw CurvatureSkeletonError("computeCurvatureSkeleton3D: the mean-curvature skeleton has " +
-                                     std::to_string(skeleton.numComponents()) +
-                                     " components but the free space " + std::to_string(surfaces.size()) +
-                                     "; refusing a wrong skeleton (try a smaller "
-                                     "targetEdgeLength)");
-    return skeleton;
 }
 }  // namespace ompl_cdr::skeleton

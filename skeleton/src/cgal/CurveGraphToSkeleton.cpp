@@ -181,7 +181,9 @@ public:
     void pruneSpurs();
     void recenter();
     void relocateJunctions();
-    void extendDeadEnds();
+    /// Cuts back dead-end tips where the clearance falls below \a ratio x the passage's half width, and
+    /// (with \a extend) extends the others along the clearance ridge up to there.
+    void fixDeadEnds(double ratio, bool extend);
     Skeleton toSkeleton();
 
 private:
@@ -474,6 +476,19 @@ void ChainGraph::recenter()
     {
         if (!chain.alive || chain.points.size() < 2)
             continue;
+        // MCF's curve can have long straight segments (where the flow collapsed a region to a few
+        // points): put points along them first, so that the middle of the segment is recentred too.
+        std::vector<Eigen::Vector3d> dense{chain.points.front()};
+        for (std::size_t i = 1; i < chain.points.size(); ++i)
+        {
+            const Eigen::Vector3d& p = chain.points[i - 1];
+            const Eigen::Vector3d& q = chain.points[i];
+            const auto pieces =
+                static_cast<std::size_t>(std::max(1.0, std::ceil((q - p).norm() / options_.sampleSpacing)));
+            for (std::size_t k = 1; k <= pieces; ++k)
+                dense.push_back(p + (q - p) * (static_cast<double>(k) / static_cast<double>(pieces)));
+        }
+        chain.points = std::move(dense);
         const std::size_t n = chain.points.size();
         const std::vector<Eigen::Vector3d> original = chain.points;
         std::vector<double> originalClearance(n);
@@ -506,10 +521,13 @@ void ChainGraph::recenter()
             nodes_[node] = chain.points[i];
         }
 
-        // Points inside a junction's ball are left alone: there the plane across the curve meets the
-        // other branches and its widest place is no centre line. relocateJunctions() replaces them.
+        // Points inside a junction's free ball are left alone: there the plane across the curve meets
+        // the other branches and its widest place is no centre line. relocateJunctions() replaces them.
         auto nearJunction = [&](std::size_t node, const Eigen::Vector3d& p)
-        { return degree(node) >= 3 && (p - nodes_[node]).norm() < junctionRadius_[node]; };
+        {
+            return degree(node) >= 3 &&
+                   (p - nodes_[node]).norm() < std::min(junctionRadius_[node], clearance(nodes_[node]));
+        };
         for (std::size_t i = 1; i + 1 < n; ++i)
         {
             const Eigen::Vector3d& p = original[i];
@@ -560,6 +578,8 @@ void ChainGraph::relocateJunctions()
         // in the least-squares sense.
         Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
         Eigen::Vector3d b = Eigen::Vector3d::Zero();
+        std::vector<Eigen::Matrix3d> acrossLines;
+        std::vector<Eigen::Vector3d> lineMeans;
         int lines = 0;
         for (std::size_t c : incident)
         {
@@ -585,6 +605,8 @@ void ChainGraph::relocateJunctions()
             const Eigen::Matrix3d across = Eigen::Matrix3d::Identity() - direction * direction.transpose();
             a += across;
             b += across * mean;
+            acrossLines.push_back(across);
+            lineMeans.push_back(mean);
             ++lines;
         }
         if (lines < 2)
@@ -593,8 +615,17 @@ void ChainGraph::relocateJunctions()
         const double pull = 1e-3 * a.trace();
         const Eigen::Vector3d moved =
             (a + pull * Eigen::Matrix3d::Identity()).ldlt().solve(b + pull * old).eval();
-        if (!moved.allFinite() || (moved - old).norm() > 2.0 * radius ||
-            clearance(moved) < std::max(clearance(old), 0.5 * radius))
+        // A junction MCF put against a wall may move across the passage; one in the open stays near.
+        const double reach = clearance(old) < 0.5 * radius ? 2.0 * radius : radius;
+        if (!moved.allFinite() || (moved - old).norm() > reach ||
+            clearance(moved) < std::max(0.9 * clearance(old), 0.5 * radius))
+            continue;
+        // Only where the branches are straight passages whose centre lines really meet (tunnels); the
+        // curved branches of a room around pillars have no common point worth moving to.
+        double miss = 0.0;
+        for (std::size_t k = 0; k < acrossLines.size(); ++k)
+            miss = std::max(miss, (acrossLines[k] * (moved - lineMeans[k])).norm());
+        if (miss > 0.25 * radius)
             continue;
 
         // Each branch now starts with a straight segment from the new junction to its first point
@@ -625,9 +656,8 @@ void ChainGraph::relocateJunctions()
     }
 }
 
-void ChainGraph::extendDeadEnds()
+void ChainGraph::fixDeadEnds(double ratio, bool extend)
 {
-    const double ratio = options_.deadEndClearanceRatio;
     if (!(ratio > 0.0 && ratio < 1.0))
         return;
     for (std::size_t node = 0; node < nodes_.size(); ++node)
@@ -670,7 +700,7 @@ void ChainGraph::extendDeadEnds()
             if ((cut - points.back()).norm() > 1e-9)
                 points.push_back(cut);
         }
-        else
+        else if (extend)
         {
             // Otherwise the tip stops short of the end: extend it along the ridge of the clearance.
             const double back = std::max(reference, 2.0 * options_.sampleSpacing);
@@ -755,7 +785,7 @@ std::vector<Eigen::Vector3d> ChainGraph::resample(const std::vector<Eigen::Vecto
     // polyline (not just its points) lies in free space. A halving point too close to an obstacle
     // (a polyline cutting a corner) is first pushed back to the middle of the passage.
     std::vector<Eigen::Vector3d> covered{out.front()};
-    std::size_t budget = 64 * out.size() + 1000;
+    std::size_t budget = 256 * out.size() + 1000;
     for (std::size_t i = 1; i < out.size(); ++i)
     {
         std::vector<Eigen::Vector3d> stack{out[i]};
@@ -775,13 +805,12 @@ std::vector<Eigen::Vector3d> ChainGraph::resample(const std::vector<Eigen::Vecto
                 std::ostringstream message;
                 const Eigen::Vector3d& bad = cp <= 0.0 ? p : q;
                 message << "computeCurvatureSkeleton3D: the skeleton leaves free space near (" << bad.x()
-                        << ", " << bad.y() << ", " << bad.z()
-                        << "); refusing a wrong skeleton (try a smaller targetEdgeLength)";
+                        << ", " << bad.y() << ", " << bad.z() << "); refusing a wrong skeleton";
                 throw CurvatureSkeletonError(message.str());
             }
             Eigen::Vector3d middle = 0.5 * (p + q);
-            if (clearance(middle) < 0.5 * std::min(cp, cq))
-                middle = recenterAcross(middle, q - p, std::max(cp, cq));
+            if (clearance(middle) < std::min(cp, cq))
+                middle = recenterAcross(middle, q - p, std::max({cp, cq, options_.sampleSpacing}));
             stack.push_back(middle);
         }
     }
@@ -881,10 +910,13 @@ Skeleton curveGraphToSkeleton(const Workspace& workspace, const CurveGraph& grap
     }
     ChainGraph chains(workspace, graph, resolved);
     chains.pruneSpurs();
+    // A ridge into a corner can be longer than its junction's clearance until its tip is cut back;
+    // roughly first (MCF's points are not centred yet), so that such spurs go before recentring.
+    chains.fixDeadEnds(std::min(0.8, resolved.deadEndClearanceRatio), false);
+    chains.pruneSpurs();
     chains.recenter();
     chains.relocateJunctions();
-    chains.extendDeadEnds();
-    // A ridge into a corner can be longer than its junction's clearance until its tip is cut back.
+    chains.fixDeadEnds(resolved.deadEndClearanceRatio, true);
     chains.pruneSpurs();
     return chains.toSkeleton();
 }

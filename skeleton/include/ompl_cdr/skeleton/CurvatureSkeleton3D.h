@@ -59,6 +59,11 @@ struct CurvatureSkeletonOptions
     /// Largest spacing between polyline points; 0 = half the remeshing edge length.
     double sampleSpacing{0.0};
 
+    /// When the result would leave free space or miss a component (a mesh too coarse for some passage),
+    /// try again with the edge lengths times retryEdgeFactor, up to maxAttempts runs in all.
+    std::size_t maxAttempts{3};
+    double retryEdgeFactor{0.7};
+
     // ---- inputs MCF cannot take ----
     /// A free space in several components: false throws, true skeletonizes each one.
     bool allowDisconnected{false};
@@ -68,6 +73,7 @@ struct CurvatureSkeletonOptions
 struct CurvatureSkeletonStats
 {
     std::size_t freeComponents{0};
+    std::size_t attempts{0};         ///< remesh-and-flow runs (more than one when a coarser mesh failed)
     std::size_t surfaceVertices{0};  ///< after remeshing, all components
     std::size_t surfaceFaces{0};
     double edgeLength{0.0};        ///< the remeshing target used
