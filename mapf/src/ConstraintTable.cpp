@@ -105,10 +105,8 @@ void ConstraintTable::forbidStepFrom(VertexId from, VertexId to, EdgeId edge, Ti
     steps_[key(from, to)].push_back({edge, fromTime, true});
 }
 
-bool ConstraintTable::presenceForbidden(VertexId v, Time t) const
+bool ConstraintTable::presenceLookup(VertexId v, Time t) const
 {
-    if (empty_)
-        return false;
     if (!presence_.empty() && presence_.count(key(v, static_cast<std::uint32_t>(t))))
         return true;
     if (!presenceFrom_.empty())
@@ -120,7 +118,7 @@ bool ConstraintTable::presenceForbidden(VertexId v, Time t) const
     return false;
 }
 
-bool ConstraintTable::consumptionForbidden(VertexId v, Time t) const
+bool ConstraintTable::consumptionLookup(VertexId v, Time t) const
 {
     if (!consumption_.empty() && consumption_.count(key(v, static_cast<std::uint32_t>(t))))
         return true;
@@ -133,10 +131,8 @@ bool ConstraintTable::consumptionForbidden(VertexId v, Time t) const
     return false;
 }
 
-bool ConstraintTable::stepForbidden(VertexId from, VertexId to, EdgeId edge, Time t) const
+bool ConstraintTable::stepLookup(VertexId from, VertexId to, EdgeId edge, Time t) const
 {
-    if (empty_)
-        return false;
     if (edge != kNoEdge)
     {
         if (!edgesAlways_.empty() && edgesAlways_.count(edge))

@@ -6,9 +6,25 @@ namespace ompl_cdr::mapf
 {
 namespace
 {
-bool entryLess(const OccupancyTable::Entry& a, const OccupancyTable::Entry& b)
+struct EntryLess
 {
-    return a.time != b.time ? a.time < b.time : a.agent < b.agent;
+    bool operator()(const OccupancyTable::Entry& a, const OccupancyTable::Entry& b) const
+    {
+        return a.time != b.time ? a.time < b.time : a.agent < b.agent;
+    }
+};
+
+/// The first entry at or after time t of a list sorted by time.
+std::vector<OccupancyTable::Entry>::const_iterator firstAt(const std::vector<OccupancyTable::Entry>& list,
+                                                           Time t)
+{
+    auto it = list.begin();
+    if (list.size() > 8)
+        it = std::lower_bound(list.begin(), list.end(), t,
+                              [](const OccupancyTable::Entry& e, Time x) { return e.time < x; });
+    while (it != list.end() && it->time < t)
+        ++it;
+    return it;
 }
 
 void eraseAgent(std::vector<OccupancyTable::Entry>& list, std::uint32_t agent)
@@ -30,7 +46,7 @@ Time unmovedUntil(const Path& path)
 
 void OccupancyTable::sortEntries(std::vector<Entry>& list, char& dirty)
 {
-    std::sort(list.begin(), list.end(), entryLess);
+    std::sort(list.begin(), list.end(), EntryLess{});
     dirty = 0;
 }
 
@@ -138,10 +154,7 @@ OccupancyTable::Load OccupancyTable::vertexLoad(VertexId v, Time t, std::size_t 
     const auto& list = vertexEntries(v);
     if (!list.empty())
     {
-        auto it = list.size() <= 8 ? list.begin()
-                                   : std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
-        while (it != list.end() && it->time < t)
-            ++it;
+        auto it = firstAt(list, t);
         for (; it != list.end() && it->time == t; ++it)
         {
             if (it->agent == self)
@@ -164,10 +177,7 @@ OccupancyTable::Load OccupancyTable::edgeLoad(EdgeId e, Time t, std::size_t self
     const auto& list = edgeEntries(e);
     if (list.empty())
         return load;
-    auto it = list.size() <= 8 ? list.begin()
-                               : std::lower_bound(list.begin(), list.end(), Entry{t, 0, 0.0}, entryLess);
-    while (it != list.end() && it->time < t)
-        ++it;
+    auto it = firstAt(list, t);
     for (; it != list.end() && it->time == t; ++it)
     {
         if (it->agent == self)

@@ -69,4 +69,41 @@ private:
     std::vector<Time> softParkTimes_;  ///< sorted
     std::uint32_t softParkForever_{0};
 };
+inline bool TransitionRules::enterVertex(VertexId v, Time t, bool exemptHere, std::uint32_t& conflicts) const
+{
+    const ConstraintTable* c = query_.constraints;
+    if (c && c->presenceForbidden(v, t))
+        return false;
+    if (exemptHere)
+        return true;
+    if (!fitsVertex(v) || (c && c->consumptionForbidden(v, t)))
+        return false;
+    if (useSoft_)
+    {
+        const auto load = query_.occupancy->vertexLoad(v, t, query_.agent, query_.hardAgents);
+        const double capacity = graph_.vertexCapacity(v);
+        if (load.hard > 0.0 && exceedsCapacity(load.hard + query_.size, capacity))
+            return false;
+        if (load.soft > 0.0 && exceedsCapacity(load.hard + load.soft + query_.size, capacity))
+            ++conflicts;
+    }
+    return true;
+}
+
+inline bool TransitionRules::traverse(VertexId from, VertexId to, EdgeId edge, Time t,
+                                      std::uint32_t& conflicts) const
+{
+    if (!fitsEdge(edge) || (query_.constraints && query_.constraints->stepForbidden(from, to, edge, t)))
+        return false;
+    if (useSoft_)
+    {
+        const auto load = query_.occupancy->edgeLoad(edge, t, query_.agent, query_.hardAgents);
+        const double capacity = graph_.edgeCapacity(edge);
+        if (load.hard > 0.0 && exceedsCapacity(load.hard + query_.size, capacity))
+            return false;
+        if (load.soft > 0.0 && exceedsCapacity(load.hard + load.soft + query_.size, capacity))
+            ++conflicts;
+    }
+    return true;
+}
 }  // namespace ompl_cdr::mapf::detail

@@ -35,11 +35,14 @@ public:
     /// \brief The agent's final arrival at its goal must come no later than \a t.
     void requireArrivalBy(Time t);
 
-    bool presenceForbidden(VertexId v, Time t) const;
-    bool consumptionForbidden(VertexId v, Time t) const;
+    bool presenceForbidden(VertexId v, Time t) const { return !empty_ && presenceLookup(v, t); }
+    bool consumptionForbidden(VertexId v, Time t) const { return !empty_ && consumptionLookup(v, t); }
     /// \brief Whether the step (from -> to through \a edge, kNoEdge for a wait) at \a t is forbidden by a
     /// step or edge constraint.
-    bool stepForbidden(VertexId from, VertexId to, EdgeId edge, Time t) const;
+    bool stepForbidden(VertexId from, VertexId to, EdgeId edge, Time t) const
+    {
+        return !empty_ && stepLookup(from, to, edge, t);
+    }
 
     /// \brief The latest allowed final arrival (kForever when unconstrained).
     Time arrivalDeadline() const { return arrivalBy_; }
@@ -64,6 +67,9 @@ private:
         return (static_cast<std::uint64_t>(a) << 32) | b;
     }
     void touch(Time t);
+    bool presenceLookup(VertexId v, Time t) const;
+    bool consumptionLookup(VertexId v, Time t) const;
+    bool stepLookup(VertexId from, VertexId to, EdgeId edge, Time t) const;
 
     bool empty_{true};
     Time lastTime_{-1};
