@@ -8,6 +8,7 @@
 #include <string>
 
 #include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/FallbackSolver.h"
 #include "ompl_cdr/mapf/GraphFile.h"
 #include "ompl_cdr/mapf/MovingAiScenario.h"
 #include "ompl_cdr/mapf/ParseError.h"
@@ -25,7 +26,7 @@ Solves a multi-agent path finding instance and checks the solution.
   --scen FILE          MovingAI .scen; the first K entries become the agents
   --agents K           number of agents taken from the scenario
   --graph FILE         capacity graph file (format in docs/mapf.md)
-  --solver cbs|pbs     default cbs
+  --solver cbs|pbs|pbs+cbs   default cbs; pbs+cbs runs CBS when PBS runs out of priority orders
   --objective soc|makespan   default soc (or the graph file's objective)
   --time T             time limit in seconds (default 60)
   --exempt             agents at their start (before moving) or at their goal (for good) use no capacity
@@ -136,8 +137,8 @@ int main(int argc, char** argv)
             else if (arg == "--solver")
             {
                 solverName = value();
-                if (solverName != "cbs" && solverName != "pbs")
-                    throw BadInput{"--solver: expected cbs or pbs, got '" + solverName + "'"};
+                if (solverName != "cbs" && solverName != "pbs" && solverName != "pbs+cbs")
+                    throw BadInput{"--solver: expected cbs, pbs or pbs+cbs, got '" + solverName + "'"};
             }
             else if (arg == "--objective")
             {
@@ -207,8 +208,11 @@ int main(int argc, char** argv)
     std::unique_ptr<mapf::Solver> solver;
     if (solverName == "cbs")
         solver = std::make_unique<mapf::CbsSolver>(cbsOptions);
-    else
+    else if (solverName == "pbs")
         solver = std::make_unique<mapf::PbsSolver>(pbsOptions);
+    else
+        solver = std::make_unique<mapf::FallbackSolver>(std::make_unique<mapf::PbsSolver>(pbsOptions),
+                                                        std::make_unique<mapf::CbsSolver>(cbsOptions));
     mapf::Limits limits;
     limits.timeSeconds = timeLimit;
     const std::clock_t cpuStart = std::clock();

@@ -1,6 +1,7 @@
 #include "ompl_cdr/mapf/Solver.h"
 
 #include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/FallbackSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 
 namespace ompl_cdr::mapf
@@ -18,6 +19,8 @@ std::unique_ptr<Solver> makeSolver(const std::string& name)
         return std::make_unique<CbsSolver>();
     if (name == "pbs")
         return std::make_unique<PbsSolver>();
+    if (name == "pbs+cbs")
+        return std::make_unique<FallbackSolver>(std::make_unique<PbsSolver>(), std::make_unique<CbsSolver>());
     return nullptr;
 }
 }  // namespace ompl_cdr::mapf

@@ -84,3 +84,28 @@ TEST(Limits, MalformedProblemsThrow)
     EXPECT_NE(p.validationError(), "");
     EXPECT_THROW(CbsSolver().solve(p), std::invalid_argument);
 }
+
+TEST(Fallback, CbsAnswersWhenPbsRunsOutOfOrders)
+{
+    // The spur swap: PBS exhausts both orders, CBS solves it.
+    auto g = pathGraph(5);
+    g->addVertex(1.0);
+    g->addEdge(2, 5);
+    const Problem p = makeProblem(g, {{0, 4, 1.0}, {4, 0, 1.0}});
+    auto solver = makeSolver("pbs+cbs");
+    ASSERT_TRUE(solver);
+    EXPECT_EQ(solver->name(), "pbs+cbs");
+    const Result r = solver->solve(p);
+    ASSERT_EQ(r.status, Status::Solved);
+    EXPECT_TRUE(r.optimal);
+    EXPECT_EQ(r.sumOfCosts, 11u);
+    EXPECT_NE(r.message.find("pbs gave up"), std::string::npos);
+    // Where PBS succeeds CBS never runs.
+    const Problem easy = makeProblem(pathGraph(3), {{0, 2, 1.0}});
+    const Result e = solver->solve(easy);
+    EXPECT_EQ(e.status, Status::Solved);
+    EXPECT_EQ(e.message, "pbs");
+    // A proof from PBS (here: its prover) is final too.
+    const Problem swap = makeProblem(pathGraph(5), {{0, 4, 1.0}, {4, 0, 1.0}});
+    EXPECT_EQ(solver->solve(swap).status, Status::NoSolution);
+}

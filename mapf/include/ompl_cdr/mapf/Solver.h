@@ -30,6 +30,6 @@ private:
     std::unique_ptr<DistanceCache> cache_;
 };
 
-/// \brief "cbs" or "pbs" with default options; nullptr for another name.
+/// \brief "cbs", "pbs" or "pbs+cbs" (FallbackSolver) with default options; nullptr for another name.
 std::unique_ptr<Solver> makeSolver(const std::string& name);
 }  // namespace ompl_cdr::mapf
