@@ -391,9 +391,11 @@ Eigen::Vector3d ChainGraph::recenterAcross(const Eigen::Vector3d& p, const Eigen
 
     Eigen::Vector3d best = p;
     double bestValue = clearance(p);
-    const double scale = std::max(std::abs(bestValue), 1e-3 * options_.sampleSpacing);
-    double step = 0.25 * scale;
-    const double tolerance = 1e-4 * scale;
+    // Steps grow with the clearance (a point on a wall must still be able to leave it quickly).
+    const double floorStep = 0.02 * std::max(maxShift, options_.sampleSpacing);
+    auto safeStep = [&](double value) { return 0.25 * std::max(std::abs(value), floorStep); };
+    double step = safeStep(bestValue);
+    const double tolerance = 1e-4 * std::max(std::abs(bestValue), floorStep);
     for (int iteration = 0; iteration < 200 && step > tolerance; ++iteration)
     {
         Eigen::Vector3d candidate = best;
@@ -416,6 +418,7 @@ Eigen::Vector3d ChainGraph::recenterAcross(const Eigen::Vector3d& p, const Eigen
         {
             best = candidate;
             bestValue = candidateValue;
+            step = std::min(2.0 * step, safeStep(bestValue));
         }
         else
             step *= 0.5;
@@ -497,16 +500,11 @@ void ChainGraph::recenter()
         // How far a point may move: the passage's half width around it, so that a curve that MCF
         // pulled across a bend or against a wall can be brought back to the middle (the search only
         // climbs the clearance, so it cannot leave the passage).
-        // Near the point, all of MCF's points may hug the same inner corner: allow up to twice their
-        // best clearance, as far as the chain's widest place.
+        // MCF's points may all hug the same inner corner, or even cut through an obstacle: allow a
+        // point to move as far as the chain's widest place (the climb keeps it in its passage).
         const double chainMax = *std::max_element(originalClearance.begin(), originalClearance.end());
-        auto maxShift = [&](std::size_t i)
-        {
-            double local = 0.0;
-            for (std::size_t j = i >= 6 ? i - 6 : 0; j < std::min(n, i + 7); ++j)
-                local = std::max(local, originalClearance[j]);
-            return std::max(
-                {std::abs(originalClearance[i]), options_.sampleSpacing, std::min(chainMax, 2.0 * local)});
+        auto maxShift = [&](std::size_t i) {
+            return std::max({std::abs(originalClearance[i]), options_.sampleSpacing, chainMax});
         };
 
         // Dead-end tips too: what is done with them next depends on their clearance.
