@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -356,6 +357,36 @@ TEST(CurvatureSkeleton3D, MazeCross3dConnectsBothBaysThroughTheTunnel)
     // Every tunnel cell is passed close to its centre line.
     EXPECT_LT(distanceToSkeleton(skeleton, {-3.25, 0.75, 0.75}), 0.1);  // the tunnel's first cell
     EXPECT_LT(distanceToSkeleton(skeleton, {3.25, 1.75, 1.75}), 0.1);   // and its last
+}
+
+TEST(CurvatureSkeleton3D, RoomWithRandomPillarsHasOneLoopPerPillar)
+{
+    // Pillars from floor to ceiling make the free space a handle body of genus h: one independent cycle
+    // per pillar, in one component.
+    for (unsigned seed : {1u, 2u})
+    {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const int h = 2 + static_cast<int>(seed % 2);
+        std::vector<Box> pillars;
+        while (static_cast<int>(pillars.size()) < h)
+        {
+            const double w = 0.5 + 0.5 * unit(rng), d = 0.5 + 0.5 * unit(rng);
+            const double x = 0.8 + (6.0 - 1.6 - w) * unit(rng), y = 0.8 + (5.0 - 1.6 - d) * unit(rng);
+            bool apart = true;  // at least 0.8 m of free space between pillars
+            for (const Box& b : pillars)
+                apart = apart && (x > b.max.x() + 0.8 || x + w < b.min.x() - 0.8 || y > b.max.y() + 0.8 ||
+                                  y + d < b.min.y() - 0.8);
+            if (apart)
+                pillars.push_back(box3(x, y, 0.0, x + w, y + d, 1.2));
+        }
+        const Workspace ws = workspace3(box3(0, 0, 0, 6, 5, 1.2), pillars);
+        const Skeleton skeleton = computeCurvatureSkeleton3D(ws, fastOptions());
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        expectInFreeSpace(skeleton, ws);
+        EXPECT_EQ(skeleton.numComponents(), 1u);
+        EXPECT_EQ(skeleton.cycleRank(), h);
+    }
 }
 
 TEST(CurvatureSkeleton3D, Deterministic)
