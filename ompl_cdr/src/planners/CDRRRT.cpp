@@ -61,6 +61,7 @@ CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton
     declareParam<unsigned int>("mapf_budget", this, &CDRRRT::setMapfBudget, &CDRRRT::getMapfBudget,
                                "1:100:1000000");
     declareParam<double>("mapf_time", this, &CDRRRT::setMapfTime, &CDRRRT::getMapfTime, "0.1:1.:600.");
+    declareParam<double>("centre_bias", this, &CDRRRT::setCentreBias, &CDRRRT::getCentreBias, "0.:.1:1.");
     declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
@@ -618,7 +619,13 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
         for (std::size_t i = 0; i < n; ++i)
         {
             if (mode == Mode::Region && region_->contains(i, position(nmotion->state, i)))
+            {
+                // Usually kept; sometimes pulled to its ball centre, where the MAPF plan keeps it clear of
+                // the others (a robot kept at the rim of its ball can block a follower for good).
                 copyRobot(rstate, nmotion->state, i);
+                if (rng_.uniform01() < centreBias_)
+                    setPosition(rstate, i, region_->center(i));
+            }
             else if (!rotationMatters_[i])
                 copyRotation(rstate, nmotion->state, i);
         }

@@ -106,6 +106,9 @@ public:
     /// \brief Wall-clock cap of one MAPF solver call, seconds (safety net behind mapf_budget).
     void setMapfTime(double seconds) { mapfTime_ = seconds; }
     double getMapfTime() const { return mapfTime_; }
+    /// \brief Probability that a robot already inside its ball is moved to the ball centre.
+    void setCentreBias(double bias) { centreBias_ = bias; }
+    double getCentreBias() const { return centreBias_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -182,6 +185,7 @@ private:
     unsigned int mapfBudget_{500};
     double mapfTime_{5.0};
     bool shareWidth_{false};
+    double centreBias_{0.0};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     ompl::RNG rng_;
