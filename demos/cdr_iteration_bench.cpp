@@ -125,7 +125,7 @@ int main(int argc, char** argv)
             return 2;
         }
         auto setupStart = std::chrono::steady_clock::now();
-        auto planner = ompl_cdr::planners::CDRRRT::forProblem(*problem);
+        auto planner = ompl_cdr::CDRRRT::forProblem(*problem);
         for (const auto& [name, value] : params)
             if (!planner->params().setParam(name, value))
             {

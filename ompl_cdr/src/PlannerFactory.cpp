@@ -32,7 +32,7 @@ void registerBuiltinPlanners(PlannerFactory& factory)
                 [](const MultiRobotProblem& p) { return std::make_shared<og::PRM>(p.spaceInformation()); });
     factory.add("DRRRT", "DR-RRT", &DRRRT::forProblem);
     factory.add("CDRRRT", "CDR-RRT",
-                [](const MultiRobotProblem& p) { return planners::CDRRRT::forProblem(p); });
+                [](const MultiRobotProblem& p) { return CDRRRT::forProblem(p); });
 }
 }  // namespace
 

@@ -18,10 +18,10 @@
 
 namespace
 {
-using ompl_cdr::planners::CDRRRT;
-using ompl_cdr::planners::CompositeRegion;
-using ompl_cdr::planners::CompositeSkeleton;
-using ompl_cdr::planners::SkeletonRoadmap;
+using ompl_cdr::CDRRRT;
+using ompl_cdr::CompositeRegion;
+using ompl_cdr::CompositeSkeleton;
+using ompl_cdr::SkeletonRoadmap;
 
 std::string scenarioPath(const std::string& name)
 {

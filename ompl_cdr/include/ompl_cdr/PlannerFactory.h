@@ -15,7 +15,7 @@ namespace ompl_cdr
 /// Built-in entries (in PlannerFactory.cpp): "RRT" -> "Composite RRT", "RRTConnect" -> "Composite
 /// RRTConnect", "PRM" -> "Composite PRM" (OMPL's planners on the composite space, RRT-family ones with the
 /// problem's `range`). A new planner is one line in registerBuiltinPlanners(): \code factory.add("DRRRT",
-/// "DR-RRT", [](const MultiRobotProblem& p) { return std::make_shared<planners::DRRRT>(p); }); \endcode
+/// "DR-RRT", [](const MultiRobotProblem& p) { return std::make_shared<DRRRT>(p); }); \endcode
 class PlannerFactory
 {
 public:

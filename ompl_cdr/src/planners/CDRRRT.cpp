@@ -19,7 +19,7 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 namespace
 {
@@ -721,4 +721,4 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
     data.properties["mapf calls INTEGER"] = std::to_string(mapfCalls());
     data.properties["mapf time REAL"] = std::to_string(mapfSeconds());
 }
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 namespace
 {
@@ -67,4 +67,4 @@ Eigen::Vector3d CompositeRegion::sample(std::size_t robot, ompl::RNG& rng, int d
     } while (offset.squaredNorm() > 1.0);
     return regions_[robot].center() + reach * offset;
 }
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

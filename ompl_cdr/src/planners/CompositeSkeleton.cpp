@@ -9,7 +9,7 @@
 #include "ompl_cdr/mapf/CbsSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 namespace
 {
@@ -253,4 +253,4 @@ CompositeSkeleton::GrowStatus CompositeSkeleton::failFront(const std::function<b
     }
     return grow(v, terminate);
 }
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

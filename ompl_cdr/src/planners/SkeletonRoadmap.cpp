@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 namespace
 {
@@ -298,4 +298,4 @@ std::vector<Eigen::Vector3d> SkeletonRoadmap::polyline(mapf::EdgeId e, mapf::Ver
         std::reverse(points.begin(), points.end());
     return points;
 }
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

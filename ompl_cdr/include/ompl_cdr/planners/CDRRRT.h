@@ -24,7 +24,7 @@ namespace ompl_cdr
 class MultiRobotProblem;
 }
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 /// \brief Composite Dynamic Region-biased RRT (CDR-RRT): a composite RRT over the team's compound space
 /// guided by composite regions that slide along composite skeleton edges; the composite skeleton is built
@@ -203,4 +203,4 @@ private:
     std::atomic<std::uint64_t> edgesTraversed_{0};
     std::uint64_t regionSamples_{0};
 };
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

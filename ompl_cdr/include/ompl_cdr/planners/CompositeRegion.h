@@ -8,7 +8,7 @@
 
 #include "ompl_cdr/planners/Region.h"
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 /// \brief A composite region of CDR-RRT: one Region per robot along that robot's part of a composite
 /// edge, all with the same number of intermediates so that the robots advance in lockstep. A robot that
@@ -61,4 +61,4 @@ private:
     unsigned int successes_{0};
     unsigned int failures_{0};
 };
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

@@ -13,7 +13,7 @@
 #include "ompl_cdr/mapf/Solver.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 /// \brief One step of the team along the roadmap: from composite vertex \a source to \a target, each robot
 /// along its roadmap edge (mapf::kNoEdge: it waits).
@@ -141,4 +141,4 @@ private:
     std::uint64_t constraintResets_{0};
     std::string lastMessage_;
 };
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr

@@ -8,7 +8,7 @@
 #include "ompl_cdr/mapf/Graph.h"
 #include "ompl_cdr/skeleton/Skeleton.h"
 
-namespace ompl_cdr::planners
+namespace ompl_cdr
 {
 /// \brief Settings of SkeletonRoadmap.
 struct SkeletonRoadmapOptions
@@ -76,4 +76,4 @@ private:
     std::vector<mapf::VertexId> goalVertex_;
     double spacing_{0.0};
 };
-}  // namespace ompl_cdr::planners
+}  // namespace ompl_cdr
