@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/PlannerFactory.h"
@@ -29,14 +30,6 @@ std::string omplVersion()
     return std::to_string(OMPL_MAJOR_VERSION) + "." + std::to_string(OMPL_MINOR_VERSION) + "." +
            std::to_string(OMPL_PATCH_VERSION);
 }
-
-std::string plannerList()
-{
-    std::string list;
-    for (const auto& n : PlannerFactory::instance().names())
-        list += (list.empty() ? "" : ", ") + n;
-    return list;
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -49,7 +42,8 @@ int main(int argc, char** argv)
         "Exit code: 0 done, 2 bad input.");
     cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
     cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
-    cli.addOption("planners", "A,B,...", "planners (known: " + plannerList() + ")", "RRT,RRTConnect,PRM");
+    cli.addOption("planners", "A,B,...", "planners (known: " + tools::plannerList() + ")",
+                  "RRT,RRTConnect,PRM");
     cli.addOption("runs", "R", "runs per planner", "10");
     cli.addOption("time", "SECONDS", "time limit per run", "60");
     cli.addOption("memory", "MB", "memory limit per run", "4096");
@@ -83,8 +77,8 @@ int main(int argc, char** argv)
         planners = cli.getList("planners");
         for (const auto& p : planners)
             if (!PlannerFactory::instance().has(p))
-                throw UsageError("option --planners: unknown planner '" + p + "' (known: " + plannerList() +
-                                 ")");
+                throw UsageError("option --planners: unknown planner '" + p +
+                                 "' (known: " + tools::plannerList() + ")");
         runs = static_cast<unsigned int>(cli.getInt("runs", 1, 1000000));
         timeLimit = cli.getDouble("time", 1e-3, 1e7);
         memory = cli.getDouble("memory", 1.0, 1e7);
@@ -107,20 +101,9 @@ int main(int argc, char** argv)
     {
         problem = ProblemFactory::fromFile(scenarioFile, robots, options);
     }
-    catch (const ScenarioError& e)
+    catch (const std::exception&)
     {
-        std::cerr << "cdr_benchmark: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "cdr_benchmark: " << scenarioFile << ": " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception& e)  // e.g. a robot model the problem cannot be built for
-    {
-        std::cerr << "cdr_benchmark: " << scenarioFile << ": cannot build the problem: " << e.what() << "\n";
-        return 2;
+        return tools::reportBadProblem("cdr_benchmark", scenarioFile);
     }
     const Scenario& scenario = problem->scenario();
     const unsigned int n = problem->robotCount();

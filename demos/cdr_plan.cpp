@@ -7,6 +7,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/PlanIO.h"
@@ -31,13 +32,6 @@ std::string fixed2(double v)
     return s.str();
 }
 
-std::string plannerList()
-{
-    std::string list;
-    for (const auto& n : PlannerFactory::instance().names())
-        list += (list.empty() ? "" : ", ") + n;
-    return list;
-}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -48,7 +42,7 @@ int main(int argc, char** argv)
         "and writes it.\nExit code: 0 solved and valid, 1 no (valid) solution in time, 2 bad input.");
     cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
     cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
-    cli.addOption("planner", "NAME", "planner: " + plannerList(), defaultPlanner());
+    cli.addOption("planner", "NAME", "planner: " + tools::plannerList(), defaultPlanner());
     cli.addOption("time", "SECONDS", "planning time limit", "60");
     cli.addOption("seed", "K", "random seed (same seed, same result; PRM is not reproducible)", "1");
     cli.addOption("out", "PLAN", "write the plan (YAML) here when solved and valid");
@@ -80,7 +74,7 @@ int main(int argc, char** argv)
         plannerName = cli.get("planner");
         if (!PlannerFactory::instance().has(plannerName))
             throw UsageError("option --planner: unknown planner '" + plannerName +
-                             "' (known: " + plannerList() + ")");
+                             "' (known: " + tools::plannerList() + ")");
         timeLimit = cli.getDouble("time", 0.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
@@ -102,20 +96,9 @@ int main(int argc, char** argv)
     {
         problem = ProblemFactory::fromFile(scenarioFile, robots, options);
     }
-    catch (const ScenarioError& e)
+    catch (const std::exception&)
     {
-        std::cerr << "cdr_plan: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "cdr_plan: " << scenarioFile << ": " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception& e)  // e.g. a robot model the problem cannot be built for
-    {
-        std::cerr << "cdr_plan: " << scenarioFile << ": cannot build the problem: " << e.what() << "\n";
-        return 2;
+        return tools::reportBadProblem("cdr_plan", scenarioFile);
     }
     const Scenario& scenario = problem->scenario();
 

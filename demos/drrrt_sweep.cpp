@@ -12,6 +12,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/ProblemFactory.h"
@@ -115,20 +116,9 @@ int main(int argc, char** argv)
             planners.push_back(planner);
         }
     }
-    catch (const ScenarioError& e)
+    catch (const std::exception&)
     {
-        std::cerr << "drrrt_sweep: " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::invalid_argument& e)
-    {
-        std::cerr << "drrrt_sweep: " << scenarioFile << ": " << e.what() << "\n";
-        return 2;
-    }
-    catch (const std::exception& e)  // e.g. a robot model the problem cannot be built for
-    {
-        std::cerr << "drrrt_sweep: " << scenarioFile << ": cannot build the problem: " << e.what() << "\n";
-        return 2;
+        return tools::reportBadProblem("drrrt_sweep", scenarioFile);
     }
 
     const Scenario& scenario = problem->scenario();
