@@ -53,47 +53,6 @@ std::optional<std::string> poseProblem(const Scenario& scenario, const Robot& ro
 
 // --- reachability grid ------------------------------------------------------------------------------
 
-double boxDistance(const skeleton::Box& box, const Eigen::Vector3d& p, int dimension)
-{
-    double outside = 0.0;
-    double inside = -std::numeric_limits<double>::infinity();
-    for (int i = 0; i < dimension; ++i)
-    {
-        const double d = std::max(box.min[i] - p[i], p[i] - box.max[i]);
-        if (d > 0.0)
-            outside += d * d;
-        inside = std::max(inside, d);
-    }
-    return outside > 0.0 ? std::sqrt(outside) : inside;
-}
-
-bool insidePolygon(const skeleton::Polygon& poly, const Eigen::Vector2d& p)
-{
-    bool inside = false;
-    const auto& v = poly.vertices;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
-        if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
-            p.x() < (v[j].x() - v[i].x()) * (p.y() - v[i].y()) / (v[j].y() - v[i].y()) + v[i].x())
-            inside = !inside;
-    return inside;
-}
-
-double polygonDistance(const skeleton::Polygon& poly, const Eigen::Vector2d& p)
-{
-    if (insidePolygon(poly, p))
-        return 0.0;
-    double best = std::numeric_limits<double>::infinity();
-    const auto& v = poly.vertices;
-    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
-    {
-        const Eigen::Vector2d ab = v[i] - v[j];
-        const double len2 = ab.squaredNorm();
-        const double t = len2 > 0.0 ? std::clamp((p - v[j]).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (v[j] + t * ab - p).norm());
-    }
-    return best;
-}
-
 /// Connected components of the cells whose centres have clearance >= threshold.
 class FreeCellGrid
 {
@@ -198,7 +157,8 @@ private:
                             label_[index(i, j, k)] = kBlocked;
                 }
         for (const skeleton::Box& box : ws_.boxes)
-            blockNear(box.min, box.max, [&](const Eigen::Vector3d& c) { return boxDistance(box, c, dim_); });
+            blockNear(box.min, box.max,
+                      [&](const Eigen::Vector3d& c) { return box.signedDistance(c, dim_); });
         if (dim_ != 2)
             return;
         for (const skeleton::Polygon& poly : ws_.polygons)
@@ -213,7 +173,7 @@ private:
                 hi.head<2>() = hi.head<2>().cwiseMax(v);
             }
             lo.z() = hi.z() = 0.0;
-            blockNear(lo, hi, [&](const Eigen::Vector3d& c) { return polygonDistance(poly, c.head<2>()); });
+            blockNear(lo, hi, [&](const Eigen::Vector3d& c) { return poly.distance(c.head<2>()); });
         }
     }
 

@@ -6,16 +6,13 @@
 
 namespace ompl_cdr::skeleton
 {
-namespace
-{
-/// Signed distance to a box: negative inside (depth), positive outside.
-double signedBoxDistance(const Box& box, const Eigen::Vector3d& p, int dimension)
+double Box::signedDistance(const Eigen::Vector3d& p, int dimension) const
 {
     double outside = 0.0;
     double inside = -std::numeric_limits<double>::infinity();
     for (int i = 0; i < dimension; ++i)
     {
-        const double d = std::max(box.min[i] - p[i], p[i] - box.max[i]);
+        const double d = std::max(min[i] - p[i], p[i] - max[i]);
         if (d > 0.0)
             outside += d * d;
         inside = std::max(inside, d);
@@ -23,18 +20,10 @@ double signedBoxDistance(const Box& box, const Eigen::Vector3d& p, int dimension
     return outside > 0.0 ? std::sqrt(outside) : inside;
 }
 
-double segmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b)
-{
-    const Eigen::Vector2d ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (a + t * ab - p).norm();
-}
-
-bool insidePolygon(const Polygon& poly, const Eigen::Vector2d& p)
+bool Polygon::contains(const Eigen::Vector2d& p) const
 {
     bool inside = false;
-    const auto& v = poly.vertices;
+    const auto& v = vertices;
     for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
     {
         if ((v[i].y() > p.y()) != (v[j].y() > p.y()) &&
@@ -43,7 +32,22 @@ bool insidePolygon(const Polygon& poly, const Eigen::Vector2d& p)
     }
     return inside;
 }
-}  // namespace
+
+double Polygon::distance(const Eigen::Vector2d& p) const
+{
+    if (contains(p))
+        return 0.0;
+    double best = std::numeric_limits<double>::infinity();
+    const auto& v = vertices;
+    for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
+    {
+        const Eigen::Vector2d ab = v[i] - v[j];
+        const double len2 = ab.squaredNorm();
+        const double t = len2 > 0.0 ? std::clamp((p - v[j]).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (v[j] + t * ab - p).norm());
+    }
+    return best;
+}
 
 double Workspace::clearance(const Eigen::Vector3d& p) const
 {
@@ -54,18 +58,12 @@ double Workspace::clearance(const Eigen::Vector3d& p) const
     if (best <= 0.0)
         return 0.0;
     for (const Box& box : boxes)
-        best = std::min(best, signedBoxDistance(box, p, dimension));
+        best = std::min(best, box.signedDistance(p, dimension));
     if (dimension == 2)
     {
         const Eigen::Vector2d q = p.head<2>();
         for (const Polygon& poly : polygons)
-        {
-            if (insidePolygon(poly, q))
-                return 0.0;
-            const auto& v = poly.vertices;
-            for (std::size_t i = 0, j = v.size() - 1; i < v.size(); j = i++)
-                best = std::min(best, segmentDistance(q, v[j], v[i]));
-        }
+            best = std::min(best, poly.distance(q));
     }
     return std::max(best, 0.0);
 }

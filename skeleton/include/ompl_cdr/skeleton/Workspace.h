@@ -10,12 +10,21 @@ struct Box
 {
     Eigen::Vector3d min{Eigen::Vector3d::Zero()};
     Eigen::Vector3d max{Eigen::Vector3d::Zero()};
+
+    /// \brief Signed distance from \a p to the box over its first \a dimension axes: negative inside
+    /// (minus the depth), positive outside.
+    double signedDistance(const Eigen::Vector3d& p, int dimension) const;
 };
 
 /// \brief A simple 2D polygon; vertices in order (either orientation), not closed (last != first).
 struct Polygon
 {
     std::vector<Eigen::Vector2d> vertices;
+
+    /// \brief True if \a p lies inside (even-odd rule).
+    bool contains(const Eigen::Vector2d& p) const;
+    /// \brief Distance from \a p to the polygon: 0 inside, else to the nearest boundary point.
+    double distance(const Eigen::Vector2d& p) const;
 };
 
 /// \brief Plain workspace geometry: bounds and obstacles. Free space = inside bounds, outside obstacles.
