@@ -30,7 +30,12 @@ Solves a multi-agent path finding instance and checks the solution.
   --objective soc|makespan   default soc (or the graph file's objective)
   --time T             time limit in seconds (default 60)
   --exempt             agents at their start (before moving) or at their goal (for good) use no capacity
-  --seed N             accepted for uniformity; both solvers are deterministic
+  --seed N             seed of PBS's improvement phase (default 0); CBS and plain PBS use no randomness
+  --improve-iterations N   PBS: after the solution, N iterations of large neighbourhood search that
+                       re-plan 8 agents at a time and keep what does not worsen the objective
+                       (default 0 = plain PBS); same seed, same result
+  --improve-seconds S  wall-clock cap of that phase (default none; stopping on it is not reproducible)
+  --neighborhood K     agents re-planned per improvement iteration (default 8)
   --no-prioritize      CBS without conflict prioritisation
   --no-bypass          CBS without bypass
   --no-heuristic       CBS without the cardinal-conflict heuristic
@@ -150,7 +155,13 @@ int main(int argc, char** argv)
             else if (arg == "--time")
                 timeLimit = parsePositive(arg, value());
             else if (arg == "--seed")
-                parseInteger(arg, value(), 0);
+                pbsOptions.seed = static_cast<std::uint64_t>(parseInteger(arg, value(), 0));
+            else if (arg == "--improve-iterations")
+                pbsOptions.improveIterations = static_cast<std::uint64_t>(parseInteger(arg, value(), 0));
+            else if (arg == "--improve-seconds")
+                pbsOptions.improveSeconds = parsePositive(arg, value());
+            else if (arg == "--neighborhood")
+                pbsOptions.neighborhoodSize = static_cast<std::size_t>(parseInteger(arg, value(), 2));
             else if (arg == "--exempt")
                 exempt = true;
             else if (arg == "--no-prioritize")

@@ -1,5 +1,6 @@
-// CBS against exhaustive joint-space search on tiny random graphs, for both objectives; PBS is checked
-// for validity and never beats the optimum.
+// CBS against exhaustive joint-space search on tiny random graphs, for both objectives; PBS, plain and
+// with its improvement phase, is checked for validity and never beats the optimum; the improvement
+// never makes PBS's solution worse.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -30,6 +31,7 @@ struct Stats
     int unsolvable = 0;
     int cbsSolved = 0;
     int pbsSolved = 0;
+    int improved = 0;  ///< instances where the improvement phase lowered PBS's objective
 };
 
 void addRandomConstraints(std::mt19937& rng, Problem& p)
@@ -92,11 +94,19 @@ Stats runSuite(unsigned seed, int instances, bool unit, bool constraints, bool e
         const Result r = cbs.solve(p, limits);
         PbsSolver pbs;
         const Result q = pbs.solve(p, limits);
+        PbsOptions improveOptions;
+        improveOptions.improveIterations = 20;
+        improveOptions.neighborhoodSize = 2;
+        improveOptions.seed = static_cast<std::uint64_t>(k);
+        const Result qi = PbsSolver(improveOptions).solve(p, limits);
+        // The improvement phase starts from PBS's solution: same status.
+        EXPECT_EQ(qi.status, q.status);
         if (!optimum)
         {
             ++stats.unsolvable;
             EXPECT_NE(r.status, Status::Solved);
             EXPECT_NE(q.status, Status::Solved);
+            EXPECT_NE(qi.status, Status::Solved);
             continue;
         }
         ++stats.solvable;
@@ -127,9 +137,25 @@ Stats runSuite(unsigned seed, int instances, bool unit, bool constraints, bool e
                 objective == Objective::SumOfCosts ? report.sumOfCosts : report.makespan;
             EXPECT_GE(value, *optimum);
         }
+        if (q.status == Status::Solved && qi.status == Status::Solved)
+        {
+            const CheckReport plain = SolutionChecker::check(p, q.paths);
+            const CheckReport report = SolutionChecker::check(p, qi.paths);
+            EXPECT_TRUE(report.valid) << report.errors.front() << "\n" << describe(p);
+            const auto value = [&](const CheckReport& c)
+            { return objective == Objective::SumOfCosts ? c.sumOfCosts : c.makespan; };
+            EXPECT_GE(value(report), *optimum);
+            EXPECT_LE(value(report), value(plain)) << describe(p);
+            if (objective == Objective::Makespan && report.makespan == plain.makespan)
+            {
+                EXPECT_LE(report.sumOfCosts, plain.sumOfCosts);
+            }
+            stats.improved += value(report) < value(plain) ? 1 : 0;
+        }
     }
     std::cout << "  " << stats.solvable << " solvable (CBS solved " << stats.cbsSolved << ", PBS "
-              << stats.pbsSolved << "), " << stats.unsolvable << " unsolvable\n";
+              << stats.pbsSolved << ", improved by the PBS repair " << stats.improved << "), "
+              << stats.unsolvable << " unsolvable\n";
     // The limit bites rarely.
     EXPECT_GE(stats.cbsSolved * 100, stats.solvable * 97) << stats.cbsSolved << " of " << stats.solvable;
     return stats;

@@ -14,6 +14,7 @@ public:
 
     bool contains(std::size_t agent) const { return (words_[agent >> 6] >> (agent & 63)) & 1U; }
     void insert(std::size_t agent) { words_[agent >> 6] |= std::uint64_t{1} << (agent & 63); }
+    void erase(std::size_t agent) { words_[agent >> 6] &= ~(std::uint64_t{1} << (agent & 63)); }
     void unite(const AgentSet& other)
     {
         for (std::size_t i = 0; i < words_.size(); ++i)
