@@ -54,6 +54,7 @@ int main(int argc, char** argv)
     cli.addFlag("simplify", "shortcut the solution path (OMPL's PathSimplifier) before timing it");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     cli.addFlag("verbose", "show OMPL's informational messages");
+    cli.addFlag("debug", "show OMPL's debug messages too (the planners' MAPF calls and failed regions)");
 
     ProblemOptions options;
     std::string scenarioFile, plannerName;
@@ -87,7 +88,9 @@ int main(int argc, char** argv)
         return 2;
     }
     const bool json = cli.flag("json");
-    ompl::msg::setLogLevel(cli.flag("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
+    ompl::msg::setLogLevel(cli.flag("debug")     ? ompl::msg::LOG_DEBUG
+                           : cli.flag("verbose") ? ompl::msg::LOG_INFO
+                                                 : ompl::msg::LOG_WARN);
     // Before anything allocates an RNG: every OMPL RNG derives from this seed.
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 

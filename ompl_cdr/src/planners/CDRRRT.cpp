@@ -63,6 +63,7 @@ CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton
     declareParam<double>("mapf_time", this, &CDRRRT::setMapfTime, &CDRRRT::getMapfTime, "0.1:1.:600.");
     declareParam<double>("centre_bias", this, &CDRRRT::setCentreBias, &CDRRRT::getCentreBias, "0.:.1:1.");
     declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
+    declareParam<bool>("detour", this, &CDRRRT::setDetour, &CDRRRT::getDetour, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("composite edges INTEGER",
@@ -172,6 +173,7 @@ void CDRRRT::clear()
     ob::Planner::clear();
     freeMemory();
     roadmap_.reset();
+    detourPoints_.clear();
     composite_.reset();
     region_.reset();
     phase_ = Phase::None;
@@ -284,7 +286,32 @@ Eigen::Vector3d CDRRRT::sampleInRegion(std::size_t robot)
     return region_->center(robot);
 }
 
-bool CDRRRT::filterMotion(const ob::State* from, ob::State* to) const
+std::optional<Eigen::Vector3d> CDRRRT::roadmapDetour(std::size_t robot, const Eigen::Vector3d& from,
+                                                     const Eigen::Vector3d& to) const
+{
+    // Candidates within the straight distance of `from` (a window of the x-sorted points), nearest to `to`
+    // first; the first one the robot reaches straight wins, so usually only a check or two runs.
+    const double direct = (to - from).squaredNorm();
+    const double reach = std::sqrt(direct);
+    const auto lo = std::lower_bound(detourPoints_.begin(), detourPoints_.end(), from.x() - reach,
+                                     [](const Eigen::Vector3d& p, double x) { return p.x() < x; });
+    std::vector<std::pair<double, const Eigen::Vector3d*>> candidates;
+    for (auto it = lo; it != detourPoints_.end() && it->x() <= from.x() + reach; ++it)
+    {
+        const double fromHere = (*it - from).squaredNorm();
+        const double left = (to - *it).squaredNorm();
+        if (left < direct && fromHere <= direct && fromHere > 1e-12)
+            candidates.emplace_back(left, &*it);
+    }
+    std::sort(candidates.begin(), candidates.end(),
+              [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& candidate : candidates)
+        if (checker_->sweptFree(robot, from, *candidate.second))
+            return *candidate.second;
+    return std::nullopt;
+}
+
+bool CDRRRT::filterMotion(const ob::State* from, ob::State* to, bool detour) const
 {
     const std::size_t n = radii_.size();
     std::vector<Eigen::Vector3d> a(n), b(n);
@@ -306,8 +333,19 @@ bool CDRRRT::filterMotion(const ob::State* from, ob::State* to) const
         copyRobot(to, from, i);
     };
     for (std::size_t i = 0; i < n; ++i)
-        if (moving[i] && !checker_->sweptFree(i, a[i], b[i]))
+    {
+        if (!moving[i] || checker_->sweptFree(i, a[i], b[i]))
+            continue;
+        const std::optional<Eigen::Vector3d> via =
+            detour && roadmap_ ? roadmapDetour(i, a[i], b[i]) : std::nullopt;
+        if (via)
+        {
+            b[i] = *via;
+            setPosition(to, i, *via);
+        }
+        else
             hold(i);
+    }
 
     // Robot pairs: sweep and prune over the swept boxes along x; hold back the robot that moves towards
     // the other (the one behind in a queue), repeat until no moving pair collides.
@@ -468,6 +506,14 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
             roadmap_->startVertex(i), s.x(), s.y(), s.z(), roadmap_->goalVertex(i), g.x(), g.y(), g.z(),
             goalPositions_[i].x(), goalPositions_[i].y(), goalPositions_[i].z());
     }
+    detourPoints_.clear();
+    for (mapf::EdgeId e = 0; e < roadmap_->numEdges(); ++e)
+    {
+        const auto polyline = roadmap_->polyline(e, roadmap_->graph()->edgeSource(e));
+        detourPoints_.insert(detourPoints_.end(), polyline.begin(), polyline.end());
+    }
+    std::sort(detourPoints_.begin(), detourPoints_.end(),
+              [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
     composite_ = std::make_unique<CompositeSkeleton>(roadmap_, radii_, mapf_);
     composite_->setMaxEdges(maxEdges_);
     composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000);
@@ -646,7 +692,8 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             dstate = xstate;
         }
 
-        bool extended = filterMotion(nmotion->state, dstate) && si_->checkMotion(nmotion->state, dstate);
+        bool extended = filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region) &&
+                        si_->checkMotion(nmotion->state, dstate);
         Motion* added = nullptr;
         if (extended)
         {

@@ -109,6 +109,9 @@ public:
     /// \brief Probability that a robot already inside its ball is moved to the ball centre.
     void setCentreBias(double bias) { centreBias_ = bias; }
     double getCentreBias() const { return centreBias_; }
+    /// \brief Whether region-guided robots blocked by an obstacle detour via a visible roadmap vertex.
+    void setDetour(bool detour) { detour_ = detour; }
+    bool getDetour() const { return detour_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -163,8 +166,15 @@ private:
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
     void sampleUniform(ompl::base::State* state, std::size_t robot);
-    /// Holds back robots whose own motion collides; returns false when nothing moves.
-    bool filterMotion(const ompl::base::State* from, ompl::base::State* to) const;
+    /// Holds back robots whose own motion collides; returns false when nothing moves. With \a detour a
+    /// robot whose straight motion hits an obstacle first tries roadmapDetour().
+    bool filterMotion(const ompl::base::State* from, ompl::base::State* to, bool detour) const;
+    /// For a robot that cannot move straight from \a from to \a to: the roadmap point (vertex or polyline
+    /// point) it can reach straight from \a from that is closest to \a to and closer to it than \a from
+    /// (corners of narrow corridors, where a robot left behind by the tree could otherwise never catch up
+    /// with its region).
+    std::optional<Eigen::Vector3d> roadmapDetour(std::size_t robot, const Eigen::Vector3d& from,
+                                                 const Eigen::Vector3d& to) const;
 
     std::shared_ptr<const skeleton::Skeleton> skeleton_;
     std::vector<double> radii_;
@@ -186,11 +196,14 @@ private:
     double mapfTime_{5.0};
     bool shareWidth_{false};
     double centreBias_{0.0};
+    bool detour_{true};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     ompl::RNG rng_;
 
     std::shared_ptr<const SkeletonRoadmap> roadmap_;
+    /// Every roadmap polyline point, sorted by x: the candidates of roadmapDetour().
+    std::vector<Eigen::Vector3d> detourPoints_;
     std::unique_ptr<CompositeSkeleton> composite_;
     std::optional<CompositeRegion> region_;
     Phase phase_{Phase::None};
