@@ -452,7 +452,7 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
     constexpr double kReaction = 0.1;
     std::vector<std::uint32_t> hood;
     std::vector<PathPtr> previous;
-    std::uint64_t iterations = 0, accepted = 0;
+    std::uint64_t iterations = 0, accepted = 0, tried[3] = {0, 0, 0}, gained[3] = {0, 0, 0};
     bool stopped = false;
     for (; iterations < options_.improveIterations && !stopped; ++iterations)
     {
@@ -462,6 +462,7 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
         const double total = weights[0] + weights[1] + weights[2];
         const double pick = static_cast<double>(draw(1u << 30)) / static_cast<double>(1u << 30) * total;
         const int kind = pick < weights[0] ? 0 : pick < weights[0] + weights[1] ? 1 : 2;
+        ++tried[kind];
         hood.clear();
         if (kind == 0)
             delayedAgentNeighborhood(paths, hood);
@@ -476,12 +477,24 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
 
         const auto before = objective(paths);
         std::uint64_t oldSum = 0, lowerRest = 0;
+        for (std::uint32_t a : hood)
+        {
+            oldSum += static_cast<std::uint64_t>(paths[a]->cost());
+            lowerRest += static_cast<std::uint64_t>(shortest_[a]);
+        }
+        if (oldSum == lowerRest)
+        {
+            // Nobody in it is delayed: re-planning cannot shorten anything.
+            weights[kind] *= 1.0 - kReaction;
+            continue;
+        }
+        // (Keeping the removed agents' old paths as soft loads, for the low level's conflict-avoiding
+        // tie-break, gave no better solutions per second of CPU on the benchmark maps and doubled the
+        // cost per iteration on warehouse: they are removed.)
         previous.clear();
         for (std::uint32_t a : hood)
         {
             previous.push_back(paths[a]);
-            oldSum += static_cast<std::uint64_t>(paths[a]->cost());
-            lowerRest += static_cast<std::uint64_t>(shortest_[a]);
             table_.removePath(a, *tablePaths_[a]);
             tablePaths_[a] = nullptr;
             fixed.erase(a);
@@ -504,6 +517,15 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
             q.constraints = &constraints_;
             q.occupancy = &table_;
             q.hardAgents = &fixed;
+            // A longer path cannot be part of an improvement.
+            const std::uint64_t spare =
+                makespan_ ? before.first : oldSum - std::min(oldSum, newSum + lowerRest);
+            if (spare < static_cast<std::uint64_t>(shortest_[x]))
+            {
+                ok = false;
+                break;
+            }
+            q.costLimit = static_cast<Time>(spare);
             ++lowLevelCalls_;
             LowLevelResult r = astar_.search(q, budget_);
             if (r.outcome == LowLevelResult::Outcome::Aborted)
@@ -514,8 +536,7 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
                 break;
             }
             paths[x] = std::make_shared<const Path>(std::move(r.path));
-            table_.addPath(x, *paths[x], q.size, q.exempt);
-            tablePaths_[x] = paths[x];
+            replaceInTable(x, paths[x]);
             fixed.insert(x);
             newSum += static_cast<std::uint64_t>(paths[x]->cost());
             // Sum of costs: stop as soon as the rest cannot make it an improvement any more.
@@ -537,19 +558,16 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
                                      ? static_cast<double>(before.second - after.second)
                                      : 0.0);
             weights[kind] = (1.0 - kReaction) * weights[kind] + kReaction * gain;
+            gained[kind] += static_cast<std::uint64_t>(gain);
         }
         else
         {
             weights[kind] = (1.0 - kReaction) * weights[kind];
             for (std::size_t k = 0; k < hood.size(); ++k)
             {
-                const std::uint32_t a = hood[k];
-                if (tablePaths_[a])
-                    table_.removePath(a, *tablePaths_[a]);
-                paths[a] = previous[k];
-                table_.addPath(a, *paths[a], problem_.agents[a].size, problem_.exemptStartAndGoalOccupancy);
-                tablePaths_[a] = paths[a];
-                fixed.insert(a);
+                paths[hood[k]] = previous[k];
+                replaceInTable(hood[k], previous[k]);
+                fixed.insert(hood[k]);
             }
         }
         // Keep every choice possible: a neighbourhood that stopped paying still gets tried now and then.
@@ -565,7 +583,11 @@ std::string PbsSearch::improve(std::vector<PathPtr>& paths)
     }
     const auto finalCost = objective(paths);
     return "; improved " + std::to_string(initialCost.first) + " -> " + std::to_string(finalCost.first) +
-           " in " + std::to_string(iterations) + " iterations (" + std::to_string(accepted) + " accepted)";
+           " in " + std::to_string(iterations) + " iterations (" + std::to_string(accepted) +
+           " accepted; neighbourhoods tried/gain: delayed agent " + std::to_string(tried[0]) + "/" +
+           std::to_string(gained[0]) + ", junctions " + std::to_string(tried[1]) + "/" +
+           std::to_string(gained[1]) + ", random " + std::to_string(tried[2]) + "/" +
+           std::to_string(gained[2]) + ")";
 }
 
 Result PbsSearch::run()

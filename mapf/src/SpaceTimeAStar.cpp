@@ -133,7 +133,7 @@ LowLevelResult SpaceTimeAStar::search(const LowLevelQuery& query, SearchBudget& 
         if (h == detail::TransitionRules::kInfinite)
             return;
         const Time f = t + h;
-        if (deadlineMode && f > query.deadline)
+        if ((deadlineMode && f > query.deadline) || f > query.costLimit)
             return;
         const Time keyTime = std::min(t, stationary);
         const std::uint64_t key =

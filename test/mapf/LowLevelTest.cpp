@@ -74,6 +74,28 @@ TEST(LowLevel, ShortestPathAndConstraints)
     EXPECT_EQ(r.outcome, LowLevelResult::Outcome::NoPath);
 }
 
+TEST(LowLevel, CostLimitPrunesWithoutChangingThePath)
+{
+    auto g = grid4();
+    DistanceCache cache(g);
+    SpaceTimeAStar astar(*g, cache);
+    Limits limits;
+    SearchBudget budget(limits);
+    ConstraintTable table;
+    table.forbidPresence(15, 9);  // the goal is free from t = 10: cost 10
+    LowLevelQuery q = query(0, 15, &table);
+    const LowLevelResult free = astar.search(q, budget);
+    ASSERT_TRUE(free.found());
+    ASSERT_EQ(free.path.cost(), 10);
+    q.costLimit = 10;
+    const LowLevelResult limited = astar.search(q, budget);
+    ASSERT_TRUE(limited.found());
+    EXPECT_EQ(limited.path, free.path);
+    EXPECT_LE(limited.expanded, free.expanded);
+    q.costLimit = 9;
+    EXPECT_EQ(astar.search(q, budget).outcome, LowLevelResult::Outcome::NoPath);
+}
+
 TEST(LowLevel, AvoidsSoftConflictsForFreeAndHardLoadsAlways)
 {
     auto g = grid4();

@@ -28,6 +28,9 @@ struct LowLevelQuery
     /// \brief kForever: find a shortest path (fewest conflicts among those). Otherwise: the path with the
     /// fewest conflicts among all arriving by \a deadline (used for makespan).
     Time deadline{kForever};
+    /// \brief No path costing more than this is wanted (kForever: no limit): states whose f exceeds it are
+    /// pruned, NoPath when every path costs more. Unlike \a deadline it leaves the search order alone.
+    Time costLimit{kForever};
 };
 
 /// \brief What a single-agent search returned.
