@@ -6,7 +6,12 @@ Runs one mapf_solve process per (map, scenario, k, solver[, variant]) and writes
     against the sum of individual shortest paths); CBS with 40 agents on random-32-32-10 and 50 on
     warehouse-10-20-10-2-1 (optimal sum of costs within the time limit);
   * solved counts for k = 10, 20, ..., 100 per solver and map over the chosen scenarios;
-  * optionally (--ablation) CBS with its improvements switched off one at a time.
+  * optionally (--ablation) CBS with its improvements switched off one at a time;
+  * optionally (--pair-bound MAP:SCEN:K) a proven lower bound on the optimal sum of costs of one instance
+    from two-agent subproblems: CBS solves every pair of agents optimally on its own; for any disjoint set
+    of pairs, the sum of individual shortest paths plus the pairs' extra costs is a lower bound, because
+    a solution restricted to a pair solves that pair. The maximum-weight matching of the pairs' extra
+    costs gives the best such bound.
 
 Every row comes from mapf_solve --json; the raw records go to --raw (JSON lines) when given.
 Exit code: 0 when every run produced a record, 2 on bad arguments or a missing binary/data.
@@ -50,7 +55,14 @@ def parse_args():
                    default="random-32-32-10:1:50,60;random-32-32-20:1:30,40;den312d:1:30,40;"
                            "warehouse-10-20-10-2-1:1:60,70",
                    help="map:scenario:ks;... for the ablation")
-    p.add_argument("--seed", type=int, default=1, help="passed to mapf_solve (the solvers are deterministic)")
+    p.add_argument("--seed", type=int, default=1, help="passed to mapf_solve (seed of PBS's improvement phase)")
+    p.add_argument("--improve-iterations", type=int, default=0,
+                   help="also run PBS with this many improvement iterations in the headline checks (0: no)")
+    p.add_argument("--improve-seconds", type=float, default=0.0,
+                   help="wall-clock cap of the improvement phase (0: none)")
+    p.add_argument("--headline-only", action="store_true",
+                   help="only the PBS headline rows (no CBS headline rows, counts or ablation)")
+    p.add_argument("--pair-bound", help="MAP:SCEN:K: only the pairwise lower bound of that instance")
     p.add_argument("--out", help="write the Markdown report here (default: stdout)")
     p.add_argument("--raw", help="append every JSON record to this file")
     p.add_argument("--from-raw", help="build the tables from the records of an earlier --raw file instead of "
@@ -106,19 +118,30 @@ def headline(runner, maps):
            "| solver | map | agents | status | soc | lower bound | soc / bound | runtime (s) | cpu (s) | "
            "high-level expanded | low-level expanded |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
-    cases = [("pbs", m, 100) for m in maps]
-    if "random-32-32-10" in maps:
-        cases.append(("cbs", "random-32-32-10", 40))
-    if "warehouse-10-20-10-2-1" in maps:
-        cases.append(("cbs", "warehouse-10-20-10-2-1", 50))
-    for solver, m, k in cases:
-        r = runner.run(m, 1, k, solver)
+    a = runner.args
+    improve = []
+    if a.improve_iterations > 0:
+        improve = ["--improve-iterations", str(a.improve_iterations)]
+        if a.improve_seconds > 0:
+            improve += ["--improve-seconds", "%g" % a.improve_seconds]
+    cases = []
+    for m in maps:
+        cases.append(("pbs", m, 100, []))
+        if improve:
+            cases.append(("pbs", m, 100, improve))
+    if "random-32-32-10" in maps and not a.headline_only:
+        cases.append(("cbs", "random-32-32-10", 40, []))
+    if "warehouse-10-20-10-2-1" in maps and not a.headline_only:
+        cases.append(("cbs", "warehouse-10-20-10-2-1", 50, []))
+    for solver, m, k, extra in cases:
+        r = runner.run(m, 1, k, solver, extra)
         ratio = "%.4f" % (r["soc"] / r["lower_bound"]) if r["solved"] and r["lower_bound"] > 0 else "-"
         status = r["status"] + (" (optimal)" if r.get("optimal") and solver == "cbs" else "")
         if r["solved"] and not r["valid"]:
             status += " INVALID"
+        name = solver + (" + improve %d" % a.improve_iterations if extra else "")
         out.append("| %s | %s | %d | %s | %s | %g | %s | %.3f | %.3f | %d | %d |" % (
-            solver, m, k, status, r["soc"] if r["solved"] else "-", r["lower_bound"], ratio, r["runtime_s"],
+            name, m, k, status, r["soc"] if r["solved"] else "-", r["lower_bound"], ratio, r["runtime_s"],
             r["cpu_s"], r["high_level_expanded"], r["low_level_expanded"]))
     return out
 
@@ -184,6 +207,59 @@ def ablation(runner):
     return out
 
 
+def pair_bound(args, spec):
+    """Lower bound on the optimal sum of costs from optimally solved pairs of agents (see the module text)."""
+    import itertools
+    import tempfile
+    m, scen, k = spec.split(":")
+    scen, k = int(scen), int(k)
+    base = os.path.join(args.data, m)
+    with open(os.path.join(base, "%s-random-%d.scen" % (m, scen))) as f:
+        lines = f.read().splitlines()
+    header, entries = lines[0], [l for l in lines[1:] if l.strip()][:k]
+    if len(entries) < k:
+        sys.exit("mapf_benchmark: --pair-bound: the scenario has only %d agents" % len(entries))
+    tmp = tempfile.mkdtemp(prefix="mapf_pairs_")
+    scen_file = os.path.join(tmp, "sub.scen")
+
+    def solve(agents):
+        with open(scen_file, "w") as f:
+            f.write(header + "\n" + "\n".join(entries[i] for i in agents) + "\n")
+        cmd = [args.bin, "--map", os.path.join(base, m + ".map"), "--scen", scen_file, "--agents",
+               str(len(agents)), "--solver", "cbs", "--objective", "soc", "--time", str(args.time), "--json"]
+        proc = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+        out = [l for l in proc.stdout.splitlines() if l.strip()]
+        if proc.returncode == 2 or not out:
+            sys.exit("mapf_benchmark: %s failed: %s" % (" ".join(cmd), proc.stderr.strip()))
+        r = json.loads(out[-1])
+        # An unfinished pair still proves its best lower bound.
+        return r["soc"] if r["solved"] and r["optimal"] else int(r["lower_bound"])
+
+    start = time.time()
+    single = [solve([i]) for i in range(k)]
+    extra = {}
+    for i, j in itertools.combinations(range(k), 2):
+        d = solve([i, j]) - single[i] - single[j]
+        if d > 0:
+            extra[(i, j)] = d
+    import networkx
+    g = networkx.Graph()
+    for (i, j), d in extra.items():
+        g.add_edge(i, j, weight=d)
+    matching = networkx.max_weight_matching(g)
+    gain = sum(extra[tuple(sorted(e))] for e in matching)
+    sic = sum(single)
+    out = ["### Pairwise lower bound: %s -random-%d, %d agents" % (m, scen, k), "",
+           "Sum of individual shortest paths %d; %d of %d pairs cost more together than alone; the "
+           "maximum-weight matching of those extra costs adds %d: **optimal sum of costs >= %d** "
+           "(= %.4f x the sum of individual shortest paths). Pairs (agents counted from 0, extra cost): %s. "
+           "%.0f s." % (sic, len(extra), k * (k - 1) // 2, gain, sic + gain, (sic + gain) / sic,
+                        ", ".join("%d+%d: %d" % (min(e), max(e), extra[tuple(sorted(e))])
+                                  for e in sorted(matching, key=lambda e: -extra[tuple(sorted(e))])),
+                        time.time() - start)]
+    return out
+
+
 def main():
     args = parse_args()
     if not os.path.isfile(args.bin):
@@ -193,14 +269,17 @@ def main():
         if not os.path.isfile(os.path.join(args.data, m, m + ".map")):
             sys.stderr.write("mapf_benchmark: missing map %s under %s\n" % (m, args.data))
             sys.exit(2)
-    runner = Runner(args)
     lines = ["Command: `%s`" % " ".join([os.path.relpath(sys.argv[0])] + sys.argv[1:]), ""]
+    if args.pair_bound:
+        print("\n".join(lines + pair_bound(args, args.pair_bound)))
+        return
+    runner = Runner(args)
     lines += headline(runner, maps) + [""]
-    if not args.no_counts:
+    if not args.no_counts and not args.headline_only:
         lines += counts(runner, maps, args.solvers.split(","), [int(s) for s in args.scens.split(",")],
                         [int(k) for k in args.ks.split(",")]) + [""]
         lines += quality(runner, maps) + [""]
-    if args.ablation:
+    if args.ablation and not args.headline_only:
         lines += ablation(runner) + [""]
     text = "\n".join(lines)
     if args.out:
