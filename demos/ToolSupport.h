@@ -2,8 +2,12 @@
 #pragma once
 
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
 
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/Scenario.h"
@@ -17,6 +21,45 @@ inline std::string plannerList()
     for (const auto& n : PlannerFactory::instance().names())
         list += (list.empty() ? "" : ", ") + n;
     return list;
+}
+
+/// \brief Sets planner parameters from "name=value,name=value" (the --param option) on every planner of
+/// \a planners that declares the name. A name no planner declares, or a value one rejects, throws
+/// std::invalid_argument naming it (and the declared names).
+inline void applyPlannerParams(const std::vector<ompl::base::PlannerPtr>& planners, const std::string& spec)
+{
+    std::stringstream items(spec);
+    std::string item;
+    while (std::getline(items, item, ','))
+    {
+        if (item.empty())
+            continue;
+        const auto eq = item.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw std::invalid_argument("option --param: '" + item + "' is not name=value");
+        const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+        bool declared = false;
+        std::string known;
+        for (const auto& planner : planners)
+        {
+            if (!planner->params().hasParam(name))
+            {
+                std::vector<std::string> names;
+                planner->params().getParamNames(names);
+                known += (known.empty() ? "" : "; ") + planner->getName() + ":";
+                for (const auto& n : names)
+                    known += " " + n;
+                continue;
+            }
+            declared = true;
+            if (!planner->params().setParam(name, value))
+                throw std::invalid_argument("option --param: planner " + planner->getName() + " rejects " +
+                                            name + " = '" + value + "'");
+        }
+        if (!declared)
+            throw std::invalid_argument("option --param: no planner has a parameter '" + name + "' (" +
+                                        known + ")");
+    }
 }
 
 /// \brief Call inside a catch block around problem building: prints what was wrong with the input (the

@@ -54,6 +54,8 @@ int main(int argc, char** argv)
                   "4");
     cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
     cli.addOption("name", "TEXT", "experiment name, spaces become _ (default: <scenario>_<N>robots)");
+    cli.addOption("param", "NAME=VALUE,...",
+                  "planner parameters, set on every listed planner that declares them (e.g. mapf=PBS)");
     cli.addFlag("simplify", "let Benchmark simplify each solution (makespan is then the simplified one's)");
     cli.addFlag("json", "print a one-line JSON summary as the last line of stdout");
     cli.addFlag("verbose", "show OMPL's informational messages");
@@ -120,8 +122,24 @@ int main(int argc, char** argv)
     benchmark.addExperimentParameter("robots", "INTEGER", std::to_string(n));
     benchmark.addExperimentParameter("resolution", "REAL", JsonObject::number(options.resolution));
     benchmark.addExperimentParameter("range", "REAL", JsonObject::number(options.range));
+    std::vector<ompl::base::PlannerPtr> made;
     for (const auto& p : planners)
-        benchmark.addPlanner(PlannerFactory::instance().create(p, *problem));
+        made.push_back(PlannerFactory::instance().create(p, *problem));
+    if (cli.has("param"))
+    {
+        try
+        {
+            tools::applyPlannerParams(made, cli.get("param"));
+        }
+        catch (const std::invalid_argument& e)
+        {
+            std::cerr << "cdr_benchmark: " << e.what() << "\n";
+            return 2;
+        }
+        benchmark.addExperimentParameter("planner_params", "TEXT", cli.get("param"));
+    }
+    for (const auto& planner : made)
+        benchmark.addPlanner(planner);
 
     unsigned int validated = 0, solvedRuns = 0;
     benchmark.setPostRunEvent(

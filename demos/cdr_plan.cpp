@@ -51,6 +51,8 @@ int main(int argc, char** argv)
     cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
                   "4");
     cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+    cli.addOption("param", "NAME=VALUE,...",
+                  "planner parameters (OMPL's declared ones, e.g. CDRRRT mapf=PBS,explore=0.1)");
     cli.addFlag("simplify", "shortcut the solution path (OMPL's PathSimplifier) before timing it");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     cli.addFlag("verbose", "show OMPL's informational messages");
@@ -123,6 +125,18 @@ int main(int argc, char** argv)
     {
         auto& ss = *problem->setup();
         auto planner = PlannerFactory::instance().create(plannerName, *problem);
+        if (cli.has("param"))
+        {
+            try
+            {
+                tools::applyPlannerParams({planner}, cli.get("param"));
+            }
+            catch (const std::invalid_argument& e)
+            {
+                std::cerr << "cdr_plan: " << e.what() << "\n";
+                return 2;
+            }
+        }
         ss.setPlanner(planner);
         ss.solve(timeLimit);
         planningTime = ss.getLastPlanComputationTime();

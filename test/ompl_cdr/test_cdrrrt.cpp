@@ -5,12 +5,15 @@
 
 #include <cmath>
 #include <filesystem>
+#include <set>
 #include <string>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/WorkspaceSkeleton.h"
 #include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/CompositeRegion.h"
 #include "ompl_cdr/planners/CompositeSkeleton.h"
@@ -39,7 +42,7 @@ struct PlanRun
 };
 
 PlanRun plan(const std::string& scenario, std::optional<int> robots, std::uint32_t seed, double seconds,
-         double explore = -1.0, std::uint64_t maxIterations = 0)
+             double explore = -1.0, std::uint64_t maxIterations = 0)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto problem = ompl_cdr::ProblemFactory::fromFile(scenarioPath(scenario), robots);
@@ -214,6 +217,50 @@ TEST(SkeletonRoadmap, SplitsAtStartsAndSubdivides)
         EXPECT_LE(roadmap.length(e), 2.0 * roadmap.spacing() + 1e-9);
         // One robot at a time (the corridor is 0.5 wide, two robots need 0.6).
         EXPECT_DOUBLE_EQ(roadmap.graph()->edgeCapacity(e), 0.3);
+    }
+}
+
+TEST(SkeletonRoadmap, NoVertexCrowdsAStartOrGoal)
+{
+    // A robot parked at its goal and another at a vertex nearer than two radii would touch although MAPF
+    // sees two distinct vertices: side pockets must keep their distance from the start and goal spurs too
+    // (they did not: hallway_cross N = 6 had a pocket 0.05 m from a goal).
+    for (const auto& [name, robots] : {std::pair<std::string, int>{"hallway_cross", 6}, {"warehouse_2m", 8}})
+    {
+        const ompl_cdr::Scenario scenario = ompl_cdr::loadScenario(scenarioPath(name), robots);
+        const double r = 0.15;
+        ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+        skeletonOptions.minWidth = 2.0 * r;
+        const auto skel = ompl_cdr::workspaceSkeleton(scenario, skeletonOptions);
+        std::vector<Eigen::Vector3d> starts, goals;
+        for (const auto& robot : scenario.robots)
+        {
+            ASSERT_DOUBLE_EQ(robot.geometry.boundingRadius(2), r);
+            starts.push_back(robot.start.position);
+            goals.push_back(robot.goal.position);
+        }
+        ompl_cdr::SkeletonRoadmapOptions options;
+        const auto& ws = scenario.workspace;
+        options.segmentFree = [&ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius)
+        { return ws.segmentFree(a, b, radius); };
+        options.clearance = [&ws](const Eigen::Vector3d& p) { return ws.clearance(p); };
+        SkeletonRoadmap roadmap(skel, starts, goals, std::vector<double>(starts.size(), r), options);
+        std::set<ompl_cdr::mapf::VertexId> ends;
+        for (std::size_t i = 0; i < starts.size(); ++i)
+        {
+            ends.insert(roadmap.startVertex(i));
+            ends.insert(roadmap.goalVertex(i));
+        }
+        // The vertex a spur hangs from may be nearer (a known limit: docs/cdrrrt.md); no other may.
+        const auto& graph = *roadmap.graph();
+        for (ompl_cdr::mapf::VertexId end : ends)
+            for (ompl_cdr::mapf::VertexId v = 0; v < roadmap.numVertices(); ++v)
+            {
+                if (ends.count(v) != 0 || graph.countEdges(v, end) != 0)
+                    continue;
+                EXPECT_GE((roadmap.position(v) - roadmap.position(end)).norm(), 2.0 * r)
+                    << name << ": vertex " << v << " crowds start/goal vertex " << end;
+            }
     }
 }
 

@@ -195,49 +195,8 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         polylines_.push_back(p.points);
     }
 
-    // 5. Side pockets where the free space is wide (bays, rooms, wide aisles): a vertex one spacing off
-    //    the skeleton along each axis direction, so that MAPF has places where robots can step aside and
-    //    let others pass. A skeleton of a single corridor between two rooms is a path, on which two robots
-    //    can never swap. Needs the workspace clearance; pockets never come closer than one spacing to
-    //    another roadmap vertex.
-    if (options.clearance && options.pockets)
-    {
-        const int dims = refined_.dimension();
-        const std::size_t skeletonVertices = positions_.size();
-        for (std::size_t v = 0; v < skeletonVertices; ++v)
-        {
-            const Eigen::Vector3d centre = positions_[v];
-            if (options.clearance(centre) < spacing_ + maxDiameter / 2.0)
-                continue;
-            for (int axis = 0; axis < dims; ++axis)
-                for (double sign : {1.0, -1.0})
-                {
-                    Eigen::Vector3d p = centre;
-                    p[axis] += sign * spacing_;
-                    if (options.clearance(p) < maxDiameter / 2.0 * 1.1)
-                        continue;
-                    bool crowded = false;
-                    for (const Eigen::Vector3d& q : positions_)
-                        if ((q - p).norm() < spacing_ * 0.999)
-                        {
-                            crowded = true;
-                            break;
-                        }
-                    if (crowded ||
-                        (options.segmentFree && !options.segmentFree(centre, p, maxDiameter / 2.0)))
-                        continue;
-                    const mapf::VertexId pocket =
-                        graphMutable_->addVertex(capacity(2.0 * options.clearance(p)));
-                    positions_.push_back(p);
-                    graphMutable_->addEdge(
-                        static_cast<mapf::VertexId>(v), pocket,
-                        capacity(2.0 * std::min(options.clearance(centre), options.clearance(p))), spacing_);
-                    polylines_.push_back({centre, p});
-                }
-        }
-    }
-
-    // 6. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
+    const std::size_t skeletonVertices = positions_.size();
+    // 5. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
     //    visible roadmap vertex wide enough for the robot. Coincident spur points share one vertex.
     std::vector<std::pair<Eigen::Vector3d, mapf::VertexId>> spurs;
     std::vector<mapf::VertexId> attached(2 * n);
@@ -286,6 +245,48 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         spurs.emplace_back(a.position, v);
         attached[k] = v;
     }
+    // 6. Side pockets where the free space is wide (bays, rooms, wide aisles): a vertex one spacing off
+    //    the skeleton along each axis direction, so that MAPF has places where robots can step aside and
+    //    let others pass. A skeleton of a single corridor between two rooms is a path, on which two robots
+    //    can never swap. Needs the workspace clearance; pockets never come closer than one spacing to
+    //    another roadmap vertex, spurs included (made first for that: a pocket next to a start or goal
+    //    is a place MAPF thinks two robots can stand that they cannot).
+    if (options.clearance && options.pockets)
+    {
+        const int dims = refined_.dimension();
+        for (std::size_t v = 0; v < skeletonVertices; ++v)
+        {
+            const Eigen::Vector3d centre = positions_[v];
+            if (options.clearance(centre) < spacing_ + maxDiameter / 2.0)
+                continue;
+            for (int axis = 0; axis < dims; ++axis)
+                for (double sign : {1.0, -1.0})
+                {
+                    Eigen::Vector3d p = centre;
+                    p[axis] += sign * spacing_;
+                    if (options.clearance(p) < maxDiameter / 2.0 * 1.1)
+                        continue;
+                    bool crowded = false;
+                    for (const Eigen::Vector3d& q : positions_)
+                        if ((q - p).norm() < spacing_ * 0.999)
+                        {
+                            crowded = true;
+                            break;
+                        }
+                    if (crowded ||
+                        (options.segmentFree && !options.segmentFree(centre, p, maxDiameter / 2.0)))
+                        continue;
+                    const mapf::VertexId pocket =
+                        graphMutable_->addVertex(capacity(2.0 * options.clearance(p)));
+                    positions_.push_back(p);
+                    graphMutable_->addEdge(
+                        static_cast<mapf::VertexId>(v), pocket,
+                        capacity(2.0 * std::min(options.clearance(centre), options.clearance(p))), spacing_);
+                    polylines_.push_back({centre, p});
+                }
+        }
+    }
+
     startVertex_.assign(attached.begin(), attached.begin() + n);
     goalVertex_.assign(attached.begin() + n, attached.end());
     graph_ = graphMutable_;
