@@ -56,8 +56,9 @@ def parse_args():
                            "warehouse-10-20-10-2-1:1:60,70",
                    help="map:scenario:ks;... for the ablation")
     p.add_argument("--seed", type=int, default=1, help="passed to mapf_solve (seed of PBS's improvement phase)")
-    p.add_argument("--improve-iterations", type=int, default=0,
-                   help="also run PBS with this many improvement iterations in the headline checks (0: no)")
+    p.add_argument("--improve-iterations", default="",
+                   help="comma-separated iteration counts: the headline checks also run PBS with its improvement "
+                        "phase for each (default: none)")
     p.add_argument("--improve-seconds", type=float, default=0.0,
                    help="wall-clock cap of the improvement phase (0: none)")
     p.add_argument("--headline-only", action="store_true",
@@ -119,16 +120,17 @@ def headline(runner, maps):
            "high-level expanded | low-level expanded |",
            "|---|---|---|---|---|---|---|---|---|---|---|"]
     a = runner.args
-    improve = []
-    if a.improve_iterations > 0:
-        improve = ["--improve-iterations", str(a.improve_iterations)]
+    variants = []
+    for n in [int(x) for x in a.improve_iterations.split(",") if x.strip()]:
+        flags = ["--improve-iterations", str(n)]
         if a.improve_seconds > 0:
-            improve += ["--improve-seconds", "%g" % a.improve_seconds]
+            flags += ["--improve-seconds", "%g" % a.improve_seconds]
+        variants.append(flags)
     cases = []
     for m in maps:
         cases.append(("pbs", m, 100, []))
-        if improve:
-            cases.append(("pbs", m, 100, improve))
+        for flags in variants:
+            cases.append(("pbs", m, 100, flags))
     if "random-32-32-10" in maps and not a.headline_only:
         cases.append(("cbs", "random-32-32-10", 40, []))
     if "warehouse-10-20-10-2-1" in maps and not a.headline_only:
@@ -139,7 +141,7 @@ def headline(runner, maps):
         status = r["status"] + (" (optimal)" if r.get("optimal") and solver == "cbs" else "")
         if r["solved"] and not r["valid"]:
             status += " INVALID"
-        name = solver + (" + improve %d" % a.improve_iterations if extra else "")
+        name = solver + (" + improve %s" % extra[1] if extra else "")
         out.append("| %s | %s | %d | %s | %s | %g | %s | %.3f | %.3f | %d | %d |" % (
             name, m, k, status, r["soc"] if r["solved"] else "-", r["lower_bound"], ratio, r["runtime_s"],
             r["cpu_s"], r["high_level_expanded"], r["low_level_expanded"]))
