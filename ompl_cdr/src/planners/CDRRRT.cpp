@@ -692,8 +692,11 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             dstate = xstate;
         }
 
-        bool extended = filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region) &&
-                        si_->checkMotion(nmotion->state, dstate);
+        // Unguided, the tree grows as plain RRT does (all robots move or none): holding back blocked robots
+        // there lets a robot parked on another's way stop every goal-biased extension for good.
+        const bool moves = guided ? filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region)
+                                  : !si_->equalStates(nmotion->state, dstate);
+        bool extended = moves && si_->checkMotion(nmotion->state, dstate);
         Motion* added = nullptr;
         if (extended)
         {
