@@ -3,10 +3,13 @@
 // a region.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <set>
 #include <string>
+#include <tuple>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
@@ -220,47 +223,103 @@ TEST(SkeletonRoadmap, SplitsAtStartsAndSubdivides)
     }
 }
 
+/// The roadmap CDR-RRT builds for a shipped scenario of 0.15 m discs, with the robots' start and goal points.
+struct ScenarioRoadmap
+{
+    std::unique_ptr<SkeletonRoadmap> roadmap;
+    std::vector<Eigen::Vector3d> ends;  ///< starts, then goals
+    std::set<ompl_cdr::mapf::VertexId> endVertices;
+};
+
+ScenarioRoadmap scenarioRoadmap(const std::string& name, int robots, double r)
+{
+    const ompl_cdr::Scenario scenario = ompl_cdr::loadScenario(scenarioPath(name), robots);
+    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 2.0 * r;
+    const auto skel = ompl_cdr::workspaceSkeleton(scenario, skeletonOptions);
+    std::vector<Eigen::Vector3d> starts, goals;
+    for (const auto& robot : scenario.robots)
+    {
+        EXPECT_DOUBLE_EQ(robot.geometry.boundingRadius(2), r);
+        starts.push_back(robot.start.position);
+        goals.push_back(robot.goal.position);
+    }
+    ompl_cdr::SkeletonRoadmapOptions options;
+    const ompl_cdr::skeleton::Workspace ws = scenario.workspace;
+    options.segmentFree = [ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius)
+    { return ws.segmentFree(a, b, radius); };
+    options.clearance = [ws](const Eigen::Vector3d& p) { return ws.clearance(p); };
+    ScenarioRoadmap out;
+    out.roadmap = std::make_unique<SkeletonRoadmap>(skel, starts, goals,
+                                                    std::vector<double>(starts.size(), r), options);
+    out.ends = starts;
+    out.ends.insert(out.ends.end(), goals.begin(), goals.end());
+    for (std::size_t i = 0; i < starts.size(); ++i)
+    {
+        out.endVertices.insert(out.roadmap->startVertex(i));
+        out.endVertices.insert(out.roadmap->goalVertex(i));
+    }
+    return out;
+}
+
+double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+{
+    const Eigen::Vector3d d = b - a;
+    const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    return (a + t * d - p).norm();
+}
+
 TEST(SkeletonRoadmap, NoVertexCrowdsAStartOrGoal)
 {
     // A robot parked at its goal and another at a vertex nearer than two radii would touch although MAPF
     // sees two distinct vertices: side pockets must keep their distance from the start and goal spurs too
     // (they did not: hallway_cross N = 6 had a pocket 0.05 m from a goal).
+    const double r = 0.15;
     for (const auto& [name, robots] : {std::pair<std::string, int>{"hallway_cross", 6}, {"warehouse_2m", 8}})
     {
-        const ompl_cdr::Scenario scenario = ompl_cdr::loadScenario(scenarioPath(name), robots);
-        const double r = 0.15;
-        ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
-        skeletonOptions.minWidth = 2.0 * r;
-        const auto skel = ompl_cdr::workspaceSkeleton(scenario, skeletonOptions);
-        std::vector<Eigen::Vector3d> starts, goals;
-        for (const auto& robot : scenario.robots)
-        {
-            ASSERT_DOUBLE_EQ(robot.geometry.boundingRadius(2), r);
-            starts.push_back(robot.start.position);
-            goals.push_back(robot.goal.position);
-        }
-        ompl_cdr::SkeletonRoadmapOptions options;
-        const auto& ws = scenario.workspace;
-        options.segmentFree = [&ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius)
-        { return ws.segmentFree(a, b, radius); };
-        options.clearance = [&ws](const Eigen::Vector3d& p) { return ws.clearance(p); };
-        SkeletonRoadmap roadmap(skel, starts, goals, std::vector<double>(starts.size(), r), options);
-        std::set<ompl_cdr::mapf::VertexId> ends;
-        for (std::size_t i = 0; i < starts.size(); ++i)
-        {
-            ends.insert(roadmap.startVertex(i));
-            ends.insert(roadmap.goalVertex(i));
-        }
+        const ScenarioRoadmap s = scenarioRoadmap(name, robots, r);
         // The vertex a spur hangs from may be nearer (a known limit: docs/cdrrrt.md); no other may.
-        const auto& graph = *roadmap.graph();
-        for (ompl_cdr::mapf::VertexId end : ends)
-            for (ompl_cdr::mapf::VertexId v = 0; v < roadmap.numVertices(); ++v)
+        const auto& graph = *s.roadmap->graph();
+        for (ompl_cdr::mapf::VertexId end : s.endVertices)
+            for (ompl_cdr::mapf::VertexId v = 0; v < s.roadmap->numVertices(); ++v)
             {
-                if (ends.count(v) != 0 || graph.countEdges(v, end) != 0)
+                if (s.endVertices.count(v) != 0 || graph.countEdges(v, end) != 0)
                     continue;
-                EXPECT_GE((roadmap.position(v) - roadmap.position(end)).norm(), 2.0 * r)
+                EXPECT_GE((s.roadmap->position(v) - s.roadmap->position(end)).norm(), 2.0 * r)
                     << name << ": vertex " << v << " crowds start/goal vertex " << end;
             }
+    }
+}
+
+TEST(SkeletonRoadmap, SpursPassNoOtherStartOrGoal)
+{
+    // In the bays of the hallways a spur straight to the nearest skeleton vertex ran through another
+    // robot's goal; MAPF then sent robots through robots parked at their goals. A spur keeps a diameter
+    // from every other start and goal where some skeleton vertex can be reached so, and never runs
+    // through one (closer than a radius) in these bays.
+    const double r = 0.15;
+    for (const auto& [name, robots, keep] :
+         {std::tuple<std::string, int, double>{"hallway_flow", 6, r}, {"hallway_cross", 6, 2.0 * r}})
+    {
+        const ScenarioRoadmap s = scenarioRoadmap(name, robots, r);
+        const auto& graph = *s.roadmap->graph();
+        for (ompl_cdr::mapf::EdgeId e = 0; e < s.roadmap->numEdges(); ++e)
+        {
+            const auto u = graph.edgeSource(e), v = graph.edgeTarget(e);
+            if (s.endVertices.count(u) == 0 && s.endVertices.count(v) == 0)
+                continue;
+            const auto polyline = s.roadmap->polyline(e, u);
+            for (const Eigen::Vector3d& q : s.ends)
+            {
+                if ((q - polyline.front()).norm() < 1e-9 || (q - polyline.back()).norm() < 1e-9)
+                    continue;
+                for (std::size_t i = 1; i < polyline.size(); ++i)
+                    EXPECT_GE(segmentDistance(q, polyline[i - 1], polyline[i]), keep)
+                        << name << ": edge " << e << " (" << polyline.front().transpose() << " -> "
+                        << polyline.back().transpose() << ", " << polyline.size()
+                        << " points) passes the start/goal at (" << q.x() << ", " << q.y() << ")";
+            }
+        }
     }
 }
 

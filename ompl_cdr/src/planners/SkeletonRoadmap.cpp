@@ -197,7 +197,26 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
 
     const std::size_t skeletonVertices = positions_.size();
     // 5. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
-    //    visible roadmap vertex wide enough for the robot. Coincident spur points share one vertex.
+    //    skeleton vertex wide enough for the robot that it sees without passing within a diameter of
+    //    another robot's start or goal (a robot parked there would block the spur while MAPF sees it
+    //    free); only when there is none, to the nearest it sees. Coincident spur points share one vertex.
+    std::vector<Eigen::Vector3d> ends;
+    for (const Attachment& a : attachments)
+        ends.push_back(a.position);
+    auto passesAnotherEnd = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius)
+    {
+        const Eigen::Vector3d d = to - from;
+        const double dd = d.squaredNorm();
+        for (const Eigen::Vector3d& q : ends)
+        {
+            if ((q - from).norm() <= 0.5 * radius || (q - to).norm() <= 1e-9)
+                continue;
+            const double t = dd > 0.0 ? std::clamp((q - from).dot(d) / dd, 0.0, 1.0) : 0.0;
+            if ((from + t * d - q).norm() < maxDiameter)
+                return true;
+        }
+        return false;
+    };
     std::vector<std::pair<Eigen::Vector3d, mapf::VertexId>> spurs;
     std::vector<mapf::VertexId> attached(2 * n);
     for (std::size_t k = 0; k < 2 * n; ++k)
@@ -216,12 +235,13 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
             attached[k] = same->second;
             continue;
         }
-        skeleton::Skeleton::VisibilityFn visible;
-        if (options.segmentFree)
-            visible = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
-            { return options.segmentFree(from, to, a.radius); };
+        const auto seen = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+        { return !options.segmentFree || options.segmentFree(from, to, a.radius); };
+        const auto seenPastNoEnd = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
+        { return seen(from, to) && !passesAnotherEnd(from, to, a.radius); };
         std::size_t target = 0;
-        if (!refined_.nearestVertex(a.position, 2.0 * a.radius, visible, target))
+        if (!refined_.nearestVertex(a.position, 2.0 * a.radius, seenPastNoEnd, target) &&
+            !refined_.nearestVertex(a.position, 2.0 * a.radius, seen, target))
             throw std::invalid_argument("SkeletonRoadmap: robot " + std::to_string(k % n) + "'s " +
                                         (k < n ? "start" : "goal") +
                                         " sees no skeleton vertex wide enough for it");
