@@ -1,22 +1,21 @@
 #include "ompl_cdr/mapf/PbsSolver.h"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
-#include <random>
 #include <stdexcept>
 
 #include "SolverSupport.h"
 #include "ompl_cdr/mapf/AgentSet.h"
 #include "ompl_cdr/mapf/ConflictDetector.h"
 #include "ompl_cdr/mapf/FeasibilityProver.h"
+#include "ompl_cdr/mapf/NeighborhoodImprover.h"
 #include "ompl_cdr/mapf/SpaceTimeAStar.h"
 
 namespace ompl_cdr::mapf
 {
 namespace
 {
-using PathPtr = std::shared_ptr<const Path>;
+using detail::PathPtr;
 
 /// A PBS node: a partial priority order (for each agent, the set of agents with higher priority,
 /// transitively closed) and paths consistent with it.
@@ -40,7 +39,8 @@ public:
           detector_(problem),
           astar_(graph_, cache),
           makespan_(problem.objective == Objective::Makespan),
-          table_(graph_.numVertices(), graph_.numEdges())
+          table_(graph_.numVertices(), graph_.numEdges()),
+          loaded_(problem, table_)
     {
     }
 
@@ -53,30 +53,13 @@ private:
         Failed,
         Aborted
     };
-    std::uint64_t costOf(const std::vector<PathPtr>& paths) const;
-    std::vector<Conflict> detect(const std::vector<PathPtr>& paths);
-    /// Makes table_ hold exactly \a paths, touching only the agents whose path object changed.
-    void syncTable(const std::vector<PathPtr>& paths);
-    void replaceInTable(std::uint32_t agent, const PathPtr& path);
-    /// The constraints on \a agent: the caller's, plus joint constraints whose other agents all have
-    /// higher priority (their paths decide when the agent's part is forbidden).
-    void buildTable(const AgentSet& above, const std::vector<PathPtr>& paths, std::uint32_t agent,
-                    ConstraintTable& table) const;
+    std::uint64_t costOf(const std::vector<PathPtr>& paths) const
+    {
+        const detail::PathCosts c = detail::costsOf(paths);
+        return makespan_ ? c.makespan : c.sumOfCosts;
+    }
     /// Adds hi before lo and re-plans lo and every agent below it that no longer fits.
     Replan prioritize(PbsNode& node, std::uint32_t hi, std::uint32_t lo);
-
-    /// The improvement phase (PbsOptions::improveIterations): large neighbourhood search on a solution.
-    /// \a paths is replaced by a solution whose objective is no worse; returns a summary for the message.
-    std::string improve(std::vector<PathPtr>& paths);
-    /// Neighbourhood choices of improve(); each appends distinct agents to \a out (at most \a size).
-    void delayedAgentNeighborhood(const std::vector<PathPtr>& paths, std::vector<std::uint32_t>& out);
-    void intersectionNeighborhood(std::vector<std::uint32_t>& out);
-    void randomNeighborhood(std::vector<std::uint32_t>& out);
-    /// Adds \a agent to \a out unless already there; true when \a out is full.
-    bool addMember(std::uint32_t agent, std::vector<std::uint32_t>& out);
-    /// The agents occupying \a v at \a t according to table_.
-    void agentsAt(VertexId v, Time t, std::vector<std::uint32_t>& out) const;
-    std::uint64_t draw(std::uint64_t bound) { return bound == 0 ? 0 : rng_() % bound; }
 
     const Problem& problem_;
     const PbsOptions& options_;
@@ -88,143 +71,11 @@ private:
     SpaceTimeAStar astar_;
     bool makespan_;
     OccupancyTable table_;
-    std::vector<PathPtr> tablePaths_;  ///< what table_ holds
+    detail::LoadedPaths loaded_;  ///< keeps table_ equal to the paths last synced
     ConstraintTable constraints_;
     std::uint64_t lowLevelCalls_{0};
     std::uint64_t generated_{0};
-
-    // Improvement phase.
-    std::mt19937_64 rng_;
-    std::vector<Time> shortest_;       ///< each agent's individual shortest path length (delay = cost - it)
-    std::vector<char> tabu_;           ///< delayed agents already used as a neighbourhood seed
-    std::vector<char> member_;         ///< membership of the neighbourhood being built
-    std::vector<VertexId> junctions_;  ///< vertices of degree >= 3
-    std::size_t targetSize_{0};
 };
-
-std::uint64_t PbsSearch::costOf(const std::vector<PathPtr>& paths) const
-{
-    std::uint64_t soc = 0, makespan = 0;
-    for (const auto& p : paths)
-    {
-        soc += static_cast<std::uint64_t>(p->cost());
-        makespan = std::max(makespan, static_cast<std::uint64_t>(p->cost()));
-    }
-    return makespan_ ? makespan : soc;
-}
-
-void PbsSearch::replaceInTable(std::uint32_t agent, const PathPtr& path)
-{
-    if (tablePaths_[agent] == path)
-        return;
-    if (tablePaths_[agent])
-        table_.removePath(agent, *tablePaths_[agent]);
-    table_.addPath(agent, *path, problem_.agents[agent].size, problem_.exemptStartAndGoalOccupancy);
-    tablePaths_[agent] = path;
-}
-
-void PbsSearch::syncTable(const std::vector<PathPtr>& paths)
-{
-    for (std::uint32_t i = 0; i < paths.size(); ++i)
-        replaceInTable(i, paths[i]);
-}
-
-std::vector<Conflict> PbsSearch::detect(const std::vector<PathPtr>& paths)
-{
-    syncTable(paths);
-    std::vector<const Path*> raw(paths.size());
-    for (std::size_t i = 0; i < paths.size(); ++i)
-        raw[i] = paths[i].get();
-    return detector_.detectFilled(raw, table_);
-}
-
-void PbsSearch::buildTable(const AgentSet& above, const std::vector<PathPtr>& paths, std::uint32_t agent,
-                           ConstraintTable& table) const
-{
-    table.clear();
-    callers_.addTo(agent, table);
-    const auto& cc = problem_.constraints;
-    for (std::size_t k : callers_.jointMovesOf(agent))
-    {
-        const ForbiddenJointMove& c = cc.jointMoves[k];
-        const AgentMove* mine = nullptr;
-        Time last = 0;
-        bool ready = true;
-        for (const AgentMove& m : c.moves)
-        {
-            if (m.agent == agent)
-                mine = &m;
-            else if (!above.contains(m.agent))
-                ready = false;
-            else
-                last = std::max(last, paths[m.agent]->cost());
-        }
-        if (!ready || !mine)
-            continue;
-        const auto othersTake = [&](Time t)
-        {
-            for (const AgentMove& m : c.moves)
-            {
-                if (m.agent == agent)
-                    continue;
-                const Path& p = *paths[m.agent];
-                if (p.at(t) != m.from || p.at(t + 1) != m.to ||
-                    (m.from != m.to && m.edge != kAnyEdge && p.edgeAt(t) != m.edge))
-                    return false;
-            }
-            return true;
-        };
-        const EdgeId edge = mine->from == mine->to ? kAnyEdge : mine->edge;
-        if (c.time != kAnyTime)
-        {
-            if (othersTake(c.time))
-                table.forbidStep(mine->from, mine->to, edge, c.time);
-            continue;
-        }
-        for (Time t = 0; t < last; ++t)
-            if (othersTake(t))
-                table.forbidStep(mine->from, mine->to, edge, t);
-        // From `last` on the others wait at their goals for ever (conservative for an all-wait tuple).
-        if (othersTake(last))
-            table.forbidStepFrom(mine->from, mine->to, edge, last);
-    }
-    for (std::size_t k : callers_.jointPositionsOf(agent))
-    {
-        const ForbiddenJointPosition& c = cc.jointPositions[k];
-        const AgentPosition* mine = nullptr;
-        Time last = 0;
-        bool ready = true;
-        for (const AgentPosition& q : c.positions)
-        {
-            if (q.agent == agent)
-                mine = &q;
-            else if (!above.contains(q.agent))
-                ready = false;
-            else
-                last = std::max(last, paths[q.agent]->cost());
-        }
-        if (!ready || !mine)
-            continue;
-        const auto othersThere = [&](Time t)
-        {
-            for (const AgentPosition& q : c.positions)
-                if (q.agent != agent && paths[q.agent]->at(t) != q.vertex)
-                    return false;
-            return true;
-        };
-        if (c.time != kAnyTime)
-        {
-            if (othersThere(c.time))
-                table.forbidPresence(mine->vertex, c.time);
-            continue;
-        }
-        for (Time t = 0; t < last; ++t)
-            if (othersThere(t))
-                table.forbidPresence(mine->vertex, t);
-        if (othersThere(last))
-            table.forbidPresenceFrom(mine->vertex, last);
-    }
-}
 
 PbsSearch::Replan PbsSearch::prioritize(PbsNode& node, std::uint32_t hi, std::uint32_t lo)
 {
@@ -245,19 +96,11 @@ PbsSearch::Replan PbsSearch::prioritize(PbsNode& node, std::uint32_t hi, std::ui
     std::stable_sort(affected.begin(), affected.end(),
                      [&](std::uint32_t a, std::uint32_t b) { return rank[a] < rank[b]; });
 
-    syncTable(node.paths);
+    loaded_.sync(node.paths);
     for (std::uint32_t x : affected)
     {
-        buildTable(node.higher[x], node.paths, x, constraints_);
-        LowLevelQuery q;
-        q.agent = x;
-        q.start = problem_.agents[x].start;
-        q.goal = problem_.agents[x].goal;
-        q.size = problem_.agents[x].size;
-        q.exempt = problem_.exemptStartAndGoalOccupancy;
-        q.constraints = &constraints_;
-        q.occupancy = &table_;
-        q.hardAgents = &node.higher[x];
+        callers_.fillGiven(x, node.higher[x], node.paths, constraints_);
+        const LowLevelQuery q = detail::queryFor(problem_, x, constraints_, table_, &node.higher[x]);
         if (astar_.satisfies(q, *node.paths[x]))
             continue;
         ++lowLevelCalls_;
@@ -267,327 +110,10 @@ PbsSearch::Replan PbsSearch::prioritize(PbsNode& node, std::uint32_t hi, std::ui
         if (!r.found())
             return Replan::Failed;
         node.paths[x] = std::make_shared<const Path>(std::move(r.path));
-        replaceInTable(x, node.paths[x]);
+        loaded_.replace(x, node.paths[x]);
     }
     node.cost = costOf(node.paths);
     return Replan::Ok;
-}
-
-bool PbsSearch::addMember(std::uint32_t agent, std::vector<std::uint32_t>& out)
-{
-    if (out.size() < targetSize_ && !member_[agent])
-    {
-        member_[agent] = 1;
-        out.push_back(agent);
-    }
-    return out.size() >= targetSize_;
-}
-
-void PbsSearch::agentsAt(VertexId v, Time t, std::vector<std::uint32_t>& out) const
-{
-    for (const OccupancyTable::Entry& e : table_.vertexEntries(v))
-        if (e.time == t)
-            out.push_back(e.agent);
-        else if (e.time > t)
-            break;
-    for (const OccupancyTable::Entry& e : table_.parkedEntries(v))
-        if (e.time <= t)
-            out.push_back(e.agent);
-}
-
-void PbsSearch::delayedAgentNeighborhood(const std::vector<PathPtr>& paths, std::vector<std::uint32_t>& out)
-{
-    // The most delayed agent not used recently, and the agents in the way of a shorter path for it: random
-    // walks in space-time from points of its path, keeping to states from which it could still arrive
-    // earlier than now, collect whoever occupies them (MAPF-LNS's agent-based neighbourhood).
-    const std::size_t n = paths.size();
-    std::uint32_t seed = 0;
-    Time worst = 0;
-    for (int pass = 0; pass < 2 && worst == 0; ++pass)
-    {
-        for (std::uint32_t i = 0; i < n; ++i)
-        {
-            const Time delay = paths[i]->cost() - shortest_[i];
-            if (!tabu_[i] && delay > worst)
-            {
-                worst = delay;
-                seed = i;
-            }
-        }
-        if (worst == 0)
-            std::fill(tabu_.begin(), tabu_.end(), 0);
-    }
-    if (worst == 0)
-        return;  // nobody is delayed
-    tabu_[seed] = 1;
-    addMember(seed, out);
-    // Whoever passes its goal after it could have arrived holds it back directly (it must not park
-    // before the last such visit): the latest visitors first.
-    const VertexId goal = problem_.agents[seed].goal;
-    const auto& visits = table_.vertexEntries(goal);
-    for (auto it = visits.rbegin(); it != visits.rend() && it->time >= shortest_[seed]; ++it)
-        if (addMember(it->agent, out) || out.size() * 2 >= targetSize_)
-            break;
-    const Path& path = *paths[seed];
-    const Time cost = path.cost();
-    const auto& distances = cache_.distancesTo(problem_.agents[seed].goal, problem_.agents[seed].size);
-    std::vector<std::uint32_t> found;
-    std::vector<VertexId> options;
-    for (int walk = 0; walk < 16 && out.size() < targetSize_; ++walk)
-    {
-        Time t = static_cast<Time>(draw(static_cast<std::uint64_t>(cost)));
-        VertexId v = path.vertices[t];
-        while (t + 1 < cost && out.size() < targetSize_)
-        {
-            options.clear();
-            if (static_cast<Time>(distances[v]) + t + 1 < cost)
-                options.push_back(v);
-            for (const Adjacent& a : graph_.neighbors(v))
-                if (distances[a.vertex] != DistanceCache::kUnreachable &&
-                    static_cast<Time>(distances[a.vertex]) + t + 1 < cost)
-                    options.push_back(a.vertex);
-            if (options.empty())
-                break;
-            v = options[draw(options.size())];
-            ++t;
-            found.clear();
-            agentsAt(v, t, found);
-            for (std::uint32_t a : found)
-                if (addMember(a, out))
-                    break;
-        }
-    }
-}
-
-void PbsSearch::intersectionNeighborhood(std::vector<std::uint32_t>& out)
-{
-    // Agents that pass through the junctions nearest to a random junction (breadth-first): they compete
-    // for the same crossings, so re-planning them together can reorder who goes first.
-    if (junctions_.empty())
-        return;
-    const VertexId centre = junctions_[draw(junctions_.size())];
-    std::vector<VertexId> queue{centre};
-    std::vector<char> seen(graph_.numVertices(), 0);
-    seen[centre] = 1;
-    std::vector<std::uint32_t> found;
-    for (std::size_t head = 0; head < queue.size() && out.size() < targetSize_; ++head)
-    {
-        const VertexId v = queue[head];
-        if (graph_.neighbors(v).size() >= 3)
-        {
-            found.clear();
-            for (const OccupancyTable::Entry& e : table_.vertexEntries(v))
-                found.push_back(e.agent);
-            for (const OccupancyTable::Entry& e : table_.parkedEntries(v))
-                found.push_back(e.agent);
-            std::sort(found.begin(), found.end());
-            found.erase(std::unique(found.begin(), found.end()), found.end());
-            // Partial Fisher-Yates: a random subset when more agents pass than fit.
-            for (std::size_t k = 0; k < found.size() && out.size() < targetSize_; ++k)
-            {
-                std::swap(found[k], found[k + draw(found.size() - k)]);
-                addMember(found[k], out);
-            }
-        }
-        for (const Adjacent& a : graph_.neighbors(v))
-            if (!seen[a.vertex])
-            {
-                seen[a.vertex] = 1;
-                queue.push_back(a.vertex);
-            }
-    }
-}
-
-void PbsSearch::randomNeighborhood(std::vector<std::uint32_t>& out)
-{
-    const std::size_t n = problem_.agents.size();
-    while (out.size() < targetSize_)
-        addMember(static_cast<std::uint32_t>(draw(n)), out);
-}
-
-std::string PbsSearch::improve(std::vector<PathPtr>& paths)
-{
-    const std::size_t n = paths.size();
-    const auto begin = std::chrono::steady_clock::now();
-    const auto overCap = [&]
-    {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count() >
-               options_.improveSeconds;
-    };
-    rng_.seed(options_.seed);
-    targetSize_ = std::min(std::max<std::size_t>(options_.neighborhoodSize, 2), n);
-    shortest_.assign(n, 0);
-    for (std::uint32_t i = 0; i < n; ++i)
-    {
-        const auto& d = cache_.distancesTo(problem_.agents[i].goal, problem_.agents[i].size);
-        shortest_[i] = static_cast<Time>(d[problem_.agents[i].start]);
-    }
-    tabu_.assign(n, 0);
-    member_.assign(n, 0);
-    junctions_.clear();
-    for (VertexId v = 0; v < graph_.numVertices(); ++v)
-        if (graph_.neighbors(v).size() >= 3)
-            junctions_.push_back(v);
-
-    const std::vector<PathPtr> initial = paths;
-    const auto objective = [&](const std::vector<PathPtr>& ps)
-    {
-        std::uint64_t soc = 0, makespan = 0;
-        for (const auto& p : ps)
-        {
-            soc += static_cast<std::uint64_t>(p->cost());
-            makespan = std::max(makespan, static_cast<std::uint64_t>(p->cost()));
-        }
-        // Makespan first when it is the objective; sum of costs always breaks ties.
-        return makespan_ ? std::make_pair(makespan, soc) : std::make_pair(soc, std::uint64_t{0});
-    };
-    const auto initialCost = objective(paths);
-    syncTable(paths);
-    AgentSet fixed(n);
-    for (std::uint32_t i = 0; i < n; ++i)
-        fixed.insert(i);
-
-    // Adaptive choice among the neighbourhoods (ALNS): weights follow the improvement each one brings.
-    double weights[3] = {1.0, 1.0, 1.0};
-    constexpr double kReaction = 0.1;
-    std::vector<std::uint32_t> hood;
-    std::vector<PathPtr> previous;
-    std::uint64_t iterations = 0, accepted = 0, tried[3] = {0, 0, 0}, gained[3] = {0, 0, 0};
-    bool stopped = false;
-    for (; iterations < options_.improveIterations && !stopped; ++iterations)
-    {
-        if (overCap() || !budget_.check())
-            break;
-        // Roulette wheel on the weights, drawn in integer units for a platform-independent sequence.
-        const double total = weights[0] + weights[1] + weights[2];
-        const double pick = static_cast<double>(draw(1u << 30)) / static_cast<double>(1u << 30) * total;
-        const int kind = pick < weights[0] ? 0 : pick < weights[0] + weights[1] ? 1 : 2;
-        ++tried[kind];
-        hood.clear();
-        if (kind == 0)
-            delayedAgentNeighborhood(paths, hood);
-        else if (kind == 1)
-            intersectionNeighborhood(hood);
-        randomNeighborhood(hood);  // tops up a neighbourhood the other choices could not fill
-        for (std::uint32_t a : hood)
-            member_[a] = 0;
-        // A random priority order among the removed agents.
-        for (std::size_t k = hood.size(); k > 1; --k)
-            std::swap(hood[k - 1], hood[draw(k)]);
-
-        const auto before = objective(paths);
-        std::uint64_t oldSum = 0, lowerRest = 0;
-        for (std::uint32_t a : hood)
-        {
-            oldSum += static_cast<std::uint64_t>(paths[a]->cost());
-            lowerRest += static_cast<std::uint64_t>(shortest_[a]);
-        }
-        if (oldSum == lowerRest)
-        {
-            // Nobody in it is delayed: re-planning cannot shorten anything.
-            weights[kind] *= 1.0 - kReaction;
-            continue;
-        }
-        // (Keeping the removed agents' old paths as soft loads, for the low level's conflict-avoiding
-        // tie-break, gave no better solutions per second of CPU on the benchmark maps and doubled the
-        // cost per iteration on warehouse: they are removed.)
-        previous.clear();
-        for (std::uint32_t a : hood)
-        {
-            previous.push_back(paths[a]);
-            table_.removePath(a, *tablePaths_[a]);
-            tablePaths_[a] = nullptr;
-            fixed.erase(a);
-        }
-        // Prioritized planning of the removed agents against everybody else's paths, all of them hard.
-        std::size_t planned = 0;
-        std::uint64_t newSum = 0;
-        bool ok = true;
-        for (; planned < hood.size(); ++planned)
-        {
-            const std::uint32_t x = hood[planned];
-            lowerRest -= static_cast<std::uint64_t>(shortest_[x]);
-            buildTable(fixed, paths, x, constraints_);
-            LowLevelQuery q;
-            q.agent = x;
-            q.start = problem_.agents[x].start;
-            q.goal = problem_.agents[x].goal;
-            q.size = problem_.agents[x].size;
-            q.exempt = problem_.exemptStartAndGoalOccupancy;
-            q.constraints = &constraints_;
-            q.occupancy = &table_;
-            q.hardAgents = &fixed;
-            // A longer path cannot be part of an improvement.
-            const std::uint64_t spare =
-                makespan_ ? before.first : oldSum - std::min(oldSum, newSum + lowerRest);
-            if (spare < static_cast<std::uint64_t>(shortest_[x]))
-            {
-                ok = false;
-                break;
-            }
-            q.costLimit = static_cast<Time>(spare);
-            ++lowLevelCalls_;
-            LowLevelResult r = astar_.search(q, budget_);
-            if (r.outcome == LowLevelResult::Outcome::Aborted)
-                stopped = true;
-            if (!r.found())
-            {
-                ok = false;
-                break;
-            }
-            paths[x] = std::make_shared<const Path>(std::move(r.path));
-            replaceInTable(x, paths[x]);
-            fixed.insert(x);
-            newSum += static_cast<std::uint64_t>(paths[x]->cost());
-            // Sum of costs: stop as soon as the rest cannot make it an improvement any more.
-            if (!makespan_ && newSum + lowerRest > oldSum)
-            {
-                ++planned;
-                ok = planned == hood.size() && newSum <= oldSum;
-                break;
-            }
-        }
-        const bool keep = ok && planned == hood.size() && objective(paths) <= before;
-        if (keep)
-        {
-            ++accepted;
-            const auto after = objective(paths);
-            // Makespan: the primary gain, or the sum-of-costs gain when the makespan stayed.
-            const double gain = static_cast<double>(before.first - after.first) +
-                                (before.first == after.first && before.second > after.second
-                                     ? static_cast<double>(before.second - after.second)
-                                     : 0.0);
-            weights[kind] = (1.0 - kReaction) * weights[kind] + kReaction * gain;
-            gained[kind] += static_cast<std::uint64_t>(gain);
-        }
-        else
-        {
-            weights[kind] = (1.0 - kReaction) * weights[kind];
-            for (std::size_t k = 0; k < hood.size(); ++k)
-            {
-                paths[hood[k]] = previous[k];
-                replaceInTable(hood[k], previous[k]);
-                fixed.insert(hood[k]);
-            }
-        }
-        // Keep every choice possible: a neighbourhood that stopped paying still gets tried now and then.
-        for (double& w : weights)
-            w = std::max(w, 0.05);
-    }
-    // The repair used the same hard constraints as PBS; the check is a guard against returning anything
-    // invalid should that ever not hold.
-    if (!detect(paths).empty())
-    {
-        paths = initial;
-        return "; improvement discarded (its solution had conflicts)";
-    }
-    const auto finalCost = objective(paths);
-    return "; improved " + std::to_string(initialCost.first) + " -> " + std::to_string(finalCost.first) +
-           " in " + std::to_string(iterations) + " iterations (" + std::to_string(accepted) +
-           " accepted; neighbourhoods tried/gain: delayed agent " + std::to_string(tried[0]) + "/" +
-           std::to_string(gained[0]) + ", junctions " + std::to_string(tried[1]) + "/" +
-           std::to_string(gained[1]) + ", random " + std::to_string(tried[2]) + "/" +
-           std::to_string(gained[2]) + ")";
 }
 
 Result PbsSearch::run()
@@ -613,19 +139,11 @@ Result PbsSearch::run()
     auto root = std::make_unique<PbsNode>();
     root->higher.assign(n, AgentSet(n));
     root->paths.resize(n);
-    table_.clear();
-    tablePaths_.assign(n, nullptr);
+    loaded_.clear();
     for (std::uint32_t i = 0; i < n; ++i)
     {
-        buildTable(root->higher[i], root->paths, i, constraints_);
-        LowLevelQuery q;
-        q.agent = i;
-        q.start = problem_.agents[i].start;
-        q.goal = problem_.agents[i].goal;
-        q.size = problem_.agents[i].size;
-        q.exempt = problem_.exemptStartAndGoalOccupancy;
-        q.constraints = &constraints_;
-        q.occupancy = &table_;
+        callers_.fillGiven(i, root->higher[i], root->paths, constraints_);
+        const LowLevelQuery q = detail::queryFor(problem_, i, constraints_, table_, nullptr);
         ++lowLevelCalls_;
         LowLevelResult r = astar_.search(q, budget_);
         if (r.outcome == LowLevelResult::Outcome::Aborted)
@@ -648,7 +166,7 @@ Result PbsSearch::run()
             return finish(result);
         }
         root->paths[i] = std::make_shared<const Path>(std::move(r.path));
-        replaceInTable(i, root->paths[i]);
+        loaded_.replace(i, root->paths[i]);
     }
     root->cost = costOf(root->paths);
     result.lowerBound = static_cast<double>(root->cost);
@@ -667,14 +185,21 @@ Result PbsSearch::run()
             result.lowerBound = bound;
             return finish(result);
         }
-        const std::vector<Conflict> conflicts = detect(node->paths);
+        const std::vector<Conflict> conflicts = loaded_.detect(detector_, node->paths);
         if (conflicts.empty())
         {
             result.status = Status::Solved;
             if (options_.improveIterations > 0)
             {
                 result.message = "pbs cost " + std::to_string(costOf(node->paths));
-                result.message += improve(node->paths);
+                // table_ holds the node's paths (detect() synced it): the improver continues on it.
+                NeighborhoodImprover improver(problem_, cache_,
+                                              {options_.improveIterations, options_.improveSeconds,
+                                               options_.neighborhoodSize, options_.seed});
+                const ImprovementReport report = improver.improve(node->paths, table_, budget_);
+                loaded_.adopt(node->paths);
+                lowLevelCalls_ += report.lowLevelCalls;
+                result.message += "; " + report.summary();
             }
             for (const auto& p : node->paths)
                 result.paths.push_back(*p);

@@ -70,6 +70,159 @@ void CallerIndex::addTo(std::size_t agent, ConstraintTable& table) const
         table.forbidPresence(soloPositions_[agent][i]->vertex, soloPositionTimes_[agent][i]);
 }
 
+void CallerIndex::fillGiven(std::size_t agent, const AgentSet& fixed, const std::vector<PathPtr>& paths,
+                            ConstraintTable& table) const
+{
+    table.clear();
+    addTo(agent, table);
+    const auto& cc = problem_.constraints;
+    for (std::size_t k : jointMoves_[agent])
+    {
+        const ForbiddenJointMove& c = cc.jointMoves[k];
+        const AgentMove* mine = nullptr;
+        Time last = 0;
+        bool ready = true;
+        for (const AgentMove& m : c.moves)
+        {
+            if (m.agent == agent)
+                mine = &m;
+            else if (!fixed.contains(m.agent))
+                ready = false;
+            else
+                last = std::max(last, paths[m.agent]->cost());
+        }
+        if (!ready || !mine)
+            continue;
+        const auto othersTake = [&](Time t)
+        {
+            for (const AgentMove& m : c.moves)
+            {
+                if (m.agent == agent)
+                    continue;
+                const Path& p = *paths[m.agent];
+                if (p.at(t) != m.from || p.at(t + 1) != m.to ||
+                    (m.from != m.to && m.edge != kAnyEdge && p.edgeAt(t) != m.edge))
+                    return false;
+            }
+            return true;
+        };
+        const EdgeId edge = mine->from == mine->to ? kAnyEdge : mine->edge;
+        if (c.time != kAnyTime)
+        {
+            if (othersTake(c.time))
+                table.forbidStep(mine->from, mine->to, edge, c.time);
+            continue;
+        }
+        for (Time t = 0; t < last; ++t)
+            if (othersTake(t))
+                table.forbidStep(mine->from, mine->to, edge, t);
+        // From `last` on the others wait at their goals for ever (conservative for an all-wait tuple).
+        if (othersTake(last))
+            table.forbidStepFrom(mine->from, mine->to, edge, last);
+    }
+    for (std::size_t k : jointPositions_[agent])
+    {
+        const ForbiddenJointPosition& c = cc.jointPositions[k];
+        const AgentPosition* mine = nullptr;
+        Time last = 0;
+        bool ready = true;
+        for (const AgentPosition& q : c.positions)
+        {
+            if (q.agent == agent)
+                mine = &q;
+            else if (!fixed.contains(q.agent))
+                ready = false;
+            else
+                last = std::max(last, paths[q.agent]->cost());
+        }
+        if (!ready || !mine)
+            continue;
+        const auto othersThere = [&](Time t)
+        {
+            for (const AgentPosition& q : c.positions)
+                if (q.agent != agent && paths[q.agent]->at(t) != q.vertex)
+                    return false;
+            return true;
+        };
+        if (c.time != kAnyTime)
+        {
+            if (othersThere(c.time))
+                table.forbidPresence(mine->vertex, c.time);
+            continue;
+        }
+        for (Time t = 0; t < last; ++t)
+            if (othersThere(t))
+                table.forbidPresence(mine->vertex, t);
+        if (othersThere(last))
+            table.forbidPresenceFrom(mine->vertex, last);
+    }
+}
+
+void LoadedPaths::clear()
+{
+    table_.clear();
+    held_.assign(problem_.agents.size(), nullptr);
+}
+
+void LoadedPaths::replace(std::uint32_t agent, const PathPtr& path)
+{
+    if (held_[agent] == path)
+        return;
+    if (held_[agent])
+        table_.removePath(agent, *held_[agent]);
+    table_.addPath(agent, *path, problem_.agents[agent].size, problem_.exemptStartAndGoalOccupancy);
+    held_[agent] = path;
+}
+
+void LoadedPaths::remove(std::uint32_t agent)
+{
+    if (held_[agent])
+        table_.removePath(agent, *held_[agent]);
+    held_[agent] = nullptr;
+}
+
+void LoadedPaths::sync(const std::vector<PathPtr>& paths)
+{
+    for (std::uint32_t i = 0; i < paths.size(); ++i)
+        replace(i, paths[i]);
+}
+
+std::vector<Conflict> LoadedPaths::detect(const ConflictDetector& detector, const std::vector<PathPtr>& paths)
+{
+    sync(paths);
+    std::vector<const Path*> raw(paths.size());
+    for (std::size_t i = 0; i < paths.size(); ++i)
+        raw[i] = paths[i].get();
+    return detector.detectFilled(raw, table_);
+}
+
+PathCosts costsOf(const std::vector<PathPtr>& paths)
+{
+    PathCosts costs;
+    for (const auto& p : paths)
+    {
+        const auto c = static_cast<std::uint64_t>(p->cost());
+        costs.sumOfCosts += c;
+        costs.makespan = std::max(costs.makespan, c);
+    }
+    return costs;
+}
+
+LowLevelQuery queryFor(const Problem& problem, std::uint32_t agent, const ConstraintTable& constraints,
+                       const OccupancyTable& occupancy, const AgentSet* hard)
+{
+    LowLevelQuery q;
+    q.agent = agent;
+    q.start = problem.agents[agent].start;
+    q.goal = problem.agents[agent].goal;
+    q.size = problem.agents[agent].size;
+    q.exempt = problem.exemptStartAndGoalOccupancy;
+    q.constraints = &constraints;
+    q.occupancy = &occupancy;
+    q.hardAgents = hard;
+    return q;
+}
+
 void computeCosts(Result& result)
 {
     result.sumOfCosts = 0;

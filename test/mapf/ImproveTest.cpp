@@ -1,10 +1,12 @@
-// PBS's improvement phase (PbsOptions::improveIterations): valid, never worse than plain PBS, honours
-// capacities, sizes, caller constraints and the exemption, and is reproducible for a seed.
+// PBS's improvement phase (PbsOptions::improveIterations, NeighborhoodImprover): valid, never worse than
+// plain PBS, honours capacities, sizes, caller constraints and the exemption, and is reproducible for a seed.
 #include <gtest/gtest.h>
 
 #include <random>
 
+#include "ompl_cdr/mapf/CbsSolver.h"
 #include "ompl_cdr/mapf/GridMap.h"
+#include "ompl_cdr/mapf/NeighborhoodImprover.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 #include "ompl_cdr/mapf/SolutionChecker.h"
 
@@ -182,4 +184,51 @@ TEST(Improve, CapacitiesSizesCallerConstraintsAndExemption)
             EXPECT_LE(valueOf(p, report), valueOf(p, SolutionChecker::check(p, plain.paths)));
         }
     }
+}
+
+TEST(Improve, ImproverOnItsOwnImprovesAnyValidSolution)
+{
+    // Independent of PBS: plain PBS's solution, and CBS's makespan-optimal one (where only the sum of
+    // costs can drop), improved through the public API on a fresh table.
+    const Problem p = congestedGrid(11, 60, Objective::SumOfCosts);
+    DistanceCache cache(p.graph);
+    NeighborhoodImproverOptions options;
+    options.iterations = 300;
+    options.seed = 3;
+    const Result plain = PbsSolver().solve(p);
+    ASSERT_EQ(plain.status, Status::Solved) << plain.message;
+    std::vector<Path> paths = plain.paths;
+    const Limits unlimited;
+    SearchBudget budget(unlimited);
+    const ImprovementReport report = NeighborhoodImprover(p, cache, options).improve(paths, budget);
+    const CheckReport after = SolutionChecker::check(p, paths);
+    ASSERT_TRUE(after.valid) << after.errors.front();
+    EXPECT_FALSE(report.discarded);
+    EXPECT_EQ(report.initialCost, plain.sumOfCosts);
+    EXPECT_EQ(report.finalCost, after.sumOfCosts);
+    EXPECT_LT(after.sumOfCosts, plain.sumOfCosts) << report.summary();
+    EXPECT_EQ(report.iterations, options.iterations);
+    EXPECT_GE(report.lowLevelCalls, report.accepted);
+
+    // Same input and seed, same output.
+    std::vector<Path> again = plain.paths;
+    SearchBudget budget2(unlimited);
+    EXPECT_EQ(NeighborhoodImprover(p, cache, options).improve(again, budget2).summary(), report.summary());
+    EXPECT_EQ(again, paths);
+
+    Problem small = congestedGrid(4, 12, Objective::Makespan);
+    const Result cbs = CbsSolver().solve(small);
+    ASSERT_EQ(cbs.status, Status::Solved) << cbs.message;
+    std::vector<Path> cbsPaths = cbs.paths;
+    DistanceCache smallCache(small.graph);
+    SearchBudget budget3(unlimited);
+    const ImprovementReport r = NeighborhoodImprover(small, smallCache, options).improve(cbsPaths, budget3);
+    const CheckReport checked = SolutionChecker::check(small, cbsPaths);
+    ASSERT_TRUE(checked.valid) << checked.errors.front();
+    EXPECT_EQ(checked.makespan, cbs.makespan);
+    EXPECT_LE(checked.sumOfCosts, cbs.sumOfCosts);
+    EXPECT_EQ(r.finalCost, checked.makespan);
+
+    std::vector<Path> tooFew(paths.begin(), paths.begin() + 3);
+    EXPECT_THROW(NeighborhoodImprover(p, cache, options).improve(tooFew, budget), std::invalid_argument);
 }
