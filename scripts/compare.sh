@@ -8,7 +8,7 @@
 #                      [--list] [--cell K] [--no-run]
 #     --cells "S N P; S N P; ..."  an explicit cell list instead of a preset's (e.g. a reduced sweep)
 #     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2; CDRRRT, RRT, RRTConnect, PRM)
-#                scaling: track and warehouse_1m at N = 10, 24, 50, 100, 128 (families step by 2), CDRRRT alone
+#                scaling: track and warehouse_1m at N = 10, 24, 50, 100, 128, 256 (families step by 2), CDRRRT alone
 #                quick: a small smoke sweep
 #     --runs     runs per cell (paper 10, scaling 5, quick 3)        --time  cap per run, s (60, 600, 10)
 #     --jobs     cells at once (default 1: timings of concurrent cells disturb each other on 2 cores)
@@ -47,7 +47,7 @@ cells() {
       done
       for p in CDRRRT RRT RRTConnect PRM; do echo "inlet 2 $p"; done ;;
     scaling)
-      for s in track warehouse_1m; do for n in 10 24 50 100 128; do echo "$s $n CDRRRT"; done; done ;;
+      for s in track warehouse_1m; do for n in 10 24 50 100 128 256; do echo "$s $n CDRRRT"; done; done ;;
     quick)
       for s in inlet hallway_cross; do for p in CDRRRT RRTConnect; do echo "$s 2 $p"; done; done ;;
     *) echo "compare.sh: unknown preset $preset" >&2; exit 2 ;;

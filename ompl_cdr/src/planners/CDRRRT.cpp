@@ -516,7 +516,9 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
               [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
     composite_ = std::make_unique<CompositeSkeleton>(roadmap_, radii_, mapf_);
     composite_->setMaxEdges(maxEdges_);
-    composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000);
+    // Per robot: CBS needs more room on bigger teams, and small teams should reach the fallback quickly
+    // (CBS on a long single-file corridor wastes its whole budget).
+    composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000 * n);
     composite_->setTimeLimit(mapfTime_);
     OMPL_INFORM("%s: roadmap of %zu vertices and %zu edges for %zu robots", getName().c_str(),
                 roadmap_->numVertices(), roadmap_->numEdges(), n);

@@ -100,7 +100,7 @@ public:
     /// \brief Roadmap vertex spacing / largest robot diameter.
     void setRoadmapSpacing(double factor) { roadmapSpacing_ = factor; }
     double getRoadmapSpacing() const { return roadmapSpacing_; }
-    /// \brief Low-level expansion budget of one MAPF call, in thousands (deterministic).
+    /// \brief Low-level expansion budget of one MAPF call, in thousands per robot (deterministic).
     void setMapfBudget(unsigned int kiloExpansions) { mapfBudget_ = kiloExpansions; }
     unsigned int getMapfBudget() const { return mapfBudget_; }
     /// \brief Wall-clock cap of one MAPF solver call, seconds (safety net behind mapf_budget).
@@ -192,7 +192,7 @@ private:
     std::string mapf_{"CBS"};
     double goalBias_{0.05};
     double roadmapSpacing_{1.5};
-    unsigned int mapfBudget_{500};
+    unsigned int mapfBudget_{10};
     double mapfTime_{5.0};
     bool shareWidth_{false};
     double centreBias_{0.0};
