@@ -43,6 +43,7 @@ def load(db):
     cells = collections.defaultdict(list)
     for scenario, robots, planner, cap, time, status, span, valid in cur.fetchall():
         exact = status_names.get(status, "") == "Exact solution"
+        planner = planner.split("_", 1)[1] if planner.startswith("geometric_") else planner
         cells[(os.path.basename(str(scenario)).replace(".yaml", ""), int(robots), planner)].append(
             dict(cap=cap, time=time, exact=exact, makespan=span, valid=valid)
         )
@@ -77,6 +78,40 @@ def markdown(summary):
         lines.append(
             f"| {scenario} | {robots} | {planner} | {s['success']}/{s['runs']} | {s['median_time']:.3f} "
             f"| {span} | {s['checked'] - s['rejected']}/{s['checked']} |"
+        )
+    return "\n".join(lines)
+
+
+def targets(summary):
+    """The issue's comparison targets per (scenario, N): CDR-RRT's success, its time against the fastest stock
+    planner where that planner's success is under 100%, and its makespan against Composite RRT's."""
+    cells = collections.defaultdict(dict)
+    for (scenario, robots, planner), s in summary.items():
+        cells[(scenario, robots)][planner] = s
+    lines = [
+        "| scenario | N | CDR-RRT success | CDR-RRT median time (s) | best stock planner (success, median s) "
+        "| time ratio | ≤ 1/10 where stock < 100% | makespan / Composite RRT's | ≤ 0.7 |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for (scenario, robots), planners in sorted(cells.items()):
+        cdr = next((s for name, s in planners.items() if "CDR" in name), None)
+        stock = {name: s for name, s in planners.items() if "CDR" not in name and "DR-RRT" not in name}
+        if cdr is None or not stock:
+            continue
+        best_name, best = min(stock.items(), key=lambda item: item[1]["median_time"])
+        ratio = cdr["median_time"] / best["median_time"] if best["median_time"] > 0 else float("inf")
+        applies = best["success"] < best["runs"]
+        time_met = ("yes" if ratio <= 0.1 else "**no**") if applies else "n/a (stock 100%)"
+        rrt = next((s for name, s in stock.items() if name.endswith("RRT") and "Connect" not in name), None)
+        if rrt and rrt["median_makespan"] and cdr["median_makespan"]:
+            span_ratio = cdr["median_makespan"] / rrt["median_makespan"]
+            span, span_met = f"{span_ratio:.2f}", ("yes" if span_ratio <= 0.7 else "**no**")
+        else:
+            span, span_met = "–", "n/a (RRT did not solve)"
+        lines.append(
+            f"| {scenario} | {robots} | {cdr['success']}/{cdr['runs']} | {cdr['median_time']:.3f} "
+            f"| {best_name} ({best['success']}/{best['runs']}, {best['median_time']:.3f}) | {ratio:.4f} "
+            f"| {time_met} | {span} | {span_met} |"
         )
     return "\n".join(lines)
 
@@ -123,6 +158,15 @@ def main():
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table + "\n")
     print(table)
+    comparison = targets(summary)
+    if comparison.count("\n") > 1:
+        with open(os.path.join(args.out, "targets.md"), "w") as f:
+            f.write(comparison + "\n")
+        print()
+        print(comparison)
+    validated = sum(s["checked"] - s["rejected"] for s in summary.values())
+    checked = sum(s["checked"] for s in summary.values())
+    print(f"\nvalidator: {validated} of {checked} exact solutions accepted")
     for path in plot(summary, args.out):
         print("wrote", path)
 
