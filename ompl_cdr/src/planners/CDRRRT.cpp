@@ -25,6 +25,8 @@ namespace
 {
 /// Region samples per robot rejected against the workspace before falling back to the ball centre.
 constexpr int kSampleTries = 30;
+/// Shortcut cut points this close (composite metric) to a path state snap to it.
+constexpr double kShortcutSnap = 1e-3;
 
 const ob::State* component(const ob::State* s, std::size_t i)
 {
@@ -64,6 +66,7 @@ CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton
     declareParam<double>("centre_bias", this, &CDRRRT::setCentreBias, &CDRRRT::getCentreBias, "0.:.1:1.");
     declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
     declareParam<bool>("detour", this, &CDRRRT::setDetour, &CDRRRT::getDetour, "0,1");
+    declareParam<bool>("shortcut", this, &CDRRRT::setShortcut, &CDRRRT::getShortcut, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("composite edges INTEGER",
@@ -742,12 +745,64 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
     auto path = std::make_shared<og::PathGeometric>(si_);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
         path->append((*it)->state);
+    if (shortcut_)
+        shortenPath(*path);
     pdef_->addSolutionPath(path, false, 0.0, getName());
     OMPL_INFORM("%s: solved after %lu iterations, %zu states, %lu composite edges, %lu MAPF calls (%.3f s)",
                 getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
                 static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
                 mapfSeconds());
     return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void CDRRRT::shortenPath(og::PathGeometric& path)
+{
+    // The tree path zig-zags inside the balls and moves the team in lockstep steps. Random shortcuts
+    // between points of two segments cut both. The tries are a fixed number drawn from the planner's RNG
+    // (OMPL's PathSimplifier seeds its own generator), so a seed still fixes the result, and every new
+    // segment passes si_->checkMotion like a tree edge. The pieces kept are parts of checked segments.
+    std::vector<ob::State*>& states = path.getStates();
+    if (states.size() < 3)
+        return;
+    const std::size_t tries = 4 * states.size();
+    ob::State* a = si_->allocState();
+    ob::State* b = si_->allocState();
+    for (std::size_t k = 0; k < tries && states.size() > 2; ++k)
+    {
+        const double last = static_cast<double>(states.size() - 1);
+        double ta = rng_.uniformReal(0.0, last), tb = rng_.uniformReal(0.0, last);
+        if (ta > tb)
+            std::swap(ta, tb);
+        const std::size_t i = std::min(static_cast<std::size_t>(ta), states.size() - 2);
+        const std::size_t j = std::min(static_cast<std::size_t>(tb), states.size() - 2);
+        if (j <= i)
+            continue;  // one segment: already straight
+        si_->getStateSpace()->interpolate(states[i], states[i + 1], ta - static_cast<double>(i), a);
+        si_->getStateSpace()->interpolate(states[j], states[j + 1], tb - static_cast<double>(j), b);
+        // A cut point next to a path state is that state: no segments of almost zero duration, whose
+        // timestamps round-off would turn into speeding.
+        const bool keepA = si_->distance(states[i], a) > kShortcutSnap;
+        const bool keepB = si_->distance(b, states[j + 1]) > kShortcutSnap;
+        const ob::State* from = keepA ? a : states[i];
+        const ob::State* to = keepB ? b : states[j + 1];
+        double along = si_->distance(from, states[i + 1]) + si_->distance(states[j], to);
+        for (std::size_t m = i + 1; m < j; ++m)
+            along += si_->distance(states[m], states[m + 1]);
+        if (si_->distance(from, to) >= along - 1e-9 || !si_->checkMotion(from, to))
+            continue;
+        std::vector<ob::State*> cut;
+        if (keepA)
+            cut.push_back(si_->cloneState(a));
+        if (keepB)
+            cut.push_back(si_->cloneState(b));
+        for (std::size_t m = i + 1; m <= j; ++m)
+            si_->freeState(states[m]);
+        states.erase(states.begin() + static_cast<std::ptrdiff_t>(i + 1),
+                     states.begin() + static_cast<std::ptrdiff_t>(j + 1));
+        states.insert(states.begin() + static_cast<std::ptrdiff_t>(i + 1), cut.begin(), cut.end());
+    }
+    si_->freeState(a);
+    si_->freeState(b);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const

@@ -10,6 +10,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_cdr/CollisionChecker.h"
@@ -112,6 +113,10 @@ public:
     /// \brief Whether region-guided robots blocked by an obstacle detour via a visible roadmap vertex.
     void setDetour(bool detour) { detour_ = detour; }
     bool getDetour() const { return detour_; }
+    /// \brief Whether the solution is shortened (OMPL's reduceVertices and shortcutPath) before it is
+    /// returned.
+    void setShortcut(bool shortcut) { shortcut_ = shortcut; }
+    bool getShortcut() const { return shortcut_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -162,6 +167,8 @@ private:
     std::vector<Eigen::Vector3d> positions(const ompl::base::State* state) const;
     /// Rotation angle of robot \a robot between two states.
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
+    /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
+    void shortenPath(ompl::geometric::PathGeometric& path);
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
@@ -197,6 +204,7 @@ private:
     bool shareWidth_{false};
     double centreBias_{0.0};
     bool detour_{true};
+    bool shortcut_{true};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     ompl::RNG rng_;
