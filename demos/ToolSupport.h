@@ -9,7 +9,9 @@
 
 #include <ompl/base/Planner.h>
 
+#include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/PlannerFactory.h"
+#include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Scenario.h"
 
 namespace ompl_cdr::tools
@@ -21,6 +23,25 @@ inline std::string plannerList()
     for (const auto& n : PlannerFactory::instance().names())
         list += (list.empty() ? "" : ", ") + n;
     return list;
+}
+
+/// \brief The problem options the planning tools share: --resolution, --range, --angular-speed.
+inline void addProblemOptions(CommandLine& cli)
+{
+    cli.addOption("resolution", "METRES", "motion-checking resolution per robot", "0.05");
+    cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
+                  "4");
+    cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+}
+
+/// \brief Reads the options of addProblemOptions() (throws UsageError on bad values).
+inline ProblemOptions readProblemOptions(const CommandLine& cli)
+{
+    ProblemOptions options;
+    options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
+    options.range = cli.getDouble("range", -1.0, 1e6);
+    options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+    return options;
 }
 
 /// \brief Sets planner parameters from "name=value,name=value" (the --param option) on every planner of

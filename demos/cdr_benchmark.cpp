@@ -49,10 +49,7 @@ int main(int argc, char** argv)
     cli.addOption("memory", "MB", "memory limit per run", "4096");
     cli.addOption("out", "LOG", "benchmark log file (default: <scenario>_<N>robots.log)");
     cli.addOption("seed", "K", "random seed set once before the first run", "1");
-    cli.addOption("resolution", "METRES", "motion-checking resolution per robot", "0.05");
-    cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
-                  "4");
-    cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+    tools::addProblemOptions(cli);
     cli.addOption("name", "TEXT", "experiment name, spaces become _ (default: <scenario>_<N>robots)");
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters, set on every listed planner that declares them (e.g. mapf=PBS)");
@@ -85,9 +82,7 @@ int main(int argc, char** argv)
         timeLimit = cli.getDouble("time", 1e-3, 1e7);
         memory = cli.getDouble("memory", 1.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
-        options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
-        options.range = cli.getDouble("range", -1.0, 1e6);
-        options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+        options = tools::readProblemOptions(cli);
     }
     catch (const UsageError& e)
     {

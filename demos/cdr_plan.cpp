@@ -47,10 +47,7 @@ int main(int argc, char** argv)
     cli.addOption("seed", "K", "random seed (same seed, same result; PRM is not reproducible)", "1");
     cli.addOption("out", "PLAN", "write the plan (YAML) here when solved and valid");
     cli.addOption("svg", "FILE", "write an SVG picture of the scenario and the plan here");
-    cli.addOption("resolution", "METRES", "motion-checking resolution per robot", "0.05");
-    cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
-                  "4");
-    cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+    tools::addProblemOptions(cli);
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters (OMPL's declared ones, e.g. CDRRRT mapf=PBS,explore=0.1)");
     cli.addFlag("simplify", "shortcut the solution path (OMPL's PathSimplifier) before timing it");
@@ -80,9 +77,7 @@ int main(int argc, char** argv)
                              "' (known: " + tools::plannerList() + ")");
         timeLimit = cli.getDouble("time", 0.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
-        options.resolution = cli.getDouble("resolution", 1e-4, 10.0);
-        options.range = cli.getDouble("range", -1.0, 1e6);
-        options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
+        options = tools::readProblemOptions(cli);
     }
     catch (const UsageError& e)
     {
