@@ -9,6 +9,5 @@ target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton ompl_cdr_mapf ompl::ompl
 if(OMPL_CDR_WITH_CGAL)
   target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton_cgal)
 endif()
-target_compile_definitions(ompl_cdr PRIVATE OMPL_CDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS ompl_cdr EXPORT ompl_cdrTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
