@@ -10,10 +10,12 @@
 #include "ompl_cdr/mapf/CbsSolver.h"
 #include "ompl_cdr/mapf/FallbackSolver.h"
 #include "ompl_cdr/mapf/GraphFile.h"
+#include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/MovingAiScenario.h"
 #include "ompl_cdr/mapf/ParseError.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 #include "ompl_cdr/mapf/SolutionChecker.h"
+#include "ompl_cdr/mapf/SolverChain.h"
 
 namespace mapf = ompl_cdr::mapf;
 
@@ -26,12 +28,15 @@ Solves a multi-agent path finding instance and checks the solution.
   --scen FILE          MovingAI .scen; the first K entries become the agents
   --agents K           number of agents taken from the scenario
   --graph FILE         capacity graph file (format in docs/mapf.md)
-  --solver cbs|pbs|pbs+cbs   default cbs; pbs+cbs runs CBS when PBS runs out of priority orders
+  --solver cbs|pbs|pbs+cbs|lacam|chain   default cbs; pbs+cbs runs CBS when PBS runs out of priority
+                       orders; lacam is complete (LaCAM); chain runs PBS (a quarter of the time),
+                       then LaCAM (the rest), and says which one answered
   --objective soc|makespan   default soc (or the graph file's objective)
   --time T             time limit in seconds (default 60)
   --exempt             agents at their start (before moving) or at their goal (for good) use no capacity
-  --seed N             seed of PBS's improvement phase (default 0); CBS and plain PBS use no randomness
-  --improve-iterations N   PBS: after the solution, N iterations of large neighbourhood search that
+  --seed N             seed of PBS's improvement phase and of LaCAM (default 0); CBS and plain PBS
+                       use no randomness
+  --improve-iterations N   PBS and LaCAM: after the solution, N iterations of large neighbourhood search that
                        re-plan 8 agents at a time and keep what does not worsen the objective
                        (default 0 = plain PBS); same seed, same result
   --improve-seconds S  wall-clock cap of that phase (default none; stopping on it is not reproducible)
@@ -142,8 +147,10 @@ int main(int argc, char** argv)
             else if (arg == "--solver")
             {
                 solverName = value();
-                if (solverName != "cbs" && solverName != "pbs" && solverName != "pbs+cbs")
-                    throw BadInput{"--solver: expected cbs, pbs or pbs+cbs, got '" + solverName + "'"};
+                if (solverName != "cbs" && solverName != "pbs" && solverName != "pbs+cbs" &&
+                    solverName != "lacam" && solverName != "chain")
+                    throw BadInput{"--solver: expected cbs, pbs, pbs+cbs, lacam or chain, got '" +
+                                   solverName + "'"};
             }
             else if (arg == "--objective")
             {
@@ -216,11 +223,26 @@ int main(int argc, char** argv)
     if (exempt)
         problem.exemptStartAndGoalOccupancy = true;
 
+    mapf::LacamOptions lacamOptions;
+    lacamOptions.seed = pbsOptions.seed;
+    lacamOptions.improveIterations = pbsOptions.improveIterations;
+    lacamOptions.neighborhoodSize = pbsOptions.neighborhoodSize;
     std::unique_ptr<mapf::Solver> solver;
     if (solverName == "cbs")
         solver = std::make_unique<mapf::CbsSolver>(cbsOptions);
     else if (solverName == "pbs")
         solver = std::make_unique<mapf::PbsSolver>(pbsOptions);
+    else if (solverName == "lacam")
+        solver = std::make_unique<mapf::LacamSolver>(lacamOptions);
+    else if (solverName == "chain")
+    {
+        auto chain = std::make_unique<mapf::SolverChain>();
+        mapf::StageLimits pbsStage;
+        pbsStage.timeShare = 0.25;
+        chain->add(std::make_unique<mapf::PbsSolver>(pbsOptions), pbsStage)
+            .add(std::make_unique<mapf::LacamSolver>(lacamOptions));
+        solver = std::move(chain);
+    }
     else
         solver = std::make_unique<mapf::FallbackSolver>(std::make_unique<mapf::PbsSolver>(pbsOptions),
                                                         std::make_unique<mapf::CbsSolver>(cbsOptions));
@@ -252,6 +274,8 @@ int main(int argc, char** argv)
     if (!result.message.empty())
         std::cout << ": " << result.message;
     std::cout << "\n";
+    if (!result.solver.empty())
+        std::cout << "answered by " << result.solver << "\n";
     if (result.solved())
         std::cout << "soc " << result.sumOfCosts << ", makespan " << result.makespan << ", lower bound "
                   << result.lowerBound << (result.optimal ? " (optimal)" : "") << ", checker "
@@ -284,7 +308,7 @@ int main(int argc, char** argv)
           << ",\"high_level_generated\":" << result.highLevelGenerated
           << ",\"low_level_expanded\":" << result.lowLevelExpanded
           << ",\"low_level_calls\":" << result.lowLevelCalls << ",\"message\":" << jsonString(result.message)
-          << "}";
+          << ",\"answered_by\":" << jsonString(result.solver.empty() ? solver->name() : result.solver) << "}";
         std::cout << j.str() << std::endl;
     }
     return result.solved() && valid ? 0 : 1;

@@ -17,6 +17,7 @@ Result FallbackSolver::solve(const Problem& problem, const Limits& limits)
     if (a.status != Status::GaveUp || a.reason != StopReason::SearchExhausted)
     {
         a.message = first_->name() + (a.message.empty() ? "" : ": " + a.message);
+        a.solver = first_->name();
         return a;
     }
     // The second solver gets the rest of the budget.
@@ -34,6 +35,7 @@ Result FallbackSolver::solve(const Problem& problem, const Limits& limits)
     b.runtimeSeconds += a.runtimeSeconds;
     b.message = first_->name() + " gave up (" + a.message + "); " + second_->name() +
                 (b.message.empty() ? "" : ": " + b.message);
+    b.solver = second_->name();
     return b;
 }
 }  // namespace ompl_cdr::mapf

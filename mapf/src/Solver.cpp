@@ -2,7 +2,9 @@
 
 #include "ompl_cdr/mapf/CbsSolver.h"
 #include "ompl_cdr/mapf/FallbackSolver.h"
+#include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/SolverChain.h"
 
 namespace ompl_cdr::mapf
 {
@@ -21,6 +23,10 @@ std::unique_ptr<Solver> makeSolver(const std::string& name)
         return std::make_unique<PbsSolver>();
     if (name == "pbs+cbs")
         return std::make_unique<FallbackSolver>(std::make_unique<PbsSolver>(), std::make_unique<CbsSolver>());
+    if (name == "chain")
+        return SolverChain::standard();
+    if (name == "lacam")
+        return std::make_unique<LacamSolver>();
     return nullptr;
 }
 }  // namespace ompl_cdr::mapf

@@ -80,4 +80,45 @@ inline Problem randomProblem(std::mt19937& rng, std::size_t vertices, std::size_
     }
     return p;
 }
+/// Random caller constraints of every kind on \a p: a vertex ban, an edge ban, a forbidden joint step from
+/// the start configuration (often the one a solver wants), a forbidden joint position.
+inline void addRandomConstraints(std::mt19937& rng, Problem& p)
+{
+    const auto n = p.agents.size();
+    const auto V = static_cast<int>(p.graph->numVertices());
+    std::uniform_int_distribution<int> pick(0, 99);
+    std::uniform_int_distribution<int> vertex(0, V - 1), time(0, 4), agent(0, static_cast<int>(n) - 1);
+    if (pick(rng) < 50)
+        p.constraints.vertices.push_back({static_cast<std::size_t>(agent(rng)),
+                                          static_cast<VertexId>(vertex(rng)), static_cast<Time>(time(rng))});
+    if (pick(rng) < 30 && p.graph->numEdges() > 0)
+        p.constraints.edges.push_back({static_cast<std::size_t>(agent(rng)),
+                                       static_cast<EdgeId>(std::uniform_int_distribution<int>(
+                                           0, static_cast<int>(p.graph->numEdges()) - 1)(rng)),
+                                       pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng))});
+    if (pick(rng) < 40 && n >= 2)
+    {
+        // Forbid a joint step taken from the start configuration (often the one the solver wants).
+        ForbiddenJointMove m;
+        m.time = pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng));
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Agent& a = p.agents[i];
+            const auto& adj = p.graph->neighbors(a.start);
+            VertexId to = a.start;
+            if (!adj.empty() && pick(rng) < 70)
+                to = adj[std::uniform_int_distribution<std::size_t>(0, adj.size() - 1)(rng)].vertex;
+            m.moves.push_back({i, a.start, to, kAnyEdge});
+        }
+        p.constraints.jointMoves.push_back(m);
+    }
+    if (pick(rng) < 30 && n >= 2)
+    {
+        ForbiddenJointPosition q;
+        q.time = pick(rng) < 50 ? kAnyTime : static_cast<Time>(time(rng));
+        for (std::size_t i = 0; i < n; ++i)
+            q.positions.push_back({i, static_cast<VertexId>(vertex(rng))});
+        p.constraints.jointPositions.push_back(q);
+    }
+}
 }  // namespace ompl_cdr::mapf::test

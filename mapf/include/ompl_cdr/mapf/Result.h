@@ -51,6 +51,9 @@ struct Result
     double runtimeSeconds{0.0};
     /// \brief Human-readable detail (why NoSolution was proved, which limit was hit).
     std::string message;
+    /// \brief Which solver produced this result: set by SolverChain and FallbackSolver to the name() of
+    /// the stage that answered (e.g. "lacam"); empty when a single solver was called directly.
+    std::string solver;
 
     bool solved() const { return status == Status::Solved; }
 };

@@ -30,6 +30,7 @@ private:
     std::unique_ptr<DistanceCache> cache_;
 };
 
-/// \brief "cbs", "pbs" or "pbs+cbs" (FallbackSolver) with default options; nullptr for another name.
+/// \brief "cbs", "pbs", "pbs+cbs" (FallbackSolver), "lacam" (LacamSolver) or "chain"
+/// (SolverChain::standard()) with default options; nullptr for another name.
 std::unique_ptr<Solver> makeSolver(const std::string& name);
 }  // namespace ompl_cdr::mapf
