@@ -7,6 +7,7 @@ find_dependency(ompl REQUIRED)
 find_dependency(fcl REQUIRED)
 find_dependency(yaml-cpp REQUIRED)
 find_dependency(urdfdom REQUIRED)
+find_dependency(PNG REQUIRED)
 
 if(NOT TARGET ompl::ompl)
   add_library(ompl::ompl INTERFACE IMPORTED)

@@ -10,9 +10,11 @@
 #include <ompl/base/Planner.h>
 
 #include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/MapImport.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Scenario.h"
+#include "ompl_cdr/ScenarioLoader.h"
 
 namespace ompl_cdr::tools
 {
@@ -23,6 +25,81 @@ inline std::string plannerList()
     for (const auto& n : PlannerFactory::instance().names())
         list += (list.empty() ? "" : ", ") + n;
     return list;
+}
+
+/// \brief Where the tools' problem comes from: --scenario FILE [--robots N], or an imported map
+/// --map FILE [--scen FILE --agents K] [--radius R] [--cell C] [--speed V] (docs/scenarios.md, "Maps").
+inline void addScenarioOptions(CommandLine& cli)
+{
+    cli.addOption("scenario", "FILE", "scenario YAML file (or give --map)");
+    cli.addOption("robots", "N", "team size for a scenario family or a scenario with a scen: section");
+    cli.addOption("map", "FILE", "instead of --scenario: a MovingAI .map or a ROS map.yaml (PGM/PNG image)");
+    cli.addOption("scen", "FILE", "with --map: robots from a MovingAI .scen file (needs --agents)");
+    cli.addOption("agents", "K", "with --scen: use its first K agents");
+    cli.addOption("radius", "METRES", "with --scen: disc radius of the robots", "0.3");
+    cli.addOption("speed", "M/S", "with --scen: the robots' top speed", "1");
+    cli.addOption("cell", "METRES", "with a MovingAI --map: cell size", "1");
+}
+
+/// \brief Checks the options of addScenarioOptions() for conflicts (throws UsageError).
+inline void checkScenarioOptions(const CommandLine& cli)
+{
+    if (cli.given("scenario") == cli.given("map"))
+        throw UsageError("give exactly one of --scenario FILE or --map FILE");
+    if (cli.given("map") && cli.given("robots"))
+        throw UsageError("option --robots: with --map the team is --scen FILE --agents K");
+    for (const char* option : {"scen", "radius", "speed", "cell"})
+        if (cli.given(option) && !cli.given("map"))
+            throw UsageError(std::string("option --") + option + ": only with --map");
+    for (const char* option : {"agents", "radius", "speed"})
+        if (cli.given(option) && !cli.given("scen"))
+            throw UsageError(std::string("option --") + option + ": only with --scen");
+    if (cli.given("scen") && !cli.given("agents"))
+        throw UsageError("option --scen: give the number of agents with --agents K");
+    if (cli.given("agents"))
+        cli.getInt("agents", 1, 1000000);
+    cli.getDouble("radius", 1e-6, 1e6);
+    cli.getDouble("speed", 1e-9, 1e9);
+    cli.getDouble("cell", 1e-6, 1e6);
+}
+
+/// \brief The file the problem comes from (--scenario or --map), for messages and logs.
+inline std::string scenarioSource(const CommandLine& cli)
+{
+    return cli.given("map") ? cli.get("map") : cli.get("scenario");
+}
+
+/// \brief Loads the scenario of addScenarioOptions() (ScenarioError on bad input). Without \a allowNoRobots a
+/// map without --scen is refused, since there is nothing to plan.
+inline Scenario loadScenario(const CommandLine& cli, bool allowNoRobots = false)
+{
+    if (!cli.given("map"))
+    {
+        std::optional<int> robots;
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        return ompl_cdr::loadScenario(cli.get("scenario"), robots);
+    }
+    MapImportOptions map;
+    map.file = cli.get("map");
+    if (resolvedMapFormat(map) == MapFormat::Ros && cli.given("cell"))
+        throw ScenarioError(map.file +
+                            ": --cell applies to MovingAI maps only (a ROS map has its resolution)");
+    map.cellSize = cli.getDouble("cell", 1e-6, 1e6);
+    std::optional<ScenAgentsOptions> agents;
+    if (cli.given("scen"))
+    {
+        agents.emplace();
+        agents->file = cli.get("scen");
+        agents->agents = static_cast<std::size_t>(cli.getInt("agents", 1, 1000000));
+        agents->geometry.radius = cli.getDouble("radius", 1e-6, 1e6);
+        agents->maxSpeed = cli.getDouble("speed", 1e-9, 1e9);
+    }
+    else if (!allowNoRobots)
+        throw ScenarioError(map.file +
+                            ": no robots: give --scen FILE --agents K, or write a scenario YAML with a map: "
+                            "section and robots");
+    return importMapScenario(map, agents);
 }
 
 /// \brief The problem options the planning tools share: --resolution, --range, --angular-speed.

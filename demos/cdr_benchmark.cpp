@@ -40,8 +40,7 @@ int main(int argc, char** argv)
         "log (load it with ompl_benchmark_statistics LOG -d DB). Each run also records the plan's "
         "makespan and whether the independent validator accepts it.\n"
         "Exit code: 0 done, 2 bad input.");
-    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
-    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    tools::addScenarioOptions(cli);
     cli.addOption("planners", "A,B,...", "planners (known: " + tools::plannerList() + ")",
                   "RRT,RRTConnect,PRM");
     cli.addOption("runs", "R", "runs per planner", "10");
@@ -59,7 +58,6 @@ int main(int argc, char** argv)
 
     ProblemOptions options;
     std::vector<std::string> planners;
-    std::optional<int> robots;
     unsigned int runs = 0;
     double timeLimit = 0.0, memory = 0.0;
     long long seed = 1;
@@ -71,8 +69,7 @@ int main(int argc, char** argv)
             std::cout << cli.usage();
             return 0;
         }
-        if (cli.given("robots"))
-            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        tools::checkScenarioOptions(cli);
         planners = cli.getList("planners");
         for (const auto& p : planners)
             if (!PlannerFactory::instance().has(p))
@@ -92,11 +89,11 @@ int main(int argc, char** argv)
     ompl::msg::setLogLevel(cli.flag("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 
-    const std::string scenarioFile = cli.get("scenario");
+    const std::string scenarioFile = tools::scenarioSource(cli);
     MultiRobotProblemPtr problem;
     try
     {
-        problem = ProblemFactory::fromFile(scenarioFile, robots, options);
+        problem = ProblemFactory::create(tools::loadScenario(cli), options);
     }
     catch (const std::exception&)
     {
@@ -115,6 +112,8 @@ int main(int argc, char** argv)
     benchmark.addExperimentParameter("scenario", "TEXT", scenario.name);
     benchmark.addExperimentParameter("scenario_file", "TEXT", scenarioFile);
     benchmark.addExperimentParameter("robots", "INTEGER", std::to_string(n));
+    if (cli.given("scen"))
+        benchmark.addExperimentParameter("scen", "TEXT", cli.get("scen"));
     benchmark.addExperimentParameter("resolution", "REAL", JsonObject::number(options.resolution));
     benchmark.addExperimentParameter("range", "REAL", JsonObject::number(options.range));
     std::vector<ompl::base::PlannerPtr> made;

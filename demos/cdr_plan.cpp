@@ -40,8 +40,7 @@ int main(int argc, char** argv)
         "cdr_plan",
         "Plans a multi-robot scenario with one planner, checks the plan with the independent validator "
         "and writes it.\nExit code: 0 solved and valid, 1 no (valid) solution in time, 2 bad input.");
-    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
-    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    tools::addScenarioOptions(cli);
     cli.addOption("planner", "NAME", "planner: " + tools::plannerList(), defaultPlanner());
     cli.addOption("time", "SECONDS", "planning time limit", "60");
     cli.addOption("seed", "K", "random seed (same seed, same result; PRM is not reproducible)", "1");
@@ -57,7 +56,6 @@ int main(int argc, char** argv)
 
     ProblemOptions options;
     std::string scenarioFile, plannerName;
-    std::optional<int> robots;
     double timeLimit = 0.0;
     long long seed = 1;
     try
@@ -68,9 +66,8 @@ int main(int argc, char** argv)
             std::cout << cli.usage();
             return 0;
         }
-        scenarioFile = cli.get("scenario");
-        if (cli.given("robots"))
-            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        tools::checkScenarioOptions(cli);
+        scenarioFile = tools::scenarioSource(cli);
         plannerName = cli.get("planner");
         if (!PlannerFactory::instance().has(plannerName))
             throw UsageError("option --planner: unknown planner '" + plannerName +
@@ -94,7 +91,7 @@ int main(int argc, char** argv)
     MultiRobotProblemPtr problem;
     try
     {
-        problem = ProblemFactory::fromFile(scenarioFile, robots, options);
+        problem = ProblemFactory::create(tools::loadScenario(cli), options);
     }
     catch (const std::exception&)
     {

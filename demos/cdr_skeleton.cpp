@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/ScenarioLoader.h"
@@ -20,15 +21,13 @@ int main(int argc, char** argv)
                     "Computes the workspace skeleton of a scenario (2D medial axis, or 3D mean-curvature "
                     "skeleton in a build with CGAL), or loads the scenario's precomputed skeleton file.\n"
                     "Exit code: 0 ok, 2 bad input.");
-    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
-    cli.addOption("robots", "N", "team size for a scenario family (default: the family's default)");
+    tools::addScenarioOptions(cli);
     cli.addOption("svg", "FILE", "draw the workspace, the robots and the skeleton coloured by width");
     cli.addOption("out", "FILE", "save the skeleton in the text format of docs/skeleton.md");
     cli.addOption("min-width", "METRES", "remove the parts of edges narrower than this", "0");
     cli.addFlag("compute", "compute even if the scenario ships a skeleton file");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
 
-    std::optional<int> robots;
     WorkspaceSkeletonOptions options;
     try
     {
@@ -38,8 +37,7 @@ int main(int argc, char** argv)
             std::cout << cli.usage();
             return 0;
         }
-        if (cli.given("robots"))
-            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        tools::checkScenarioOptions(cli);
         options.minWidth = cli.getDouble("min-width", 0.0, 1e6);
         options.usePrecomputed = !cli.flag("compute");
     }
@@ -48,7 +46,7 @@ int main(int argc, char** argv)
         std::cerr << "cdr_skeleton: " << e.what() << "\n(see cdr_skeleton --help)\n";
         return 2;
     }
-    const std::string scenarioFile = cli.get("scenario");
+    const std::string scenarioFile = tools::scenarioSource(cli);
     const std::string svgFile = cli.has("svg") ? cli.get("svg") : "";
     const std::string outFile = cli.has("out") ? cli.get("out") : "";
 
@@ -57,7 +55,7 @@ int main(int argc, char** argv)
     ompl_cdr::skeleton::Skeleton skeleton;
     try
     {
-        scenario = loadScenario(scenarioFile, robots);
+        scenario = tools::loadScenario(cli, /*allowNoRobots=*/true);
         skeleton = workspaceSkeleton(scenario, options, &info);
     }
     catch (const ScenarioError& e)  // already names the file and field

@@ -5,7 +5,7 @@ add_library(ompl_cdr::ompl_cdr ALIAS ompl_cdr)
 target_include_directories(ompl_cdr PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton ompl_cdr_mapf ompl::ompl fcl Eigen3::Eigen
-                               PRIVATE yaml-cpp urdfdom::urdfdom_model ompl_cdr_warnings)
+                               PRIVATE yaml-cpp urdfdom::urdfdom_model PNG::PNG ompl_cdr_warnings)
 if(OMPL_CDR_WITH_CGAL)
   target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton_cgal)
 endif()

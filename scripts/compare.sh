@@ -4,13 +4,18 @@
 # slice of the cell list per machine, or one cell per Slurm array task with --cell K); the logs then merge
 # into one ompl_benchmark_statistics database and the tables and plots are made from it.
 #
-#   scripts/compare.sh [--preset paper|scaling|quick] [--runs R] [--time S] [--jobs J] [--out DIR]
+#   scripts/compare.sh [--preset paper|scaling|quick|maps] [--runs R] [--time S] [--jobs J] [--out DIR]
 #                      [--list] [--cell K] [--no-run]
 #     --cells "S N P; S N P; ..."  an explicit cell list instead of a preset's (e.g. a reduced sweep)
 #     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2; CDRRRT, RRT, RRTConnect, PRM)
 #                scaling: track and warehouse_1m at N = 10, 24, 50, 100, 128, 256 (families step by 2), CDRRRT alone
 #                quick: a small smoke sweep
-#     --runs     runs per cell (paper 10, scaling 5, quick 3)        --time  cap per run, s (60, 600, 10)
+#                maps: the MovingAI maps of --maps as continuous worlds (cell 1 m, discs r = 0.3 m, 1 m/s), scen
+#                      random-1..5, k = 10, 25, 50, 75, 100 agents, CDRRRT; RRTConnect and PRM at k = 10, 25.
+#                      A cell "movingai/MAP-random-I K P" is scen I of MAP with its first K agents, one run
+#                      each, so the five scen files give five runs per (map, k)
+#     --maps DIR the MovingAI benchmark folder (default ../shared/mapf-benchmark: DIR/MAP/MAP.map, MAP-random-I.scen)
+#     --runs     runs per cell (paper 10, scaling 5, quick 3, maps 1) --time  cap per run, s (60, 600, 10, 60)
 #     --jobs     cells at once (default 1: timings of concurrent cells disturb each other on 2 cores)
 #     --out      output folder (default results/<preset>): logs/, <preset>.db, tables and plots
 #     --bin DIR  where cdr_benchmark is (default build/bin)
@@ -21,11 +26,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1 explicit="" bin=build/bin
+maps=../shared/mapf-benchmark
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
     --cells) explicit=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
+    --maps) maps=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --time) cap=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
@@ -33,7 +40,7 @@ while [ $# -gt 0 ]; do
     --list) list=1; shift ;;
     --cell) cell=$2; shift 2 ;;
     --no-run) run=0; shift ;;
-    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,28p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "compare.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -50,6 +57,15 @@ cells() {
       for s in track warehouse_1m; do for n in 10 24 50 100 128 256; do echo "$s $n CDRRRT"; done; done ;;
     quick)
       for s in inlet hallway_cross; do for p in CDRRRT RRTConnect; do echo "$s 2 $p"; done; done ;;
+    maps)
+      for p in CDRRRT RRTConnect PRM; do
+        for k in 10 25 50 75 100; do
+          [ "$p" != CDRRRT ] && [ "$k" -gt 25 ] && continue
+          for m in den312d random-32-32-10 random-32-32-20 warehouse-10-20-10-2-1; do
+            for i in 1 2 3 4 5; do echo "movingai/$m-random-$i $k $p"; done
+          done
+        done
+      done ;;
     *) echo "compare.sh: unknown preset $preset" >&2; exit 2 ;;
   esac
 }
@@ -57,20 +73,26 @@ case "$preset" in
   paper) runs=${runs:-10} cap=${cap:-60} ;;
   scaling) runs=${runs:-5} cap=${cap:-600} ;;
   quick) runs=${runs:-3} cap=${cap:-10} ;;
+  maps) runs=${runs:-1} cap=${cap:-60} ;;
 esac
 out=${out:-results/$preset}
 
 if [ "$list" = 1 ]; then cells; exit 0; fi
 
 mkdir -p "$out/logs"
-run_cell() {  # scenario robots planner
-  local log="$out/logs/$1_$2_$3.log"
-  [ -s "$log" ] && return 0  # resumable: a finished cell is not rerun
-  "$bin/cdr_benchmark" --scenario "scenarios/$1.yaml" --robots "$2" --planners "$3" --runs "$runs" \
-    --time "$cap" --seed 1 --out "$log.tmp" > "$out/logs/$1_$2_$3.stdout" 2>&1 && mv "$log.tmp" "$log" \
-    || echo "compare.sh: cell $1 $2 $3 failed (see $out/logs/$1_$2_$3.stdout)" >&2
+run_cell() {  # scenario robots planner; scenario movingai/MAP-random-I is scen I of MAP in $maps
+  local stem="$out/logs/${1//\//_}_$2_$3" problem=(--scenario "scenarios/$1.yaml" --robots "$2")
+  if [[ $1 == movingai/* ]]; then
+    local scen=${1#movingai/}
+    local map=${scen%-random-*}
+    problem=(--map "$maps/$map/$map.map" --scen "$maps/$map/$scen.scen" --agents "$2")
+  fi
+  [ -s "$stem.log" ] && return 0  # resumable: a finished cell is not rerun
+  "$bin/cdr_benchmark" "${problem[@]}" --planners "$3" --runs "$runs" \
+    --time "$cap" --seed 1 --out "$stem.log.tmp" > "$stem.stdout" 2>&1 && mv "$stem.log.tmp" "$stem.log" \
+    || echo "compare.sh: cell $1 $2 $3 failed (see $stem.stdout)" >&2
 }
-export -f run_cell; export out runs cap bin
+export -f run_cell; export out runs cap bin maps
 
 if [ "$run" = 1 ]; then
   if [ -n "$cell" ]; then

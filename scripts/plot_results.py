@@ -3,7 +3,10 @@
 
 Per (scenario, robots, planner): runs, successes (an exact solution the independent validator accepted),
 median planning time with failures counted at the time cap, median makespan over the successes, and the
-number of solutions the validator checked.
+number of solutions the validator checked. Runs of one (scenario, robots, planner) from several logs are
+pooled (e.g. the maps preset: one run per scen file, the scenario being the map). Plots: one PNG per
+scenario (success, median time, median makespan against the team size) and overview.png (success and median
+time of every scenario and planner in one figure).
 
     /usr/bin/python3 scripts/plot_results.py results.db --out DIR
 """
@@ -122,10 +125,11 @@ def plot(summary, out):
         by_scenario[scenario][planner].append((robots, s))
     written = []
     for scenario, planners in sorted(by_scenario.items()):
-        fig, (ax_time, ax_span) = plt.subplots(1, 2, figsize=(10, 3.6))
+        fig, (ax_success, ax_time, ax_span) = plt.subplots(1, 3, figsize=(14, 3.6))
         for planner, points in sorted(planners.items()):
             points.sort(key=lambda p: p[0])
             ns = [p[0] for p in points]
+            ax_success.plot(ns, [100.0 * p[1]["success"] / p[1]["runs"] for p in points], marker="o", label=planner)
             ax_time.plot(ns, [p[1]["median_time"] for p in points], marker="o", label=planner)
             spans = [(n, p["median_makespan"]) for n, p in points if p["median_makespan"] is not None]
             if spans:
@@ -133,6 +137,9 @@ def plot(summary, out):
         cap = next(iter(next(iter(planners.values()))))[1]["cap"]
         ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
         ax_time.set_yscale("log")
+        ax_success.set_ylim(-5, 105)
+        ax_success.set_xlabel("robots")
+        ax_success.set_ylabel("validated successes (%)")
         ax_time.set_xlabel("robots")
         ax_time.set_ylabel("median planning time (s), failures at cap")
         ax_span.set_xlabel("robots")
@@ -145,6 +152,37 @@ def plot(summary, out):
         plt.close(fig)
         written.append(path)
     return written
+
+
+def overview(summary, out):
+    """Success and median time of every (scenario, planner) against the team size, in one figure."""
+    lines = collections.defaultdict(list)
+    for (scenario, robots, planner), s in summary.items():
+        lines[(scenario, planner)].append((robots, s))
+    fig, (ax_success, ax_time) = plt.subplots(1, 2, figsize=(12, 4.2))
+    styles = {}
+    for (scenario, planner), points in sorted(lines.items()):
+        points.sort(key=lambda p: p[0])
+        colour = styles.setdefault(scenario, f"C{len(styles) % 10}")
+        marker = {"CDR-RRT": "o", "RRTConnect": "s", "PRM": "^"}.get(planner, "x")
+        kw = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":", label=f"{scenario} {planner}")
+        ns = [p[0] for p in points]
+        ax_success.plot(ns, [100.0 * p[1]["success"] / p[1]["runs"] for p in points], **kw)
+        ax_time.plot(ns, [p[1]["median_time"] for p in points], **kw)
+    cap = max(s["cap"] for s in summary.values())
+    ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
+    ax_time.set_yscale("log")
+    ax_success.set_ylim(-5, 105)
+    ax_success.set_xlabel("robots")
+    ax_success.set_ylabel("validated successes (%)")
+    ax_time.set_xlabel("robots")
+    ax_time.set_ylabel("median planning time (s), failures at cap")
+    ax_time.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    path = os.path.join(out, "overview.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
 
 
 def main():
@@ -167,7 +205,7 @@ def main():
     validated = sum(s["checked"] - s["rejected"] for s in summary.values())
     checked = sum(s["checked"] for s in summary.values())
     print(f"\nvalidator: {validated} of {checked} exact solutions accepted")
-    for path in plot(summary, args.out):
+    for path in plot(summary, args.out) + [overview(summary, args.out)]:
         print("wrote", path)
 
 

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "ompl_cdr/MapImport.h"
 #include "ompl_cdr/RobotModel.h"
 #include "ompl_cdr/ScenarioFamilies.h"
 #include "ompl_cdr/ScenarioValidation.h"
@@ -454,7 +455,89 @@ struct ParsedFile
     YAML::Mark robotsMark;
     std::vector<YAML::Mark> startMarks;
     std::vector<YAML::Mark> goalMarks;
+    std::optional<OccupancyGrid> grid;      ///< the imported map of a `map:` section
+    std::optional<ScenAgentsOptions> scen;  ///< robots from a .scen file (the `scen:` section)
+    YAML::Mark scenMark;
+    std::size_t scenEntries{0};
 };
+
+/// The `map:` section: the workspace is an imported map (docs/scenarios.md, "Maps").
+void mapSection(const Source& source, const Mapping& top, const Value& v, ParsedFile& parsed)
+{
+    Scenario& s = parsed.scenario;
+    if (top.has("bounds"))
+        source.fail("bounds", top.keyMark("bounds"),
+                    "not allowed with 'map': the map's rectangle is the bounds");
+    if (auto d = top.get("dimension"))
+        if (wholeNumber(source, *d) != 2)
+            source.fail(d->key, d->node.Mark(), "a map is 2D");
+    const Mapping m(source, v, {"file", "format", "cell_size"});
+    const Value fileValue = m.require("file");
+    MapImportOptions options;
+    options.file = source.resolve(text(source, fileValue));
+    if (auto f = m.get("format"))
+    {
+        try
+        {
+            options.format = mapFormatFromString(text(source, *f));
+        }
+        catch (const std::invalid_argument& e)
+        {
+            source.fail(f->key, f->node.Mark(), e.what());
+        }
+    }
+    if (auto c = m.get("cell_size"))
+    {
+        if (resolvedMapFormat(options) == MapFormat::Ros)
+            source.fail(c->key, c->node.Mark(),
+                        "applies to MovingAI maps only (a ROS map has its resolution)");
+        options.cellSize = positiveNumber(source, *c);
+    }
+    try
+    {
+        parsed.grid = loadOccupancyGrid(options);
+    }
+    catch (const ScenarioError& e)
+    {
+        source.fail(fileValue.key, fileValue.node.Mark(), e.what());
+    }
+    s.dimension = 2;
+    s.workspace = parsed.grid->workspace();
+}
+
+/// The `scen:` section: robots from the first agents of a MovingAI .scen on the map.
+void scenSection(const Source& source, const Mapping& top, const Value& v, ParsedFile& parsed)
+{
+    if (top.has("robots"))
+        source.fail("robots", top.keyMark("robots"), "give either 'robots' or 'scen', not both");
+    if (!parsed.grid)
+        source.fail(v.key, top.keyMark("scen"), "'scen' needs a 'map' section (its cells are the map's)");
+    const Mapping m(source, v, {"file", "agents", "geometry", "max_speed"});
+    const Value fileValue = m.require("file"), agentsValue = m.require("agents");
+    ScenAgentsOptions scen;
+    scen.file = source.resolve(text(source, fileValue));
+    parsed.scenMark = fileValue.node.Mark();
+    try
+    {
+        parsed.scenEntries = scenAgentCount(scen.file);
+    }
+    catch (const ScenarioError& e)
+    {
+        source.fail(fileValue.key, parsed.scenMark, e.what());
+    }
+    const int agents = wholeNumber(source, agentsValue);
+    if (agents < 1 || static_cast<std::size_t>(agents) > parsed.scenEntries)
+        source.fail(agentsValue.key, agentsValue.node.Mark(),
+                    "must be 1.." + std::to_string(parsed.scenEntries) + " (the agents " + scen.file +
+                        " lists), got " + std::to_string(agents));
+    scen.agents = static_cast<std::size_t>(agents);
+    if (auto g = m.get("geometry"))
+        scen.geometry = geometry(source, *g, 2);
+    if (auto speed = m.get("max_speed"))
+        scen.maxSpeed = positiveNumber(source, *speed);
+    parsed.scen = scen;
+    parsed.robotsMark = top.keyMark("scen");
+}
 
 void family(const Source& source, const Value& v, ParsedFile& parsed)
 {
@@ -561,7 +644,7 @@ ParsedFile parseFile(const std::string& path)
     s.file = path;
     const Mapping top(source, Value{root, ""},
                       {"name", "description", "dimension", "bounds", "obstacles", "robots", "goal_tolerance",
-                       "skeleton", "family"});
+                       "skeleton", "family", "map", "scen"});
     s.name = top.has("name") ? text(source, *top.get("name")) : fs::path(path).stem().string();
     if (auto d = top.get("description"))
         s.description = text(source, *d);
@@ -578,7 +661,7 @@ ParsedFile parseFile(const std::string& path)
     if (auto f = top.get("family"))
     {
         parsed.isFamily = true;
-        for (const char* generated : {"bounds", "obstacles", "robots"})
+        for (const char* generated : {"bounds", "obstacles", "robots", "map", "scen"})
             if (top.has(generated))
                 source.fail(
                     generated, top.keyMark(generated),
@@ -594,15 +677,25 @@ ParsedFile parseFile(const std::string& path)
         return parsed;
     }
 
-    const Value dimensionValue = top.require("dimension");
-    s.dimension = wholeNumber(source, dimensionValue);
-    if (s.dimension != 2 && s.dimension != 3)
-        source.fail(dimensionValue.key, dimensionValue.node.Mark(),
-                    "must be 2 or 3, got " + describe(dimensionValue.node));
-    s.workspace.dimension = s.dimension;
-    s.workspace.bounds = box(source, top.require("bounds"), s.dimension);
+    if (auto m = top.get("map"))
+        mapSection(source, top, *m, parsed);
+    else
+    {
+        const Value dimensionValue = top.require("dimension");
+        s.dimension = wholeNumber(source, dimensionValue);
+        if (s.dimension != 2 && s.dimension != 3)
+            source.fail(dimensionValue.key, dimensionValue.node.Mark(),
+                        "must be 2 or 3, got " + describe(dimensionValue.node));
+        s.workspace.dimension = s.dimension;
+        s.workspace.bounds = box(source, top.require("bounds"), s.dimension);
+    }
     if (auto o = top.get("obstacles"))
         obstacles(source, *o, s.workspace);
+    if (auto scen = top.get("scen"))
+    {
+        scenSection(source, top, *scen, parsed);
+        return parsed;
+    }
 
     const Value robotsValue = top.require("robots");
     parsed.robotsMark = top.keyMark("robots");
@@ -647,6 +740,28 @@ Scenario loadScenario(const std::string& path, std::optional<int> robots)
 {
     ParsedFile parsed = parseFile(path);
     const Source source(path);
+    if (parsed.scen)
+    {
+        Scenario& s = parsed.scenario;
+        ScenAgentsOptions scen = *parsed.scen;
+        if (robots)
+        {
+            if (*robots < 1 || static_cast<std::size_t>(*robots) > parsed.scenEntries)
+                source.fail("scen.agents", parsed.robotsMark,
+                            "requested " + std::to_string(*robots) + " robots, but " + scen.file + " lists " +
+                                std::to_string(parsed.scenEntries) + " agents");
+            scen.agents = static_cast<std::size_t>(*robots);
+        }
+        try
+        {
+            s.robots = robotsFromScen(scen, *parsed.grid, s.workspace);
+        }
+        catch (const ScenarioError& e)
+        {
+            source.fail("scen.file", parsed.scenMark, e.what());
+        }
+        return std::move(s);
+    }
     if (!parsed.isFamily)
     {
         Scenario& s = parsed.scenario;
@@ -706,6 +821,9 @@ TeamSizeRange scenarioTeamSizes(const std::string& path)
     const ParsedFile parsed = parseFile(path);
     if (parsed.isFamily)
         return parsed.family.robots;
+    if (parsed.scen)
+        return TeamSizeRange{1, static_cast<int>(parsed.scenEntries), 1,
+                             static_cast<int>(parsed.scen->agents)};
     const int n = static_cast<int>(parsed.scenario.robots.size());
     return TeamSizeRange{n, n, 1, n};
 }
