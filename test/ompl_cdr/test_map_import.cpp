@@ -478,6 +478,41 @@ TEST(MapImport, CdrRrtSolvesASmallImportedMapAndTheValidatorAcceptsThePlan)
     EXPECT_FALSE(violation) << violation->describe();
 }
 
+TEST(MapImport, ShippedMapScenariosAreSolvedAndValidated)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    for (const char* name : {"office", "office_ros"})
+    {
+        SCOPED_TRACE(name);
+        const std::string file = std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+        auto problem = ProblemFactory::fromFile(file);
+        EXPECT_GE(problem->robotCount(), 4u);
+        auto planner = CDRRRT::forProblem(*problem);
+        planner->setSeed(1);
+        auto& ss = *problem->setup();
+        ss.setPlanner(planner);
+        ASSERT_EQ(ss.solve(20.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+        const auto violation = problem->validator().firstViolation(problem->makePlan(ss.getSolutionPath()));
+        EXPECT_FALSE(violation) << violation->describe();
+    }
+    // The two files describe the same floor: the ROS map's free cells are the MovingAI map's, and the
+    // band of unknown pixels around it is blocked.
+    const OccupancyGrid movingAi =
+        loadOccupancyGrid({std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/maps/office.map"});
+    const OccupancyGrid ros =
+        loadRosMap(std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/maps/office_map.yaml");
+    for (int r = 0; r < ros.height(); ++r)
+        for (int c = 0; c < ros.width(); ++c)
+        {
+            const Eigen::Vector2d p = ros.cellCentre(c, r);
+            const int mc = static_cast<int>(std::floor(p.x())),
+                      mr = movingAi.height() - 1 - static_cast<int>(std::floor(p.y()));
+            const bool inside = mc >= 0 && mr >= 0 && mc < movingAi.width() && mr < movingAi.height();
+            EXPECT_EQ(ros.blocked(c, r), !inside || movingAi.blocked(mc, mr))
+                << "pixel (" << c << ", " << r << ")";
+        }
+}
+
 TEST(MapImport, BenchmarkMapsImportIntoFewBoxes)
 {
     if (!fs::is_directory(kBenchmark))
