@@ -12,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "ProgressLine.h"
 #include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
@@ -136,6 +137,7 @@ int main(int argc, char** argv)
         benchmark.addPlanner(planner);
 
     unsigned int validated = 0, solvedRuns = 0;
+    tools::ProgressLine progress("cdr_benchmark", runs * static_cast<unsigned int>(planners.size()), "runs");
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
@@ -155,11 +157,13 @@ int main(int argc, char** argv)
             }
             validated += valid ? 1 : 0;
             run["validated BOOLEAN"] = valid ? "1" : "0";
+            progress.step(planner->getName());
         });
 
-    ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, !cli.flag("json"), false,
-                                   cli.flag("simplify"));
+    // Progress comes from ProgressLine (runs done, elapsed, ETA on stderr), not Benchmark's bar.
+    ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, false, false, cli.flag("simplify"));
     benchmark.benchmark(request);
+    progress.finish();
 
     // Benchmark writes "OMPL version " + OMPL_VERSION, empty on Debian: put the real version in.
     std::ostringstream log;

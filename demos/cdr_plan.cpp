@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "ToolSupport.h"
+#include "ViewerSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/PlanIO.h"
@@ -46,6 +47,7 @@ int main(int argc, char** argv)
     cli.addOption("seed", "K", "random seed (same seed, same result; PRM is not reproducible)", "1");
     cli.addOption("out", "PLAN", "write the plan (YAML) here when solved and valid");
     cli.addOption("svg", "FILE", "write an SVG picture of the scenario and the plan here");
+    tools::addViewerOptions(cli);
     tools::addProblemOptions(cli);
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters (OMPL's declared ones, e.g. CDRRRT mapf=PBS,explore=0.1)");
@@ -156,7 +158,7 @@ int main(int argc, char** argv)
         std::cerr << "cdr_plan: planning failed: " << e.what() << "\n";
     }
 
-    std::optional<std::string> planFile, svgFile;
+    std::optional<std::string> planFile, svgFile, htmlFile;
     try
     {
         if (solved && valid && cli.has("out"))
@@ -176,6 +178,11 @@ int main(int argc, char** argv)
                          cli.get("svg"), svg);
             svgFile = cli.get("svg");
         }
+        if (solved)  // an invalid plan too, so it can be watched
+            htmlFile = tools::writeViewer(
+                cli, scenario, plan, scenario.name + ", " + plannerName + (valid ? "" : ", INVALID plan"));
+        else if (cli.has("html"))
+            std::cerr << "cdr_plan: no plan, so no " << cli.get("html") << "\n";
     }
     catch (const std::exception& e)
     {
@@ -199,7 +206,8 @@ int main(int argc, char** argv)
     out.addOptional("makespan_s", makespan).add("states", graphStates).add("path_states", pathStates);
     out.addOptional("violation", violation)
         .addOptional("plan_file", planFile)
-        .addOptional("svg_file", svgFile);
+        .addOptional("svg_file", svgFile)
+        .addOptional("html_file", htmlFile);
     out.addOptional("error", error);
     if (json)
         std::cout << out.str() << std::endl;

@@ -11,3 +11,10 @@ if(OMPL_CDR_WITH_CGAL)
 endif()
 install(TARGETS ompl_cdr EXPORT ompl_cdrTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# The HTML viewer's page (script and style) is a file of its own, embedded into the library at build time.
+set(OMPL_CDR_VIEWER_PAGE ${CMAKE_CURRENT_SOURCE_DIR}/viewer/plan_viewer.html)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${OMPL_CDR_VIEWER_PAGE})
+file(READ ${OMPL_CDR_VIEWER_PAGE} OMPL_CDR_VIEWER_HTML)
+configure_file(viewer/PlanViewerTemplate.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/PlanViewerTemplate.h @ONLY)
+target_include_directories(ompl_cdr PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

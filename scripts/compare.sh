@@ -80,6 +80,22 @@ out=${out:-results/$preset}
 if [ "$list" = 1 ]; then cells; exit 0; fi
 
 mkdir -p "$out/logs"
+# Progress: every finished cell appends a line (ran / skipped) to $progress_file; the line printed after it
+# says cells done, elapsed and ETA (from the cells this invocation ran), in place on a terminal.
+progress_file="$out/.progress.$$" start_s=$(date +%s) total_cells=$(cells | wc -l) progress_tty=0
+[ -n "$cell" ] && total_cells=1
+[ -t 2 ] && progress_tty=1
+: > "$progress_file"
+trap 'rm -f "$progress_file"' EXIT
+progress() {  # ran|skipped  scenario robots planner
+  echo "$1" >> "$progress_file"
+  local done ran elapsed eta=?
+  done=$(wc -l < "$progress_file"); ran=$(grep -c '^ran' "$progress_file" || true)
+  elapsed=$(( $(date +%s) - start_s ))
+  [ "$ran" -gt 0 ] && eta="$(( elapsed * (total_cells - done) / ran )) s"
+  local line="compare.sh: $done/$total_cells cells ($2 $3 $4 $1), ${elapsed} s elapsed, ETA $eta"
+  if [ "$progress_tty" = 1 ]; then printf '\r%s\033[K' "$line" >&2; else echo "$line" >&2; fi
+}
 run_cell() {  # scenario robots planner; scenario movingai/MAP-random-I is scen I of MAP in $maps
   local stem="$out/logs/${1//\//_}_$2_$3" problem=(--scenario "scenarios/$1.yaml" --robots "$2")
   if [[ $1 == movingai/* ]]; then
@@ -87,12 +103,13 @@ run_cell() {  # scenario robots planner; scenario movingai/MAP-random-I is scen 
     local map=${scen%-random-*}
     problem=(--map "$maps/$map/$map.map" --scen "$maps/$map/$scen.scen" --agents "$2")
   fi
-  [ -s "$stem.log" ] && return 0  # resumable: a finished cell is not rerun
+  [ -s "$stem.log" ] && { progress skipped "$@"; return 0; }  # resumable: a finished cell is not rerun
   "$bin/cdr_benchmark" "${problem[@]}" --planners "$3" --runs "$runs" \
     --time "$cap" --seed 1 --out "$stem.log.tmp" > "$stem.stdout" 2>&1 && mv "$stem.log.tmp" "$stem.log" \
     || echo "compare.sh: cell $1 $2 $3 failed (see $stem.stdout)" >&2
+  progress ran "$@"
 }
-export -f run_cell; export out runs cap bin maps
+export -f run_cell progress; export out runs cap bin maps progress_file start_s total_cells progress_tty
 
 if [ "$run" = 1 ]; then
   if [ -n "$cell" ]; then
@@ -102,6 +119,7 @@ if [ "$run" = 1 ]; then
   else
     cells | xargs -P "$jobs" -L 1 bash -c 'run_cell "$0" "$1" "$2"'
   fi
+  [ "$progress_tty" = 1 ] && echo >&2
 fi
 [ -n "$cell" ] && exit 0
 

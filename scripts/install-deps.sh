@@ -8,6 +8,7 @@ packages=(
   libboost-filesystem-dev libboost-system-dev
   libcgal-dev liburdfdom-dev libgtest-dev libyaml-cpp-dev libpng-dev
   python3 python3-matplotlib sqlite3
+  chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -26,3 +26,25 @@ add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
+
+# The HTML viewer in headless Chromium: robots drawn where the plan puts them at t = 0 and t = makespan/2
+# (scripts/viewer_headless.py; exit 77 = skipped where Chromium is missing). The warehouse page's size is capped.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  foreach(case "inlet;0;0" "maze_cross_3d;4;0" "warehouse_1m;128;5000000")
+    list(GET case 0 scenario)
+    list(GET case 1 robots)
+    list(GET case 2 max_bytes)
+    set(args --bin ${PROJECT_BINARY_DIR}/bin --scenario ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
+             --work ${PROJECT_BINARY_DIR}/test_viewer)
+    if(robots)
+      list(APPEND args --robots ${robots})
+    endif()
+    if(max_bytes)
+      list(APPEND args --max-bytes ${max_bytes})
+    endif()
+    add_test(NAME viewer_headless_${scenario} COMMAND ${Python3_EXECUTABLE}
+                  ${PROJECT_SOURCE_DIR}/scripts/viewer_headless.py check ${args})
+    set_tests_properties(viewer_headless_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+  endforeach()
+endif()

@@ -1,5 +1,7 @@
 #include "ompl_cdr/PlanSvg.h"
 
+#include "detail/RobotColour.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -12,34 +14,6 @@ namespace ompl_cdr
 {
 namespace
 {
-/// A distinct colour per robot: golden-angle hue steps.
-std::string robotColour(std::size_t i)
-{
-    const double h = std::fmod(i * 137.508, 360.0);
-    const double s = 0.75, l = i % 2 == 0 ? 0.42 : 0.55;
-    const double c = (1.0 - std::abs(2.0 * l - 1.0)) * s;
-    const double x = c * (1.0 - std::abs(std::fmod(h / 60.0, 2.0) - 1.0));
-    const double m = l - c / 2.0;
-    double r = 0, g = 0, b = 0;
-    if (h < 60)
-        r = c, g = x;
-    else if (h < 120)
-        r = x, g = c;
-    else if (h < 180)
-        g = c, b = x;
-    else if (h < 240)
-        g = x, b = c;
-    else if (h < 300)
-        r = x, b = c;
-    else
-        r = c, b = x;
-    std::ostringstream out;
-    out << "#" << std::hex << std::setfill('0');
-    for (double v : {r, g, b})
-        out << std::setw(2) << static_cast<int>(std::lround((v + m) * 255.0));
-    return out.str();
-}
-
 std::string escape(const std::string& text)
 {
     std::string out;
@@ -163,7 +137,7 @@ void writePlanSvg(const Scenario& scenario, const Plan& plan, std::ostream& out,
     for (std::size_t i = 0; i < scenario.robots.size(); ++i)
     {
         const Robot& robot = scenario.robots[i];
-        const std::string colour = robotColour(i);
+        const std::string colour = detail::robotColour(i);
         out << "<g id=\"" << escape(robot.name) << "\">\n";
         auto it = byName.find(robot.name);
         if (it != byName.end() && it->second->waypoints.size() > 1)

@@ -1,0 +1,85 @@
+// cdr_viewer: the animated HTML viewer of an existing plan file.
+
+#include <iostream>
+
+#include "ViewerSupport.h"
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/PlanIO.h"
+#include "ompl_cdr/ScenarioLoader.h"
+
+using namespace ompl_cdr;
+
+int main(int argc, char** argv)
+{
+    CommandLine cli("cdr_viewer",
+                    "Writes one self-contained HTML page (no network) that plays a plan on its scenario: "
+                    "robots moving in time, play/pause, time slider, speed, trails, names on hover; 3D "
+                    "scenarios in an orbit view (docs/viewer.md).\nExit code: 0 written, 2 bad input.");
+    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
+    cli.addOption("robots", "N", "team size for a scenario family (default: the plan's robot count)");
+    cli.addOption("plan", "FILE", "plan file (YAML, as written by cdr_plan --out)", std::nullopt, true);
+    cli.addOption("title", "TEXT", "caption of the page (default: the scenario's name)");
+    tools::addViewerOptions(cli);
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
+    std::optional<int> robots;
+    try
+    {
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
+        {
+            std::cout << cli.usage();
+            return 0;
+        }
+        if (!cli.has("html"))
+            throw UsageError("option --html is required");
+        if (cli.given("robots"))
+            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_viewer: " << e.what() << "\n(see cdr_viewer --help)\n";
+        return 2;
+    }
+    const std::string scenarioFile = cli.get("scenario"), planFile = cli.get("plan");
+    Plan plan;
+    Scenario scenario;
+    try
+    {
+        plan = readPlan(planFile);
+        scenario = loadScenario(scenarioFile, robots);
+        // A family file without --robots: take the team size from the plan.
+        if (!robots && scenario.robots.size() != plan.robots.size() && !scenario.family.empty())
+            scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
+    }
+    catch (const std::exception& e)  // UsageError, PlanError and ScenarioError name the option or file
+    {
+        std::cerr << "cdr_viewer: " << e.what() << "\n";
+        return 2;
+    }
+    try
+    {
+        tools::writeViewer(cli, scenario, plan, cli.has("title") ? cli.get("title") : scenario.name);
+    }
+    catch (const std::invalid_argument& e)  // the plan does not fit the scenario
+    {
+        std::cerr << "cdr_viewer: " << planFile << " does not fit " << scenarioFile << ": " << e.what()
+                  << "\n";
+        return 2;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "cdr_viewer: " << e.what() << "\n";
+        return 2;
+    }
+    std::cout << "wrote " << cli.get("html") << ": " << plan.robots.size() << " robots, makespan "
+              << JsonObject::number(plan.makespan) << " s\n";
+    if (cli.flag("json"))
+    {
+        JsonObject out;
+        out.add("scenario", scenario.name).add("plan_file", planFile).add("html_file", cli.get("html"));
+        out.add("robots", static_cast<unsigned long>(plan.robots.size())).add("makespan_s", plan.makespan);
+        std::cout << out.str() << std::endl;
+    }
+    return 0;
+}
