@@ -170,8 +170,11 @@ def check_time(browser, robots, dimension, t, tolerance_px, min_colour_share):
         if screen["name"] != robot["name"] or error > tolerance_px:
             failures.append("t=%.3f %s: drawn at (%.1f, %.1f), the plan says (%.1f, %.1f)" %
                             (t, robot["name"], screen["x"], screen["y"], expected[0], expected[1]))
+        # The pixel there has the robot's colour, or that of a robot drawn over it (overlapping on screen).
         pixel = browser.evaluate("viewer.pixel(%r, %r)" % (expected[0], expected[1]))
-        if max(abs(pixel[k] - colour[k]) for k in range(3)) <= 40:
+        over = [c for d, c in zip(drawn, colours)
+                if math.hypot(d["x"] - expected[0], d["y"] - expected[1]) <= d["r"]]
+        if any(max(abs(pixel[k] - c[k]) for k in range(3)) <= 40 for c in [colour] + over):
             coloured += 1
     if robots and coloured < min_colour_share * len(robots):
         failures.append("t=%.3f: only %d of %d robots show their colour at their plan position" %
@@ -208,8 +211,8 @@ def check(args, chromium):
         browser.open(html)
         shots = []
         for t in (0.0, 0.5 * makespan):
-            # 3D views overlap robots in projection: most, not all, show their own colour at their centre.
-            failures += check_time(browser, robots, dimension, t, 1.0, 1.0 if dimension == 2 else 0.6)
+            # 3D: a sphere's highlight may cover another robot's centre.
+            failures += check_time(browser, robots, dimension, t, 1.0, 1.0 if dimension == 2 else 0.9)
             shots.append(browser.screenshot("%s_t%.2f.png" % (base, t)))
         if open(shots[0], "rb").read() == open(shots[1], "rb").read():
             failures.append("the screenshots at t = 0 and t = makespan/2 are the same")
