@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/PlanIO.h"
@@ -17,8 +18,7 @@ int main(int argc, char** argv)
         "Checks a plan against its scenario: starts, goals, speeds, bounds, and no robot-obstacle or "
         "robot-robot contact along the continuous motion. Reports the first violation.\n"
         "Exit code: 0 valid, 1 invalid, 2 bad input.");
-    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
-    cli.addOption("robots", "N", "team size for a scenario family (default: the plan's robot count)");
+    tools::addScenarioOptions(cli);  // a family without --robots takes the plan's robot count
     cli.addOption("plan", "FILE", "plan file (YAML, as written by cdr_plan)", std::nullopt, true);
     cli.addOption("resolution", "METRES",
                   "the planner's checking resolution; shapes other than discs and "
@@ -36,6 +36,7 @@ int main(int argc, char** argv)
             std::cout << cli.usage();
             return 0;
         }
+        tools::checkScenarioOptions(cli);
         options.resolution = cli.getDouble("resolution", 1e-5, 10.0);
         options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
         options.goalAngleTolerance = cli.getDouble("goal-angle-tolerance", 0.0, 3.2);
@@ -45,18 +46,16 @@ int main(int argc, char** argv)
         std::cerr << "cdr_validate: " << e.what() << "\n(see cdr_validate --help)\n";
         return 2;
     }
-    const std::string scenarioFile = cli.get("scenario"), planFile = cli.get("plan");
+    const std::string scenarioFile = tools::scenarioSource(cli), planFile = cli.get("plan");
     Plan plan;
     Scenario scenario;
     try
     {
         plan = readPlan(planFile);
-        std::optional<int> robots;
-        if (cli.given("robots"))
-            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
-        scenario = loadScenario(scenarioFile, robots);
+        scenario = tools::loadScenario(cli);
         // A family file without --robots: take the team size from the plan.
-        if (!robots && scenario.robots.size() != plan.robots.size() && !scenario.family.empty())
+        if (!cli.given("robots") && !cli.given("map") && scenario.robots.size() != plan.robots.size() &&
+            !scenario.family.empty())
             scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
     }
     catch (const std::exception& e)  // UsageError, PlanError and ScenarioError name the option or file
