@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "ToolSupport.h"
 #include "ViewerSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
@@ -16,13 +17,11 @@ int main(int argc, char** argv)
                     "Writes one self-contained HTML page (no network) that plays a plan on its scenario: "
                     "robots moving in time, play/pause, time slider, speed, trails, names on hover; 3D "
                     "scenarios in an orbit view (docs/viewer.md).\nExit code: 0 written, 2 bad input.");
-    cli.addOption("scenario", "FILE", "scenario YAML file", std::nullopt, true);
-    cli.addOption("robots", "N", "team size for a scenario family (default: the plan's robot count)");
+    tools::addScenarioOptions(cli);  // a family's team size defaults to the plan's robot count
     cli.addOption("plan", "FILE", "plan file (YAML, as written by cdr_plan --out)", std::nullopt, true);
     cli.addOption("title", "TEXT", "caption of the page (default: the scenario's name)");
     tools::addViewerOptions(cli);
     cli.addFlag("json", "print one JSON object as the last line of stdout");
-    std::optional<int> robots;
     try
     {
         cli.parse(argc, argv);
@@ -33,23 +32,23 @@ int main(int argc, char** argv)
         }
         if (!cli.has("html"))
             throw UsageError("option --html is required");
-        if (cli.given("robots"))
-            robots = static_cast<int>(cli.getInt("robots", 1, 100000));
+        tools::checkScenarioOptions(cli);
     }
     catch (const UsageError& e)
     {
         std::cerr << "cdr_viewer: " << e.what() << "\n(see cdr_viewer --help)\n";
         return 2;
     }
-    const std::string scenarioFile = cli.get("scenario"), planFile = cli.get("plan");
+    const std::string scenarioFile = tools::scenarioSource(cli), planFile = cli.get("plan");
     Plan plan;
     Scenario scenario;
     try
     {
         plan = readPlan(planFile);
-        scenario = loadScenario(scenarioFile, robots);
+        scenario = tools::loadScenario(cli);
         // A family file without --robots: take the team size from the plan.
-        if (!robots && scenario.robots.size() != plan.robots.size() && !scenario.family.empty())
+        if (!cli.given("robots") && !cli.given("map") && scenario.robots.size() != plan.robots.size() &&
+            !scenario.family.empty())
             scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
     }
     catch (const std::exception& e)  // UsageError, PlanError and ScenarioError name the option or file
@@ -73,7 +72,7 @@ int main(int argc, char** argv)
         return 2;
     }
     std::cout << "wrote " << cli.get("html") << ": " << plan.robots.size() << " robots, makespan "
-              << JsonObject::number(plan.makespan) << " s\n";
+              << plan.makespan << " s\n";
     if (cli.flag("json"))
     {
         JsonObject out;

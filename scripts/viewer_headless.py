@@ -146,6 +146,20 @@ def read_plan(path):
     return robots, makespan
 
 
+def check_viewer_tool(args, plan_file, html):
+    """cdr_viewer on the plan file must write the page cdr_plan wrote (same title given)."""
+    scenario = next(re.match(r"scenario:\s*(.+?)\s*$", l).group(1).strip("'\"") for l in open(plan_file)
+                    if l.startswith("scenario:"))
+    planner = args.plan_args[args.plan_args.index("--planner") + 1] if "--planner" in args.plan_args else "CDRRRT"
+    again = html[:-len(".html")] + ".cdr_viewer.html"
+    command = [os.path.join(args.bin, "cdr_viewer"), "--scenario", args.scenario, "--plan", plan_file,
+               "--html", again, "--title", scenario + ", " + planner]
+    print(run(command).strip())
+    if open(again, "rb").read() != open(html, "rb").read():
+        return ["cdr_viewer --plan %s wrote another page than cdr_plan --html (%s, %s)" % (plan_file, again, html)]
+    return []
+
+
 def position_at(waypoints, t, dimension):
     """The plan's motion: linear between waypoints, at rest after the last one."""
     if t <= waypoints[0][0]:
@@ -203,7 +217,7 @@ def check(args, chromium):
     robots, makespan = read_plan(plan_file)
     dimension = 3 if len(robots[0]["waypoints"][0]) == 8 else 2
     print("%s: %d bytes, %d robots, %dD, makespan %.3f s" % (html, size, len(robots), dimension, makespan))
-    failures = []
+    failures = check_viewer_tool(args, plan_file, html)
     if args.max_bytes and size >= args.max_bytes:
         failures.append("%s is %d bytes, the limit is %d" % (html, size, args.max_bytes))
     browser = Browser(chromium, 1000, 700)
