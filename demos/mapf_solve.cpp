@@ -1,5 +1,6 @@
 // mapf_solve: solve one MAPF instance (MovingAI map + scenario, or a --graph file) with CBS or PBS,
 // check the solution independently, and report (optionally as one JSON line).
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -14,6 +15,7 @@
 #include "ompl_cdr/mapf/MovingAiScenario.h"
 #include "ompl_cdr/mapf/ParseError.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/PrioritizedSolver.h"
 #include "ompl_cdr/mapf/SolutionChecker.h"
 #include "ompl_cdr/mapf/SolverChain.h"
 
@@ -28,9 +30,10 @@ Solves a multi-agent path finding instance and checks the solution.
   --scen FILE          MovingAI .scen; the first K entries become the agents
   --agents K           number of agents taken from the scenario
   --graph FILE         capacity graph file (format in docs/mapf.md)
-  --solver cbs|pbs|pbs+cbs|lacam|chain   default cbs; pbs+cbs runs CBS when PBS runs out of priority
-                       orders; lacam is complete (LaCAM); chain runs PBS (a quarter of the time),
-                       then LaCAM (the rest), and says which one answered
+  --solver cbs|pbs|pbs+cbs|pp|lacam|chain   default cbs; pbs+cbs runs CBS when PBS runs out of priority
+                       orders; pp is prioritized planning with random restarts;
+                       lacam is complete (LaCAM); chain runs PBS (a quarter of the time), then pp
+                       (a third of the rest), then LaCAM (the rest) and says which one answered
   --objective soc|makespan   default soc (or the graph file's objective)
   --time T             time limit in seconds (default 60)
   --exempt             agents at their start (before moving) or at their goal (for good) use no capacity
@@ -147,9 +150,9 @@ int main(int argc, char** argv)
             else if (arg == "--solver")
             {
                 solverName = value();
-                if (solverName != "cbs" && solverName != "pbs" && solverName != "pbs+cbs" &&
-                    solverName != "lacam" && solverName != "chain")
-                    throw BadInput{"--solver: expected cbs, pbs, pbs+cbs, lacam or chain, got '" +
+                const std::string known[] = {"cbs", "pbs", "pbs+cbs", "pp", "lacam", "chain"};
+                if (std::find(std::begin(known), std::end(known), solverName) == std::end(known))
+                    throw BadInput{"--solver: expected cbs, pbs, pbs+cbs, pp, lacam or chain, got '" +
                                    solverName + "'"};
             }
             else if (arg == "--objective")
@@ -232,6 +235,12 @@ int main(int argc, char** argv)
         solver = std::make_unique<mapf::CbsSolver>(cbsOptions);
     else if (solverName == "pbs")
         solver = std::make_unique<mapf::PbsSolver>(pbsOptions);
+    else if (solverName == "pp")
+    {
+        mapf::PrioritizedOptions pp;
+        pp.seed = pbsOptions.seed;
+        solver = std::make_unique<mapf::PrioritizedSolver>(pp);
+    }
     else if (solverName == "lacam")
         solver = std::make_unique<mapf::LacamSolver>(lacamOptions);
     else if (solverName == "chain")
@@ -239,7 +248,12 @@ int main(int argc, char** argv)
         auto chain = std::make_unique<mapf::SolverChain>();
         mapf::StageLimits pbsStage;
         pbsStage.timeShare = 0.25;
+        mapf::StageLimits ppStage;
+        ppStage.timeShare = 1.0 / 3.0;
+        mapf::PrioritizedOptions pp;
+        pp.seed = pbsOptions.seed;
         chain->add(std::make_unique<mapf::PbsSolver>(pbsOptions), pbsStage)
+            .add(std::make_unique<mapf::PrioritizedSolver>(pp), ppStage)
             .add(std::make_unique<mapf::LacamSolver>(lacamOptions));
         solver = std::move(chain);
     }

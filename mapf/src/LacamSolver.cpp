@@ -61,7 +61,6 @@ private:
     std::uint32_t tryNextSuccessor(std::uint32_t index);
     void collectConstraints(const SearchNode& node, std::int32_t constraint);
     std::vector<Path> pathsTo(std::uint32_t goal) const;
-    double lowerBound() const;
     Result finish(Result& result);
 
     const Problem& problem_;
@@ -258,30 +257,12 @@ std::vector<Path> LacamSearch::pathsTo(std::uint32_t goal) const
     return paths;
 }
 
-double LacamSearch::lowerBound() const
-{
-    double sum = 0.0, longest = 0.0;
-    for (std::size_t i = 0; i < problem_.numAgents(); ++i)
-    {
-        std::uint32_t d = (*distances_[i])[problem_.agents[i].start];
-        if (d == DistanceCache::kUnreachable)  // an exempt start the agent does not fit: one move out
-            for (const Adjacent& a : graph_.neighbors(problem_.agents[i].start))
-                if ((*distances_[i])[a.vertex] != DistanceCache::kUnreachable)
-                    d = std::min(d, (*distances_[i])[a.vertex] + 1);
-        if (d == DistanceCache::kUnreachable)
-            continue;
-        sum += d;
-        longest = std::max(longest, static_cast<double>(d));
-    }
-    return problem_.objective == Objective::Makespan ? longest : sum;
-}
-
 Result LacamSearch::finish(Result& result)
 {
     detail::recordBudget(result, budget_);
     result.highLevelGenerated = nodes_.size();
     result.lowLevelCalls = result.highLevelExpanded;
-    result.lowerBound = lowerBound();
+    result.lowerBound = detail::independentLowerBound(problem_, cache_);
     return result;
 }
 

@@ -4,6 +4,7 @@
 #include "ompl_cdr/mapf/FallbackSolver.h"
 #include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/PrioritizedSolver.h"
 #include "ompl_cdr/mapf/SolverChain.h"
 
 namespace ompl_cdr::mapf
@@ -25,6 +26,8 @@ std::unique_ptr<Solver> makeSolver(const std::string& name)
         return std::make_unique<FallbackSolver>(std::make_unique<PbsSolver>(), std::make_unique<CbsSolver>());
     if (name == "chain")
         return SolverChain::standard();
+    if (name == "pp")
+        return std::make_unique<PrioritizedSolver>();
     if (name == "lacam")
         return std::make_unique<LacamSolver>();
     return nullptr;

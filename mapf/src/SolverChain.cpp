@@ -7,6 +7,7 @@
 
 #include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/PrioritizedSolver.h"
 
 namespace ompl_cdr::mapf
 {
@@ -97,9 +98,15 @@ std::unique_ptr<SolverChain> SolverChain::standard(std::uint64_t seed)
     auto chain = std::make_unique<SolverChain>();
     StageLimits pbs;
     pbs.timeShare = 0.25;
+    StageLimits pp;
+    pp.timeShare = 1.0 / 3.0;
+    PrioritizedOptions restarts;
+    restarts.seed = seed;
     LacamOptions lacam;
     lacam.seed = seed;
-    chain->add(std::make_unique<PbsSolver>(), pbs).add(std::make_unique<LacamSolver>(lacam));
+    chain->add(std::make_unique<PbsSolver>(), pbs)
+        .add(std::make_unique<PrioritizedSolver>(restarts), pp)
+        .add(std::make_unique<LacamSolver>(lacam));
     return chain;
 }
 }  // namespace ompl_cdr::mapf

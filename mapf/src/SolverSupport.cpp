@@ -223,6 +223,25 @@ LowLevelQuery queryFor(const Problem& problem, std::uint32_t agent, const Constr
     return q;
 }
 
+double independentLowerBound(const Problem& problem, DistanceCache& cache)
+{
+    double sum = 0.0, longest = 0.0;
+    for (const Agent& agent : problem.agents)
+    {
+        const std::vector<std::uint32_t>& distance = cache.distancesTo(agent.goal, agent.size);
+        std::uint32_t d = distance[agent.start];
+        if (d == DistanceCache::kUnreachable)  // an exempt start the agent does not fit: one move out
+            for (const Adjacent& a : problem.graph->neighbors(agent.start))
+                if (distance[a.vertex] != DistanceCache::kUnreachable)
+                    d = std::min(d, distance[a.vertex] + 1);
+        if (d == DistanceCache::kUnreachable)
+            continue;
+        sum += d;
+        longest = std::max(longest, static_cast<double>(d));
+    }
+    return problem.objective == Objective::Makespan ? longest : sum;
+}
+
 void computeCosts(Result& result)
 {
     result.sumOfCosts = 0;

@@ -7,6 +7,7 @@
 #include "ompl_cdr/mapf/Conflict.h"
 #include "ompl_cdr/mapf/ConflictDetector.h"
 #include "ompl_cdr/mapf/ConstraintTable.h"
+#include "ompl_cdr/mapf/DistanceCache.h"
 #include "ompl_cdr/mapf/LowLevelQuery.h"
 #include "ompl_cdr/mapf/OccupancyTable.h"
 #include "ompl_cdr/mapf/Path.h"
@@ -95,6 +96,9 @@ PathCosts costsOf(const std::vector<PathPtr>& paths);
 LowLevelQuery queryFor(const Problem& problem, std::uint32_t agent, const ConstraintTable& constraints,
                        const OccupancyTable& occupancy, const AgentSet* hard);
 
+/// The objective of independent shortest paths (capacities and sizes respected, other agents and caller
+/// constraints ignored): a lower bound for any solver.
+double independentLowerBound(const Problem& problem, DistanceCache& cache);
 /// Fills sumOfCosts and makespan from result.paths.
 void computeCosts(Result& result);
 /// Copies the budget's counters and clock into the result.

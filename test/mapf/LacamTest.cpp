@@ -1,7 +1,8 @@
 // LaCAM is complete in this library's model: on tiny random instances it finds a solution exactly when
 // the brute-force oracle says one exists (capacities, sizes, caller constraints, the exemption) and
 // proves the others unsolvable; its solutions pass the checker; same seed, same result; and a
-// SolverChain ending in it solves a corridor where CBS and PBS give up.
+// SolverChain ending in it solves a corridor where CBS and PBS give up. Prioritized planning with
+// restarts is valid under the full model and reproducible.
 #include <gtest/gtest.h>
 
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "ompl_cdr/mapf/GridMap.h"
 #include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
+#include "ompl_cdr/mapf/PrioritizedSolver.h"
 #include "ompl_cdr/mapf/SolverChain.h"
 
 using namespace ompl_cdr::mapf;
@@ -252,7 +254,45 @@ TEST(SolverChain, StopsOnTheCallersLimits)
     int calls = 0;
     Limits stop;
     stop.terminate = [&] { return ++calls > 5; };
-    const Result r = SolverChain::standard()->solve(p, stop);
+    const auto chain = SolverChain::standard();
+    EXPECT_EQ(chain->name(), "pbs>pp>lacam");
+    const Result r = chain->solve(p, stop);
     EXPECT_EQ(r.status, Status::GaveUp);
     EXPECT_EQ(r.reason, StopReason::Terminated);
+}
+
+TEST(Prioritized, ValidUnderCapacitiesConstraintsAndExemption)
+{
+    for (unsigned seed = 1; seed <= 6; ++seed)
+        for (bool exempt : {false, true})
+        {
+            Problem p = capacityGrid(seed, 30);
+            p.exemptStartAndGoalOccupancy = exempt;
+            const Result free = PrioritizedSolver().solve(p);
+            ASSERT_EQ(free.status, Status::Solved) << free.message;
+            EXPECT_TRUE(SolutionChecker::check(p, free.paths).valid);
+            const std::vector<VertexId> at1 = configurationAt(free.paths, 1);
+            p.constraints.jointMoves.push_back(
+                ForbiddenJointMove::allAgents(configurationAt(free.paths, 0), at1));
+            p.constraints.vertices.push_back({1, free.paths[1].at(3), 3});
+            PrioritizedOptions options;
+            options.seed = seed;
+            const Result r = PrioritizedSolver(options).solve(p);
+            ASSERT_EQ(r.status, Status::Solved) << r.message;
+            const CheckReport report = SolutionChecker::check(p, r.paths);
+            EXPECT_TRUE(report.valid) << report.errors.front();
+            EXPECT_NE(configurationAt(r.paths, 1), at1);
+            EXPECT_EQ(r.paths, PrioritizedSolver(options).solve(p).paths);
+        }
+}
+
+TEST(Prioritized, GivesUpAfterItsRestarts)
+{
+    // The pocket corridor defeats every priority order: the first agent planned takes the straight way.
+    PrioritizedOptions options;
+    options.maxRestarts = 20;
+    const Result r = PrioritizedSolver(options).solve(reversingCorridor());
+    EXPECT_EQ(r.status, Status::GaveUp);
+    EXPECT_EQ(r.reason, StopReason::SearchExhausted);
+    EXPECT_EQ(r.highLevelExpanded, 20U);
 }
