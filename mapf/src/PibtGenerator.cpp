@@ -143,6 +143,12 @@ bool PibtGenerator::plan(std::uint32_t agent, bool mustLeave)
                        });
     std::sort(candidates.begin(), candidates.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Head-on in a corridor: back up and lead the other agent to where they can pass.
+    const std::uint32_t partner =
+        candidates.empty() ? kNoAgent : corridorPartner(agent, candidates.front().second);
+    const EdgeId partnerEdge = partner == kNoAgent ? kNoEdge : candidates.front().second.edge;
+    if (partner != kNoAgent)
+        std::reverse(candidates.begin(), candidates.end());
     for (const auto& [key, step] : candidates)
     {
         ++considered_;
@@ -162,6 +168,8 @@ bool PibtGenerator::plan(std::uint32_t agent, bool mustLeave)
         }
         if (ok)
         {
+            if (partner != kNoAgent && step.edge != kNoEdge && !assigned_[partner])
+                pull(partner, from_->at[agent], partnerEdge);
             --depth_;
             return true;
         }
@@ -171,5 +179,89 @@ bool PibtGenerator::plan(std::uint32_t agent, bool mustLeave)
     broken_ = broken_ || rules_.presenceBanned(agent, from_->at[agent], t_ + 1);
     --depth_;
     return false;
+}
+std::size_t PibtGenerator::exitsFrom(VertexId v, VertexId cameFrom, VertexId& exit) const
+{
+    std::size_t exits = 0;
+    for (const Adjacent& a : graph_.neighbors(v))
+    {
+        if (a.vertex == cameFrom)
+            continue;
+        // A dead end held by an agent resting at its goal is no way out.
+        const std::uint32_t resting = firstAt_[a.vertex];
+        if (graph_.neighbors(a.vertex).size() == 1 && resting != kNoAgent &&
+            problem_.agents[resting].goal == a.vertex)
+            continue;
+        ++exits;
+        exit = a.vertex;
+    }
+    return exits;
+}
+
+bool PibtGenerator::mustPassInCorridor(std::uint32_t pusher, std::uint32_t puller) const
+{
+    const std::vector<std::uint32_t>& toPusherGoal = *distances_[pusher];
+    const std::vector<std::uint32_t>& toPullerGoal = *distances_[puller];
+    VertexId back = from_->at[pusher], front = from_->at[puller];
+    // Pushing the other agent ahead: does it find a side exit before the corridor ends?
+    for (std::size_t steps = 0; toPusherGoal[front] < toPusherGoal[back] && steps < graph_.numVertices();
+         ++steps)
+    {
+        VertexId next = front;
+        const std::size_t exits = exitsFrom(front, back, next);
+        if (exits >= 2)
+            return false;
+        if (exits == 0)
+            break;
+        back = front;
+        front = next;
+    }
+    // Pushed to the end, it would have to come back past the pusher anyway.
+    return toPullerGoal[back] < toPullerGoal[front] &&
+           (toPusherGoal[back] == 0 || toPusherGoal[front] < toPusherGoal[back]);
+}
+
+bool PibtGenerator::canBackUp(std::uint32_t leader, std::uint32_t follower) const
+{
+    const VertexId origin = from_->at[follower];
+    VertexId back = origin, front = from_->at[leader];
+    for (std::size_t steps = 0; front != origin && steps < graph_.numVertices(); ++steps)
+    {
+        VertexId next = front;
+        const std::size_t exits = exitsFrom(front, back, next);
+        if (exits >= 2)
+            return true;
+        if (exits == 0)
+            return false;
+        back = front;
+        front = next;
+    }
+    return false;
+}
+
+std::uint32_t PibtGenerator::corridorPartner(std::uint32_t agent, const AgentStep& preferred) const
+{
+    if (preferred.edge == kNoEdge)
+        return kNoAgent;
+    const std::uint32_t other = firstAt_[preferred.to];
+    if (other == kNoAgent || nextAt_[other] != kNoAgent || assigned_[other] || stayCost(other) == 0.0)
+        return kNoAgent;
+    const double both = problem_.agents[agent].size + problem_.agents[other].size;
+    if (!exceedsCapacity(both, graph_.vertexCapacity(preferred.to)) ||
+        !exceedsCapacity(both, graph_.vertexCapacity(from_->at[agent])) ||
+        !exceedsCapacity(both, graph_.edgeCapacity(preferred.edge)))
+        return kNoAgent;  // they can pass each other right here
+    return mustPassInCorridor(agent, other) && canBackUp(agent, other) ? other : kNoAgent;
+}
+
+void PibtGenerator::pull(std::uint32_t follower, VertexId to, EdgeId edge)
+{
+    bool allowed = false;
+    rules_.forEachStep(follower, *from_, t_,
+                       [&](const AgentStep& s)
+                       { allowed = allowed || (s.to == to && s.edge == edge && !s.park); });
+    const AgentStep step{to, edge, false};
+    if (allowed && fits(follower, step))
+        assign(follower, step);
 }
 }  // namespace ompl_cdr::mapf::detail

@@ -13,9 +13,10 @@ namespace ompl_cdr::mapf::detail
 /// closest to their goal among those whose vertex and edge still have room; an agent that claims a
 /// vertex whose unassigned occupants would overload it pushes them away first (priority inheritance),
 /// and takes another step if they cannot go. Agents whose steps are fixed beforehand (LaCAM's
-/// constraints) keep them. The proposal respects capacities and single-agent rules by construction;
-/// the caller still checks the joint step (JointStepRules::stepValid) because joint constraints are
-/// not considered here.
+/// constraints) keep them. Two agents meeting head-on in a corridor where they cannot pass follow the
+/// swap rule of LaCAM3 (corridorPartner()). The proposal respects capacities and single-agent rules by
+/// construction; the caller still checks the joint step (JointStepRules::stepValid) because joint constraints
+/// are not considered here.
 class PibtGenerator
 {
 public:
@@ -41,6 +42,18 @@ private:
     double stayCost(std::uint32_t agent) const;
     AgentStep defaultStay(std::uint32_t agent) const;
     void reset();
+    /// The swap rule of LaCAM3 (Okumura 2024), generalised to capacities: the unassigned agent standing
+    /// on \a agent's preferred next vertex when the two cannot pass each other there and pushing it
+    /// ahead would only jam it at the corridor's end, while backing up reaches a branching vertex; such
+    /// an agent is led backwards (pull()) instead of pushed. kNoAgent otherwise.
+    std::uint32_t corridorPartner(std::uint32_t agent, const AgentStep& preferred) const;
+    bool mustPassInCorridor(std::uint32_t pusher, std::uint32_t puller) const;
+    bool canBackUp(std::uint32_t leader, std::uint32_t follower) const;
+    /// Ways on from \a v other than back to \a cameFrom (dead ends held by agents at their goal do not
+    /// count); \a exit is the last one.
+    std::size_t exitsFrom(VertexId v, VertexId cameFrom, VertexId& exit) const;
+    /// Moves \a follower into the vertex its leader leaves, when its own rules and the loads allow.
+    void pull(std::uint32_t follower, VertexId to, EdgeId edge);
 
     JointStepRules& rules_;
     const Problem& problem_;

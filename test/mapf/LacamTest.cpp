@@ -118,6 +118,26 @@ Problem reversingCorridor()
     g->addEdge(5, pocket);
     return test::makeProblem(g, {{0, 11, 1.0}, {1, 10, 1.0}, {2, 9, 1.0}, {3, 8, 1.0}}, Objective::Makespan);
 }
+
+/// A junction room of capacity one robot with four dead-end arms of length 4 (a tree): two robots per
+/// arm, each going to the same depth of the opposite arm.
+Problem plusJunction()
+{
+    auto g = std::make_shared<Graph>();
+    const VertexId room = g->addVertex();
+    std::vector<std::vector<VertexId>> arms(4);
+    for (auto& arm : arms)
+        for (int d = 0; d < 4; ++d)
+        {
+            arm.push_back(g->addVertex());
+            g->addEdge(d == 0 ? room : arm[d - 1], arm.back());
+        }
+    std::vector<Agent> agents;
+    for (std::size_t a = 0; a < 4; ++a)
+        for (int d : {3, 2})
+            agents.push_back({arms[a][d], arms[(a + 2) % 4][d], 1.0});
+    return test::makeProblem(g, agents, Objective::Makespan);
+}
 }  // namespace
 
 TEST(Lacam, AgreesWithBruteForceStandardMapf)
@@ -217,29 +237,34 @@ TEST(Lacam, HonoursTerminationAndLimits)
 
 TEST(SolverChain, SolvesWhereCbsAndPbsGiveUp)
 {
-    const Problem p = reversingCorridor();
-    Limits limits;
-    limits.maxHighLevelExpansions = 3000;
-    const Result cbs = CbsSolver().solve(p, limits);
-    EXPECT_EQ(cbs.status, Status::GaveUp);
-    const Result pbs = PbsSolver().solve(p, limits);
-    EXPECT_EQ(pbs.status, Status::GaveUp);
-    EXPECT_EQ(pbs.reason, StopReason::SearchExhausted);
+    for (const Problem& p : {reversingCorridor(), plusJunction()})
+    {
+        Limits limits;
+        limits.maxHighLevelExpansions = 1000;
+        const Result cbs = CbsSolver().solve(p, limits);
+        EXPECT_EQ(cbs.status, Status::GaveUp);
+        const Result pbs = PbsSolver().solve(p, limits);
+        EXPECT_EQ(pbs.status, Status::GaveUp);
+        EXPECT_EQ(pbs.reason, StopReason::SearchExhausted);
+        const Result pp = PrioritizedSolver().solve(p, limits);
+        EXPECT_EQ(pp.status, Status::GaveUp);
 
-    SolverChain chain;
-    StageLimits cbsStage;
-    cbsStage.maxHighLevelExpansions = 3000;
-    chain.add(std::make_unique<CbsSolver>(), cbsStage)
-        .add(std::make_unique<PbsSolver>())
-        .add(std::make_unique<LacamSolver>());
-    EXPECT_EQ(chain.name(), "cbs>pbs>lacam");
-    Limits generous;
-    generous.timeSeconds = 60.0;
-    const Result r = chain.solve(p, generous);
-    ASSERT_EQ(r.status, Status::Solved) << r.message;
-    EXPECT_EQ(r.solver, "lacam");
-    EXPECT_TRUE(SolutionChecker::check(p, r.paths).valid);
-    EXPECT_GE(r.highLevelExpanded, 3000U);  // the stages' counters add up
+        SolverChain chain;
+        StageLimits cbsStage;
+        cbsStage.maxHighLevelExpansions = 1000;
+        chain.add(std::make_unique<CbsSolver>(), cbsStage)
+            .add(std::make_unique<PbsSolver>())
+            .add(std::make_unique<PrioritizedSolver>())
+            .add(std::make_unique<LacamSolver>());
+        EXPECT_EQ(chain.name(), "cbs>pbs>pp>lacam");
+        Limits generous;
+        generous.timeSeconds = 60.0;
+        const Result r = chain.solve(p, generous);
+        ASSERT_EQ(r.status, Status::Solved) << r.message;
+        EXPECT_EQ(r.solver, "lacam");
+        EXPECT_TRUE(SolutionChecker::check(p, r.paths).valid);
+        EXPECT_GE(r.highLevelExpanded, 1000U);  // the stages' counters add up
+    }
 
     // The standard chain answers with its first stage when that one succeeds.
     const Problem easy = test::makeProblem(test::pathGraph(4), {{0, 3, 1.0}});
