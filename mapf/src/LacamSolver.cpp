@@ -12,6 +12,7 @@
 #include "SolverSupport.h"
 #include "ompl_cdr/mapf/FeasibilityProver.h"
 #include "ompl_cdr/mapf/NeighborhoodImprover.h"
+#include "ompl_cdr/mapf/SolutionChecker.h"
 
 namespace ompl_cdr::mapf
 {
@@ -27,6 +28,13 @@ struct StepConstraint
     std::int32_t parent;
     std::uint32_t depth;
     AgentStep step;
+};
+
+/// A sequence of configurations and the edges each agent takes between consecutive ones (kNoEdge: wait).
+struct JointPlan
+{
+    std::vector<Configuration> configs;
+    std::vector<std::vector<EdgeId>> edges;
 };
 
 /// A configuration reached by the search, with what it needs while it may still be expanded.
@@ -60,7 +68,14 @@ private:
     /// successor's index when it is valid, kRoot otherwise.
     std::uint32_t tryNextSuccessor(std::uint32_t index);
     void collectConstraints(const SearchNode& node, std::int32_t constraint);
-    std::vector<Path> pathsTo(std::uint32_t goal) const;
+    JointPlan planTo(std::uint32_t goal) const;
+    /// Skips configurations that can be reached directly from an earlier one.
+    JointPlan shortcut(const JointPlan& plan);
+    /// Whether \a from -> \a to is one valid joint step (through \a edges, or the lowest-index edges);
+    /// \a reached is \a to with the flags that step gives. The steps are left in steps_.
+    bool directStep(const Configuration& from, const Configuration& to, const std::vector<EdgeId>* edges,
+                    Configuration& reached);
+    std::vector<Path> pathsOf(const JointPlan& plan) const;
     Result finish(Result& result);
 
     const Problem& problem_;
@@ -224,27 +239,103 @@ std::uint32_t LacamSearch::tryNextSuccessor(std::uint32_t index)
     return addNode(std::move(next), &steps_, t, index);
 }
 
-std::vector<Path> LacamSearch::pathsTo(std::uint32_t goal) const
+JointPlan LacamSearch::planTo(std::uint32_t goal) const
 {
     std::vector<std::uint32_t> chain;
     for (std::uint32_t k = goal; k != kRoot; k = nodes_[k].parent)
         chain.push_back(k);
     std::reverse(chain.begin(), chain.end());
+    JointPlan plan;
+    for (std::size_t k = 0; k < chain.size(); ++k)
+    {
+        const SearchNode& node = nodes_[chain[k]];
+        if (k > 0)
+        {
+            const Configuration& before = plan.configs.back();
+            std::vector<EdgeId> edges(before.at.size(), kNoEdge);
+            for (std::size_t i = 0; i < edges.size(); ++i)
+                if (before.at[i] != node.config.at[i])
+                    edges[i] = keepEdges_ ? node.via[i] : graph_.findEdge(before.at[i], node.config.at[i]);
+            plan.edges.push_back(std::move(edges));
+        }
+        plan.configs.push_back(node.config);
+    }
+    return plan;
+}
+
+bool LacamSearch::directStep(const Configuration& from, const Configuration& to,
+                             const std::vector<EdgeId>* edges, Configuration& reached)
+{
+    const std::size_t n = problem_.numAgents();
+    steps_.assign(n, AgentStep{});
+    reached.at = to.at;
+    reached.flags.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        AgentStep wanted{to.at[i], kNoEdge, false};
+        if (from.at[i] != to.at[i])
+        {
+            wanted.edge = edges ? (*edges)[i] : graph_.findEdge(from.at[i], to.at[i]);
+            if (wanted.edge == kNoEdge)
+                return false;
+        }
+        wanted.park =
+            (rules_.flagsOf(to, i) & detail::kParked) && !(rules_.flagsOf(from, i) & detail::kParked);
+        bool allowed = false;
+        rules_.forEachStep(
+            i, from, 0,
+            [&](const AgentStep& s)
+            { allowed = allowed || (s.to == wanted.to && s.edge == wanted.edge && s.park == wanted.park); });
+        if (!allowed)
+            return false;
+        steps_[i] = wanted;
+        if (rules_.exempt())
+            reached.flags.push_back(rules_.flagsAfter(i, from, wanted));
+    }
+    return rules_.stepValid(from, steps_, reached, 0);
+}
+
+JointPlan LacamSearch::shortcut(const JointPlan& plan)
+{
+    // Without time-specific constraints a joint step is valid at any time, so a configuration may be
+    // reached earlier whenever it is one joint step away (every agent on it or next to it).
+    constexpr std::size_t kWindow = 16;
+    if (rules_.horizon() > 0 || plan.configs.size() < 3)
+        return plan;
+    JointPlan out;
+    out.configs.push_back(plan.configs.front());
+    for (std::size_t i = 0; i + 1 < plan.configs.size();)
+    {
+        std::size_t j = std::min(i + kWindow, plan.configs.size() - 1);
+        Configuration reached;
+        for (; j > i; --j)
+            if (directStep(out.configs.back(), plan.configs[j], j == i + 1 ? &plan.edges[i] : nullptr,
+                           reached))
+                break;
+        if (j == i)
+            return plan;  // the original step no longer fits the changed exemption flags: keep the plan
+        std::vector<EdgeId> edges(steps_.size());
+        for (std::size_t a = 0; a < steps_.size(); ++a)
+            edges[a] = steps_[a].edge;
+        out.edges.push_back(std::move(edges));
+        out.configs.push_back(std::move(reached));
+        i = j;
+    }
+    return out;
+}
+
+std::vector<Path> LacamSearch::pathsOf(const JointPlan& plan) const
+{
     const std::size_t n = problem_.numAgents();
     std::vector<Path> paths(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         Path& p = paths[i];
-        for (std::size_t k = 0; k < chain.size(); ++k)
+        for (std::size_t k = 0; k < plan.configs.size(); ++k)
         {
-            const SearchNode& node = nodes_[chain[k]];
-            const VertexId v = node.config.at[i];
             if (k > 0)
-            {
-                const VertexId u = p.vertices.back();
-                p.edges.push_back(u == v ? kNoEdge : keepEdges_ ? node.via[i] : graph_.findEdge(u, v));
-            }
-            p.vertices.push_back(v);
+                p.edges.push_back(plan.edges[k - 1][i]);
+            p.vertices.push_back(plan.configs[k].at[i]);
         }
         // Paths end at the final arrival.
         while (p.vertices.size() > 1 && p.edges.back() == kNoEdge &&
@@ -333,7 +424,10 @@ Result LacamSearch::run()
         return finish(result);
     }
     result.status = Status::Solved;
-    result.paths = pathsTo(goal);
+    const JointPlan found = planTo(goal);
+    result.paths = pathsOf(shortcut(found));
+    if (!SolutionChecker::check(problem_, result.paths).valid)  // a guard: not expected to happen
+        result.paths = pathsOf(found);
     if (options_.improveIterations > 0 && !budget_.exhausted())
     {
         NeighborhoodImprover improver(problem_, cache_,
