@@ -196,6 +196,27 @@ def check_time(browser, robots, dimension, t, tolerance_px, min_colour_share):
     return failures
 
 
+def click(browser, element_id):
+    x, y = browser.evaluate("(() => { const b = document.getElementById(%s).getBoundingClientRect(); "
+                            "return [b.left + b.width / 2, b.top + b.height / 2]; })()" % json.dumps(element_id))
+    for kind in ("mousePressed", "mouseReleased"):
+        browser.call("Input.dispatchMouseEvent", {"type": kind, "x": x, "y": y, "button": "left", "clickCount": 1})
+
+
+def check_playing(browser):
+    """A click on Play makes time run, a second click stops it (real input events, not the test hook)."""
+    browser.evaluate("viewer.setTime(0)")
+    click(browser, "play")
+    time.sleep(0.6)
+    click(browser, "play")
+    t1 = browser.evaluate("viewer.time()")
+    time.sleep(0.3)
+    t2 = browser.evaluate("viewer.time()")
+    if not 0.1 < t1 < 5.0 or t2 != t1:  # loose: a loaded machine delays the clicks
+        return ["Play did not play for 0.6 s and stop (time %.3f s, then %.3f s)" % (t1, t2)]
+    return []
+
+
 def run(command):
     result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     if result.returncode != 0:
@@ -228,6 +249,7 @@ def check(args, chromium):
             # 3D: a sphere's highlight may cover another robot's centre.
             failures += check_time(browser, robots, dimension, t, 1.0, 1.0 if dimension == 2 else 0.9)
             shots.append(browser.screenshot("%s_t%.2f.png" % (base, t)))
+        failures += check_playing(browser)
         if open(shots[0], "rb").read() == open(shots[1], "rb").read():
             failures.append("the screenshots at t = 0 and t = makespan/2 are the same")
     finally:

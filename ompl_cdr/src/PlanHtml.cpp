@@ -150,14 +150,6 @@ public:
 private:
     long long q(double v) const { return quantise(v, options_.positionQuantum); }
 
-    void point(const Eigen::Vector3d& p, const char* separator = ",")
-    {
-        out_ << q(p.x()) << "," << q(p.y());
-        if (dim_ == 3)
-            out_ << "," << q(p.z());
-        out_ << separator;
-    }
-
     void box(const skeleton::Box& b)
     {
         out_ << "[" << q(b.min.x()) << "," << q(b.min.y()) << "," << (dim_ == 3 ? q(b.min.z()) : 0) << ","
