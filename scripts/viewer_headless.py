@@ -8,7 +8,7 @@
         plan file, independently of the page) and in its colour, and that the two screenshots differ.
         With --max-bytes B the page must be smaller than B. Exit 0 pass, 1 fail, 77 no Chromium (skipped).
   viewer_headless.py screenshot --html FILE --out PNG [--time T | --fraction F] [--size WxH]
-  viewer_headless.py fps --html FILE [--seconds S] [--speed X]
+  viewer_headless.py fps --html FILE [--seconds S] [--speed X] [--option ID=VALUE ...]
         plays the page (looping) for S seconds and prints the frames drawn per second and the mean draw time.
 """
 import argparse
@@ -260,6 +260,12 @@ def check(args, chromium):
     return 1 if failures else 0
 
 
+def set_options(browser, options):
+    for option in options:  # ID=VALUE: a control of the page (names=true, trail="Infinity", speed="4")
+        key, value = option.split("=", 1)
+        browser.evaluate("viewer.setOption(%s, %s)" % (json.dumps(key), value))
+
+
 def screenshot(args, chromium):
     width, height = (int(v) for v in args.size.split("x"))
     browser = Browser(chromium, width, height)
@@ -267,9 +273,7 @@ def screenshot(args, chromium):
         browser.open(args.html)
         makespan = browser.evaluate("viewer.makespan")
         t = args.time if args.time is not None else args.fraction * makespan
-        for option in args.option:
-            key, value = option.split("=", 1)
-            browser.evaluate("viewer.setOption(%s, %s)" % (json.dumps(key), value))
+        set_options(browser, args.option)
         browser.evaluate("viewer.setTime(%r)" % t)
         browser.screenshot(args.out)
     finally:
@@ -282,6 +286,7 @@ def fps(args, chromium):
     browser = Browser(chromium, 1000, 700)
     try:
         browser.open(args.html)
+        set_options(browser, args.option)
         browser.evaluate("viewer.setOption('loop', true); viewer.setOption('speed', %s); viewer.play()" %
                          json.dumps(str(args.speed)))
         time.sleep(0.5)  # the first frames after load are not representative
@@ -322,6 +327,7 @@ def main():
     f.add_argument("--html", required=True)
     f.add_argument("--seconds", type=float, default=3.0)
     f.add_argument("--speed", type=float, default=1.0)
+    f.add_argument("--option", action="append", default=[], help="ID=JSONVALUE, e.g. trail='\"Infinity\"'")
     args = parser.parse_args()
     chromium = os.environ.get("CDR_CHROMIUM") or find_chromium()
     if not chromium:
