@@ -98,7 +98,9 @@ void checkPlanMatchesScenario(const Scenario& scenario, const Plan& plan)
         throw std::invalid_argument("the plan has " + std::to_string(plan.robots.size()) +
                                     " robots, the scenario " + std::to_string(scenario.robots.size()));
     for (std::size_t i = 0; i < plan.robots.size(); ++i)
-        if (plan.robots[i].name != scenario.robots[i].name)
+        if (plan.robots[i].waypoints.empty())
+            throw std::invalid_argument("robot '" + plan.robots[i].name + "' has no waypoints");
+        else if (plan.robots[i].name != scenario.robots[i].name)
             throw std::invalid_argument("robot " + std::to_string(i + 1) + " is '" + plan.robots[i].name +
                                         "' in the plan but '" + scenario.robots[i].name +
                                         "' in the scenario");

@@ -91,5 +91,8 @@ TEST(PlanHtml, RejectsAPlanOfAnotherTeam)
     Plan threeD = planOf(s, {a, b});
     threeD.dimension = 3;
     EXPECT_THROW(html(s, threeD), std::invalid_argument);
+    Plan empty = planOf(s, {a, b});
+    empty.robots[1].waypoints.clear();
+    EXPECT_THROW(html(s, empty), std::invalid_argument);
     EXPECT_NO_THROW(html(s, planOf(s, {a, b})));
 }

@@ -27,7 +27,8 @@ struct PlanHtmlOptions
 /// neighbours, quantised and delta-coded, with one time table shared by all robots. The page exposes
 /// window.viewer (setTime, robotScreenPositions, worldToScreen, ...) for tests; a URL fragment #t=SECONDS
 /// opens it at that time, #play starts it playing.
-/// Throws std::invalid_argument if the plan's robots are not the scenario's (names, order, dimension).
+/// Throws std::invalid_argument if the plan's robots are not the scenario's (names, order, dimension) or a
+/// robot has no waypoint.
 void writePlanHtml(const Scenario& scenario, const Plan& plan, std::ostream& out,
                    const PlanHtmlOptions& options = {});
 /// \brief Writes the viewer to \a path; throws std::runtime_error if the file cannot be written.
