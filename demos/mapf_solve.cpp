@@ -32,7 +32,7 @@ Solves a multi-agent path finding instance and checks the solution.
   --graph FILE         capacity graph file (format in docs/mapf.md)
   --solver cbs|pbs|pbs+cbs|pp|lacam|chain   default cbs; pbs+cbs runs CBS when PBS runs out of priority
                        orders; pp is prioritized planning with random restarts;
-                       lacam is complete (LaCAM); chain runs PBS (a quarter of the time), then pp
+                       lacam is complete (LaCAM); chain runs pp (a quarter of the time), then PBS
                        (a third of the rest), then LaCAM (the rest) and says which one answered
   --objective soc|makespan   default soc (or the graph file's objective)
   --time T             time limit in seconds (default 60)
@@ -246,14 +246,14 @@ int main(int argc, char** argv)
     else if (solverName == "chain")
     {
         auto chain = std::make_unique<mapf::SolverChain>();
-        mapf::StageLimits pbsStage;
-        pbsStage.timeShare = 0.25;
         mapf::StageLimits ppStage;
-        ppStage.timeShare = 1.0 / 3.0;
+        ppStage.timeShare = 0.25;
+        mapf::StageLimits pbsStage;
+        pbsStage.timeShare = 1.0 / 3.0;
         mapf::PrioritizedOptions pp;
         pp.seed = pbsOptions.seed;
-        chain->add(std::make_unique<mapf::PbsSolver>(pbsOptions), pbsStage)
-            .add(std::make_unique<mapf::PrioritizedSolver>(pp), ppStage)
+        chain->add(std::make_unique<mapf::PrioritizedSolver>(pp), ppStage)
+            .add(std::make_unique<mapf::PbsSolver>(pbsOptions), pbsStage)
             .add(std::make_unique<mapf::LacamSolver>(lacamOptions));
         solver = std::move(chain);
     }

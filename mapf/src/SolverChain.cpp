@@ -96,16 +96,16 @@ Result SolverChain::solve(const Problem& problem, const Limits& limits)
 std::unique_ptr<SolverChain> SolverChain::standard(std::uint64_t seed)
 {
     auto chain = std::make_unique<SolverChain>();
-    StageLimits pbs;
-    pbs.timeShare = 0.25;
     StageLimits pp;
-    pp.timeShare = 1.0 / 3.0;
+    pp.timeShare = 0.25;
+    StageLimits pbs;
+    pbs.timeShare = 1.0 / 3.0;
     PrioritizedOptions restarts;
     restarts.seed = seed;
     LacamOptions lacam;
     lacam.seed = seed;
-    chain->add(std::make_unique<PbsSolver>(), pbs)
-        .add(std::make_unique<PrioritizedSolver>(restarts), pp)
+    chain->add(std::make_unique<PrioritizedSolver>(restarts), pp)
+        .add(std::make_unique<PbsSolver>(), pbs)
         .add(std::make_unique<LacamSolver>(lacam));
     return chain;
 }

@@ -270,7 +270,7 @@ TEST(SolverChain, SolvesWhereCbsAndPbsGiveUp)
     const Problem easy = test::makeProblem(test::pathGraph(4), {{0, 3, 1.0}});
     const Result e = SolverChain::standard()->solve(easy);
     ASSERT_EQ(e.status, Status::Solved);
-    EXPECT_EQ(e.solver, "pbs");
+    EXPECT_EQ(e.solver, "pp");
 }
 
 TEST(SolverChain, StopsOnTheCallersLimits)
@@ -280,7 +280,7 @@ TEST(SolverChain, StopsOnTheCallersLimits)
     Limits stop;
     stop.terminate = [&] { return ++calls > 5; };
     const auto chain = SolverChain::standard();
-    EXPECT_EQ(chain->name(), "pbs>pp>lacam");
+    EXPECT_EQ(chain->name(), "pp>pbs>lacam");
     const Result r = chain->solve(p, stop);
     EXPECT_EQ(r.status, Status::GaveUp);
     EXPECT_EQ(r.reason, StopReason::Terminated);

@@ -36,11 +36,11 @@ public:
     std::size_t size() const { return stages_.size(); }
 
     Result solve(const Problem& problem, const Limits& limits = {}) override;
-    /// \brief The stage names joined by '>' (e.g. "pbs>pp>lacam").
+    /// \brief The stage names joined by '>' (e.g. "pp>pbs>lacam").
     std::string name() const override;
 
-    /// \brief The default chain for planners: PBS (a quarter of the time; fast, usually answers), then
-    /// prioritized planning with random restarts (a third of what is left), then LaCAM with the rest.
+    /// \brief The default chain: prioritized planning with random restarts (a quarter of the time;
+    /// fastest, usually answers), then PBS (a third of what is left), then LaCAM with the rest.
     /// \a seed seeds the randomised stages.
     static std::unique_ptr<SolverChain> standard(std::uint64_t seed = 0);
 
