@@ -77,6 +77,8 @@ private:
                     Configuration& reached);
     std::vector<Path> pathsOf(const JointPlan& plan) const;
     Result finish(Result& result);
+    /// The paths to \a goal, shortcut and optionally improved.
+    Result solution(std::uint32_t goal, Result& result);
 
     const Problem& problem_;
     const Graph& graph_;
@@ -423,6 +425,11 @@ Result LacamSearch::run()
         result.message = "every reachable configuration was explored (" + std::to_string(nodes_.size()) + ")";
         return finish(result);
     }
+    return solution(goal, result);
+}
+
+Result LacamSearch::solution(std::uint32_t goal, Result& result)
+{
     result.status = Status::Solved;
     const JointPlan found = planTo(goal);
     result.paths = pathsOf(shortcut(found));
