@@ -10,10 +10,38 @@
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
+#include "ompl_cdr/planners/SkeletonRoadmap.h"
 #include "ompl_cdr/skeleton/SkeletonIO.h"
 #include "ompl_cdr/skeleton/SkeletonSvg.h"
 
 using namespace ompl_cdr;
+
+namespace
+{
+/// CDR-RRT's roadmap (SkeletonRoadmap) as a skeleton, built as CDRRRT::forProblem and the planner do.
+skeleton::Skeleton roadmapSkeleton(const Scenario& scenario, WorkspaceSkeletonOptions options,
+                                   WorkspaceSkeletonInfo& info)
+{
+    std::vector<Eigen::Vector3d> starts, goals;
+    std::vector<double> radii;
+    if (scenario.robots.empty())
+        throw std::invalid_argument("--roadmap needs robots (the roadmap is split at their starts and goals)");
+    for (const Robot& r : scenario.robots)
+    {
+        starts.push_back(r.start.position);
+        goals.push_back(r.goal.position);
+        radii.push_back(r.geometry.boundingRadius(scenario.dimension));
+    }
+    if (options.minWidth <= 0.0)
+        options.minWidth = 2.0 * *std::min_element(radii.begin(), radii.end());
+    const skeleton::Skeleton skel = workspaceSkeleton(scenario, options, &info);
+    const SkeletonRoadmap roadmap(skel, starts, goals, radii,
+                                  SkeletonRoadmapOptions::forWorkspace(scenario.workspace));
+    std::cout << "roadmap: " << roadmap.numVertices() << " vertices (" << roadmap.numWaitingVertices()
+              << " waiting), " << roadmap.numEdges() << " edges\n";
+    return roadmap.asSkeleton();
+}
+}  // namespace
 
 int main(int argc, char** argv)
 {
@@ -26,6 +54,9 @@ int main(int argc, char** argv)
     cli.addOption("out", "FILE", "save the skeleton in the text format of docs/skeleton.md");
     cli.addOption("min-width", "METRES", "remove the parts of edges narrower than this", "0");
     cli.addFlag("compute", "compute even if the scenario ships a skeleton file");
+    cli.addFlag("roadmap",
+                "report, draw and save CDR-RRT's MAPF roadmap for the scenario's robots instead (skeleton "
+                "pruned to the smallest robot diameter, split at starts and goals, waiting vertices)");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
 
     WorkspaceSkeletonOptions options;
@@ -56,7 +87,10 @@ int main(int argc, char** argv)
     try
     {
         scenario = tools::loadScenario(cli, /*allowNoRobots=*/true);
-        skeleton = workspaceSkeleton(scenario, options, &info);
+        if (cli.flag("roadmap"))
+            skeleton = roadmapSkeleton(scenario, options, info);
+        else
+            skeleton = workspaceSkeleton(scenario, options, &info);
     }
     catch (const ScenarioError& e)  // already names the file and field
     {

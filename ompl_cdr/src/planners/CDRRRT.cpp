@@ -153,21 +153,27 @@ void CDRRRT::setup()
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b)
                              { return si_->distance(a->state, b->state); });
+    if (!goalTree_)
+        goalTree_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
+    goalTree_->setDistanceFunction([this](const Motion* a, const Motion* b)
+                                   { return si_->distance(a->state, b->state); });
 }
 
 void CDRRRT::freeMemory()
 {
-    if (nn_)
+    for (const auto& tree : {nn_, goalTree_})
     {
+        if (!tree)
+            continue;
         std::vector<Motion*> motions;
-        nn_->list(motions);
+        tree->list(motions);
         for (Motion* m : motions)
         {
             if (m->state)
                 si_->freeState(m->state);
             delete m;
         }
-        nn_->clear();
+        tree->clear();
     }
 }
 
@@ -182,6 +188,11 @@ void CDRRRT::clear()
     phase_ = Phase::None;
     pendingGrow_ = false;
     lastGoalMotion_ = nullptr;
+    lastGoalSide_ = nullptr;
+    startRoot_ = nullptr;
+    goalRoot_ = nullptr;
+    startTreeTurn_ = true;
+    connectionFailures_ = 0;
     iterations_ = 0;
     edgesTraversed_ = 0;
     regionSamples_ = 0;
@@ -471,7 +482,8 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     goalPositions_ = positions(g);
     si_->freeState(g);
 
-    SkeletonRoadmapOptions options;
+    SkeletonRoadmapOptions options =
+        workspace_ ? SkeletonRoadmapOptions::forWorkspace(*workspace_) : SkeletonRoadmapOptions{};
     if (roadmapSpacing_ > 0.0)
     {
         double largest = 0.0;
@@ -480,13 +492,6 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
         options.spacing = roadmapSpacing_ * largest;
     }
     options.shareWidth = shareWidth_;
-    if (workspace_)
-    {
-        const skeleton::Workspace* ws = &*workspace_;
-        options.segmentFree = [ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r)
-        { return ws->segmentFree(a, b, r); };
-        options.clearance = [ws](const Eigen::Vector3d& p) { return ws->clearance(p); };
-    }
     try
     {
         roadmap_ =
@@ -577,9 +582,126 @@ void CDRRRT::regionFailed(const ob::PlannerTerminationCondition& ptc)
                        pl.front().y(), pl.back().x(), pl.back().y(), pl.size());
         }
     if (phase_ == Phase::Edge)
-        applyGrowStatus(composite_->failFront([&ptc] { return ptc.eval(); }));
+        applyGrowStatus(composite_->failFront([&ptc] { return ptc.eval(); }, robotsShortOfRegion()));
+    else if (++connectionFailures_ > maxEdges_)
+    {
+        // The moves between the poses and the roadmap have no alternative on the roadmap.
+        OMPL_DEBUG("%s: connection to the roadmap failed %u times; growing without guidance",
+                   getName().c_str(), connectionFailures_);
+        startPhase(Phase::None);
+    }
     else
-        startPhase(phase_);  // the connection moves have no alternative: start them over
+        startPhase(phase_);  // start the connection moves over
+}
+
+std::vector<std::size_t> CDRRRT::robotsShortOfRegion()
+{
+    auto* centre = new Motion;
+    centre->state = si_->allocState();
+    si_->copyState(centre->state, pdef_->getStartState(0));
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        setPosition(centre->state, i, region_->center(i));
+    const Motion* nearest = nn_->nearest(centre);
+    si_->freeState(centre->state);
+    delete centre;
+    std::vector<std::size_t> stuck;
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        if (!region_->contains(i, position(nearest->state, i)))
+            stuck.push_back(i);
+    return stuck;
+}
+
+double CDRRRT::longestTravel(const ob::State* a, const ob::State* b) const
+{
+    double longest = 0.0;
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+    {
+        double travel = (position(a, i) - position(b, i)).norm();
+        if (rotationMatters_[i])
+            travel += rotation(a, b, i) * radii_[i];
+        longest = std::max(longest, travel);
+    }
+    return longest;
+}
+
+CDRRRT::Extension CDRRRT::extendTree(ompl::NearestNeighbors<Motion*>& tree, const ob::State* target,
+                                     ob::State* scratch, Motion*& added)
+{
+    Motion query;
+    query.state = const_cast<ob::State*>(target);  // only read by the distance function
+    Motion* near = tree.nearest(&query);
+    // In the space's own (composite) metric, as RRTConnect: the same range then means the same steps.
+    const double distance = si_->distance(near->state, target);
+    const ob::State* to = target;
+    if (distance > range_)
+    {
+        si_->getStateSpace()->interpolate(near->state, target, range_ / distance, scratch);
+        to = scratch;
+    }
+    if (si_->equalStates(near->state, to))
+    {
+        added = near;
+        return to == target ? Extension::Reached : Extension::Trapped;
+    }
+    if (!si_->checkMotion(near->state, to))
+        return Extension::Trapped;
+    added = new Motion;
+    added->state = si_->cloneState(to);
+    added->parent = near;
+    tree.add(added);
+    return to == target ? Extension::Reached : Extension::Advanced;
+}
+
+bool CDRRRT::growBidirectional(ob::State* sample, ob::State* scratch, ob::GoalSampleableRegion& goal,
+                               Motion*& startSide, Motion*& goalSide)
+{
+    if (goalTree_->size() == 0)
+    {
+        // Rooted at a valid goal sample (a few tries: a goal region may sample invalid states).
+        for (int k = 0; k < 10 && goalTree_->size() == 0; ++k)
+        {
+            goal.sampleGoal(sample);
+            if (si_->isValid(sample))
+            {
+                goalRoot_ = new Motion;
+                goalRoot_->state = si_->cloneState(sample);
+                goalTree_->add(goalRoot_);
+            }
+        }
+        if (goalTree_->size() == 0)
+            return false;
+    }
+    const bool fromStart = startTreeTurn_;
+    startTreeTurn_ = !startTreeTurn_;
+    ompl::NearestNeighbors<Motion*>& grown = fromStart ? *nn_ : *goalTree_;
+    ompl::NearestNeighbors<Motion*>& other = fromStart ? *goalTree_ : *nn_;
+    // Beyond RRTConnect: sometimes the other tree's root is the target (goal bias; once the guidance
+    // brought the team next to the goal, half the time).
+    const double rootBias = phase_ == Phase::Done ? 0.5 : goalBias_;
+    if (rng_.uniform01() < rootBias)
+        si_->copyState(sample, fromStart ? goalRoot_->state : startRoot_->state);
+    else
+        for (std::size_t i = 0; i < radii_.size(); ++i)
+            sampleUniform(sample, i);
+    Motion* added = nullptr;
+    if (extendTree(grown, sample, scratch, added) == Extension::Trapped)
+        return false;
+    if (fromStart && goal.isSatisfied(added->state))
+    {
+        startSide = added;
+        goalSide = nullptr;
+        return true;
+    }
+    Motion* reached = nullptr;
+    Extension e;
+    do
+        e = extendTree(other, added->state, scratch, reached);
+    while (e == Extension::Advanced);
+    if (e != Extension::Reached)
+        return false;
+    startSide = fromStart ? added : reached;
+    goalSide = fromStart ? reached : added;
+    return true;
 }
 
 ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
@@ -596,6 +718,8 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
         auto* motion = new Motion;
         motion->state = si_->cloneState(st);
         nn_->add(motion);
+        if (!startRoot_)
+            startRoot_ = motion;
     }
     if (nn_->size() == 0)
     {
@@ -607,6 +731,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
 
     const std::size_t n = radii_.size();
     Motion* solution = nullptr;
+    Motion* goalSide = nullptr;
     auto* rmotion = new Motion;
     rmotion->state = si_->allocState();
     ob::State* rstate = rmotion->state;
@@ -624,18 +749,21 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             if (pendingGrow_)
                 break;
         }
+        if (!region_ || phase_ == Phase::None || phase_ == Phase::Done)
+        {
+            // No guidance (none found, used up or abandoned): grow at least as RRTConnect would.
+            if (growBidirectional(rstate, xstate, *goal, solution, goalSide))
+                break;
+            continue;
+        }
         const double u = rng_.uniform01();
-        const bool guided = region_ && phase_ != Phase::None && phase_ != Phase::Done;
         enum class Mode
         {
             Explore,
             Goal,
             Region
         } mode;
-        if (!guided)
-            mode = phase_ == Phase::Done ? (u < explore_ ? Mode::Explore : Mode::Goal)
-                                         : (u < goalBias_ ? Mode::Goal : Mode::Explore);
-        else if (u < explore_)
+        if (u < explore_)
             mode = Mode::Explore;
         else if (u < explore_ + goalBias_)
             mode = Mode::Goal;
@@ -682,14 +810,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
         }
 
         // Extend: no robot moves more than range.
-        double longest = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            double travel = (position(nmotion->state, i) - position(rstate, i)).norm();
-            if (rotationMatters_[i])
-                travel += rotation(nmotion->state, rstate, i) * radii_[i];
-            longest = std::max(longest, travel);
-        }
+        const double longest = longestTravel(nmotion->state, rstate);
         ob::State* dstate = rstate;
         if (longest > range_)
         {
@@ -697,10 +818,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             dstate = xstate;
         }
 
-        // Unguided, the tree grows as plain RRT does (all robots move or none): holding back blocked robots
-        // there lets a robot parked on another's way stop every goal-biased extension for good.
-        const bool moves = guided ? filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region)
-                                  : !si_->equalStates(nmotion->state, dstate);
+        const bool moves = filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region);
         bool extended = moves && si_->checkMotion(nmotion->state, dstate);
         Motion* added = nullptr;
         if (extended)
@@ -721,7 +839,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             else
                 region_->recordFailure();
         }
-        if (added && region_ && phase_ != Phase::None && phase_ != Phase::Done)
+        if (added && region_)
             advanceRegion(positions(added->state));
         if (region_ && mode == Mode::Region &&
             (region_->failures() > maxSampleFails_ || region_->attempts() > 5 * maxSampleFails_))
@@ -735,16 +853,28 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
     delete rmotion;
 
     if (!solution)
+    {
         solution = lastGoalMotion_;
+        goalSide = lastGoalSide_;
+    }
     if (!solution)
+    {
+        OMPL_INFORM("%s: no solution after %lu iterations, %zu + %zu states (phase %d)", getName().c_str(),
+                    static_cast<unsigned long>(iterations_.load()), nn_->size(), goalTree_->size(),
+                    static_cast<int>(phase_));
         return ob::PlannerStatus::TIMEOUT;
+    }
     lastGoalMotion_ = solution;
+    lastGoalSide_ = goalSide;
     std::vector<Motion*> chain;
     for (Motion* m = solution; m; m = m->parent)
         chain.push_back(m);
     auto path = std::make_shared<og::PathGeometric>(si_);
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
         path->append((*it)->state);
+    // The goal-tree node equals the start-tree one; its parents lead to the goal.
+    for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
+        path->append(m->state);
     if (shortcut_)
         shortenPath(*path);
     pdef_->addSolutionPath(path, false, 0.0, getName());
@@ -811,7 +941,7 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
     std::vector<Motion*> motions;
     if (nn_)
         nn_->list(motions);
-    if (lastGoalMotion_)
+    if (lastGoalMotion_ && !lastGoalSide_)
         data.addGoalVertex(ob::PlannerDataVertex(lastGoalMotion_->state));
     for (const Motion* m : motions)
     {
@@ -820,6 +950,16 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
         else
             data.addEdge(ob::PlannerDataVertex(m->parent->state), ob::PlannerDataVertex(m->state));
     }
+    std::vector<Motion*> goalMotions;
+    if (goalTree_)
+        goalTree_->list(goalMotions);
+    for (const Motion* m : goalMotions)
+    {
+        if (m->parent == nullptr)
+            data.addGoalVertex(ob::PlannerDataVertex(m->state));
+        else  // as RRTConnect: goal-tree edges point towards the goal
+            data.addEdge(ob::PlannerDataVertex(m->state), ob::PlannerDataVertex(m->parent->state));
+    }
     data.properties["iterations INTEGER"] = std::to_string(iterations_.load());
     data.properties["composite edges traversed INTEGER"] = std::to_string(edgesTraversed_.load());
     data.properties["composite edges created INTEGER"] = std::to_string(compositeEdgesCreated());
@@ -827,5 +967,8 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
     data.properties["backtracks INTEGER"] = std::to_string(backtracks());
     data.properties["mapf calls INTEGER"] = std::to_string(mapfCalls());
     data.properties["mapf time REAL"] = std::to_string(mapfSeconds());
+    data.properties["goal tree states INTEGER"] = std::to_string(goalTree_ ? goalTree_->size() : 0);
+    data.properties["mapf solver STRING"] =
+        composite_ && !composite_->guidanceSolver().empty() ? composite_->guidanceSolver() : "none";
 }
 }  // namespace ompl_cdr

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "SegmentDistance.h"
 #include "ompl_cdr/mapf/CbsSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 
@@ -79,7 +80,7 @@ void CompositeSkeleton::clear()
     edgesCreated_ = 0;
     failedEdges_ = 0;
     backtracks_ = 0;
-    constraintResets_ = 0;
+    guidanceSolver_.clear();
 }
 
 std::size_t CompositeSkeleton::vertexFor(const std::vector<mapf::VertexId>& tuple, std::size_t predecessor)
@@ -123,6 +124,7 @@ mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& fro
     const auto t0 = std::chrono::steady_clock::now();
     ++mapfCalls_;
     mapf::Result result = solver_->solve(problem, limits);
+    std::string answered = solver_->name();
     if (result.status == mapf::Status::GaveUp && result.reason != mapf::StopReason::Terminated)
     {
         // The other solver often succeeds where one gives up (PBS on dense teams, CBS where PBS's
@@ -131,11 +133,15 @@ mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& fro
         mapf::Limits fallbackLimits = limits;
         fallbackLimits.maxLowLevelExpansions = 20 * budget_;
         result = fallback_->solve(problem, fallbackLimits);
+        answered = fallback_->name();
     }
+    if (result.solved())
+        guidanceSolver_ = answered;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     mapfSeconds_ += seconds;
-    lastMessage_ = mapf::toString(result.status) + " (" + mapf::toString(result.reason) + ", makespan " +
-                   std::to_string(result.makespan) + ", " + std::to_string(seconds) + " s) " + result.message;
+    lastMessage_ = answered + ": " + mapf::toString(result.status) + " (" + mapf::toString(result.reason) +
+                   ", makespan " + std::to_string(result.makespan) + ", " + std::to_string(seconds) + " s) " +
+                   result.message;
     return result;
 }
 
@@ -218,30 +224,56 @@ CompositeSkeleton::GrowStatus CompositeSkeleton::grow(std::size_t from,
             collectGarbage(from);
             return GrowStatus::Grown;
         }
-        // No solution from here under the constraints: give up on this vertex and go back one, or at the
-        // start forget the constraints (the tree has grown since, so old failures may now succeed).
-        if (from != start_)
-        {
-            constraints_.jointPositions.push_back(mapf::ForbiddenJointPosition::allAgents(tuple(from)));
-            ++backtracks_;
-            from = vertices_.at(from).predecessor;
-            ++vertices_.at(from).failures;
-        }
-        else if (!constraints_.empty())
-        {
-            constraints_ = mapf::CallerConstraints{};
-            ++constraintResets_;
-        }
-        else
+        // No solution from here under the constraints: give up on this vertex and go back one. At the
+        // start the guidance is used up: the constraints stay (dropping them would let MAPF return failed
+        // moves again), and the planner grows without guidance.
+        if (from == start_)
             return GrowStatus::NoSolution;
+        constraints_.jointPositions.push_back(mapf::ForbiddenJointPosition::allAgents(tuple(from)));
+        ++backtracks_;
+        from = vertices_.at(from).predecessor;
+        ++vertices_.at(from).failures;
     }
 }
 
-CompositeSkeleton::GrowStatus CompositeSkeleton::failFront(const std::function<bool()>& terminate)
+std::vector<std::size_t> CompositeSkeleton::involvedRobots(const CompositeEdge& edge,
+                                                           const std::vector<std::size_t>& stuck) const
+{
+    const std::size_t n = radii_.size();
+    if (stuck.empty())
+    {
+        std::vector<std::size_t> all(n);
+        for (std::size_t i = 0; i < n; ++i)
+            all[i] = i;
+        return all;
+    }
+    const double diameter = 2.0 * *std::max_element(radii_.begin(), radii_.end());
+    std::vector<char> involved(n, 0);
+    for (std::size_t i : stuck)
+        involved[i] = 1;
+    for (std::size_t j = 0; j < n; ++j)
+        for (std::size_t i : stuck)
+            if (!involved[j] &&
+                polylineDistance(edge.polylines[i], edge.polylines[j]) < radii_[i] + radii_[j] + diameter)
+                involved[j] = 1;
+    std::vector<std::size_t> out;
+    for (std::size_t i = 0; i < n; ++i)
+        if (involved[i])
+            out.push_back(i);
+    return out;
+}
+
+CompositeSkeleton::GrowStatus CompositeSkeleton::failFront(const std::function<bool()>& terminate,
+                                                           const std::vector<std::size_t>& stuck)
 {
     const CompositeEdge& edge = queue_.front();
     std::size_t v = edge.source;
-    constraints_.jointMoves.push_back(mapf::ForbiddenJointMove::allAgents(tuple(v), tuple(edge.target)));
+    mapf::ForbiddenJointMove move;
+    for (std::size_t i : involvedRobots(edge, stuck))
+        move.moves.push_back(
+            mapf::AgentMove{i, tuple(v)[i], tuple(edge.target)[i],
+                            edge.edges[i] == mapf::kNoEdge ? mapf::kAnyEdge : edge.edges[i]});
+    constraints_.jointMoves.push_back(std::move(move));
     ++failedEdges_;
     ++vertices_.at(v).failures;
     while (vertices_.at(v).failures > maxEdges_ && v != start_)

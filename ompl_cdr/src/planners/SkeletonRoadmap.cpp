@@ -1,10 +1,14 @@
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
+#include "SegmentDistance.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 
 namespace ompl_cdr
 {
@@ -17,7 +21,143 @@ struct Attachment
     Eigen::Vector3d position{Eigen::Vector3d::Zero()};
     double radius{0.0};
 };
+
+/// A refined-skeleton edge while short pieces are contracted.
+struct Piece
+{
+    std::size_t u, v;
+    std::vector<Eigen::Vector3d> points;
+    std::vector<double> clearances;
+    bool alive{true};
+};
+
+double pieceLength(const Piece& p)
+{
+    double l = 0.0;
+    for (std::size_t i = 1; i < p.points.size(); ++i)
+        l += (p.points[i] - p.points[i - 1]).norm();
+    return l;
+}
+
+/// Points and segments hashed into cubic cells, for the neighbourhood queries of the waiting vertices.
+class SpatialHash
+{
+public:
+    explicit SpatialHash(double cell) : cell_(cell) {}
+
+    void addPoint(const Eigen::Vector3d& p, std::size_t id) { points_[key(cellOf(p))].emplace_back(p, id); }
+    void addSegment(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::size_t u, std::size_t v)
+    {
+        const std::size_t s = segments_.size();
+        segments_.push_back({a, b, u, v});
+        forCells(a.cwiseMin(b), a.cwiseMax(b), [&](std::int64_t k) { segmentCells_[k].push_back(s); });
+    }
+    /// Calls f(point, id) for the points stored within the cells overlapping the box around p.
+    template <typename F>
+    void forPointsNear(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const
+    {
+        forCells(lo, hi,
+                 [&](std::int64_t k)
+                 {
+                     const auto it = points_.find(k);
+                     if (it != points_.end())
+                         for (const auto& [q, id] : it->second)
+                             f(q, id);
+                 });
+    }
+    /// Smallest distance from segment [a, b] to a stored segment sharing neither endpoint id.
+    double segmentClearance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, std::size_t u, std::size_t v,
+                            double reach) const
+    {
+        double best = std::numeric_limits<double>::infinity();
+        const Eigen::Vector3d margin = Eigen::Vector3d::Constant(reach);
+        forCells(a.cwiseMin(b) - margin, a.cwiseMax(b) + margin,
+                 [&](std::int64_t k)
+                 {
+                     const auto it = segmentCells_.find(k);
+                     if (it == segmentCells_.end())
+                         return;
+                     for (std::size_t s : it->second)
+                     {
+                         const Segment& g = segments_[s];
+                         if (g.u == u || g.u == v || g.v == u || g.v == v)
+                             continue;
+                         best = std::min(best, segmentDistance(a, b, g.a, g.b));
+                     }
+                 });
+        return best;
+    }
+
+private:
+    struct Segment
+    {
+        Eigen::Vector3d a, b;
+        std::size_t u, v;
+    };
+    Eigen::Vector3i cellOf(const Eigen::Vector3d& p) const
+    {
+        return (p / cell_).array().floor().cast<int>().matrix();
+    }
+    static std::int64_t key(const Eigen::Vector3i& c)
+    {
+        return (static_cast<std::int64_t>(c.x()) * 73856093) ^ (static_cast<std::int64_t>(c.y()) * 19349663) ^
+               (static_cast<std::int64_t>(c.z()) * 83492791);
+    }
+    template <typename F>
+    void forCells(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const
+    {
+        const Eigen::Vector3i a = cellOf(lo), b = cellOf(hi);
+        std::vector<std::int64_t> seen;
+        for (int x = a.x(); x <= b.x(); ++x)
+            for (int y = a.y(); y <= b.y(); ++y)
+                for (int z = a.z(); z <= b.z(); ++z)
+                {
+                    const std::int64_t k = key({x, y, z});
+                    if (std::find(seen.begin(), seen.end(), k) != seen.end())
+                        continue;  // hash collision of two cells of this box
+                    seen.push_back(k);
+                    f(k);
+                }
+    }
+
+    double cell_;
+    std::unordered_map<std::int64_t, std::vector<std::pair<Eigen::Vector3d, std::size_t>>> points_;
+    std::unordered_map<std::int64_t, std::vector<std::size_t>> segmentCells_;
+    std::vector<Segment> segments_;
+};
+
+/// Candidate points of the waiting-vertex lattice are capped (the lattice coarsens beyond this).
+constexpr double kMaxWaitingCandidates = 400000.0;
+constexpr std::size_t kNoId = static_cast<std::size_t>(-1);
 }  // namespace
+
+SkeletonRoadmapOptions SkeletonRoadmapOptions::forWorkspace(const skeleton::Workspace& workspace)
+{
+    SkeletonRoadmapOptions options;
+    const skeleton::Workspace* ws = &workspace;
+    options.segmentFree = [ws](const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r)
+    { return ws->segmentFree(a, b, r); };
+    options.clearance = [ws](const Eigen::Vector3d& p) { return ws->clearance(p); };
+    options.boundsMin = workspace.bounds.min;
+    options.boundsMax = workspace.bounds.max;
+    return options;
+}
+
+struct SkeletonRoadmap::Build
+{
+    explicit Build(const SkeletonRoadmapOptions& o) : options(o) {}
+
+    const SkeletonRoadmapOptions& options;
+    std::size_t robots{0};
+    double maxDiameter{0.0};
+    std::vector<Attachment> attachments;
+    std::vector<Piece> pieces;
+    std::vector<std::size_t> alias;    ///< refined vertex -> the vertex it was contracted into
+    std::vector<mapf::VertexId> id;    ///< refined vertex -> graph vertex
+    std::vector<mapf::VertexId> ends;  ///< starts then goals -> graph vertex
+    std::size_t skeletonVertices{0};   ///< graph vertices of the skeleton (before spurs and pockets)
+    std::size_t pocketsFirst{0};       ///< the first side pocket (pockets and waiting vertices follow)
+};
 
 SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
                                  const std::vector<Eigen::Vector3d>& starts,
@@ -33,30 +173,64 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         throw std::invalid_argument("SkeletonRoadmap: starts, goals and radii differ in size");
     if (skeleton.numEdges() == 0)
         throw std::invalid_argument("SkeletonRoadmap: the skeleton has no edges");
-    double maxDiameter = 0.0;
+    Build b{options};
+    b.robots = n;
     for (double r : radii)
-        maxDiameter = std::max(maxDiameter, 2.0 * r);
-    spacing_ = options.spacing > 0.0 ? options.spacing : 1.5 * maxDiameter;
-
-    // 1. Put starts and goals near the skeleton onto it (split the nearest edge there), so a robot in a
-    //    corridor sits on a roadmap vertex instead of beside the roadmap, where MAPF could not see it.
-    std::vector<Attachment> attachments(2 * n);
+        b.maxDiameter = std::max(b.maxDiameter, 2.0 * r);
+    spacing_ = options.spacing > 0.0 ? options.spacing : 1.5 * b.maxDiameter;
+    b.attachments.resize(2 * n);
     for (std::size_t k = 0; k < 2 * n; ++k)
+        b.attachments[k] = Attachment{false, 0, k < n ? starts[k % n] : goals[k % n], radii[k % n]};
+
+    graphMutable_ = std::make_shared<mapf::Graph>();
+    snapEndsToSkeleton(b);
+    subdivideEdges();
+    contractShortPieces(b);
+    addSkeletonGraph(b);
+    attachSpurs(b);
+    addSidePockets(b);
+    addWaitingVertices(b);
+    startVertex_.assign(b.ends.begin(), b.ends.begin() + static_cast<std::ptrdiff_t>(n));
+    goalVertex_.assign(b.ends.begin() + static_cast<std::ptrdiff_t>(n), b.ends.end());
+    graph_ = graphMutable_;
+}
+
+double SkeletonRoadmap::capacity(const Build& b, double width) const
+{
+    return b.options.shareWidth ? width : std::min(width, b.maxDiameter);
+}
+
+mapf::VertexId SkeletonRoadmap::addVertex(const Eigen::Vector3d& p, double capacity)
+{
+    positions_.push_back(p);
+    return graphMutable_->addVertex(capacity);
+}
+
+void SkeletonRoadmap::addEdge(mapf::VertexId u, mapf::VertexId v, double capacity,
+                              std::vector<Eigen::Vector3d> points)
+{
+    double length = 0.0;
+    for (std::size_t i = 1; i < points.size(); ++i)
+        length += (points[i] - points[i - 1]).norm();
+    graphMutable_->addEdge(u, v, capacity, length);
+    polylines_.push_back(std::move(points));
+}
+
+// Puts starts and goals near the skeleton onto it (splits the nearest edge there), so a robot in a
+// corridor sits on a roadmap vertex instead of beside the roadmap, where MAPF could not see it.
+void SkeletonRoadmap::snapEndsToSkeleton(Build& b)
+{
+    for (Attachment& a : b.attachments)
     {
-        const std::size_t robot = k % n;
-        const Eigen::Vector3d& p = k < n ? starts[robot] : goals[robot];
-        const double r = radii[robot];
-        Attachment& a = attachments[k];
-        a.position = p;
-        a.radius = r;
+        const double r = a.radius;
         skeleton::Skeleton::VisibilityFn visible;
-        if (options.segmentFree)
+        if (b.options.segmentFree)
             visible = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
-            { return options.segmentFree(from, to, r); };
+            { return b.options.segmentFree(from, to, r); };
         skeleton::SkeletonPoint point;
-        if (!refined_.nearestPoint(p, 2.0 * r, visible, point))
-            continue;  // attached by a spur below, or reported there
-        const double snap = options.snapDistance > 0.0 ? options.snapDistance : r;
+        if (!refined_.nearestPoint(a.position, 2.0 * r, visible, point))
+            continue;  // attached by a spur, or reported there
+        const double snap = b.options.snapDistance > 0.0 ? b.options.snapDistance : r;
         if (point.distance > snap)
             continue;
         const skeleton::SkeletonEdge& edge = refined_.edge(point.edge);
@@ -69,8 +243,11 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         else
             a.vertex = refined_.splitEdge(point.edge, point.arcLength);
     }
+}
 
-    // 2. Subdivide: n = floor(L / spacing) equal pieces (at least one), loops into at least three.
+// n = floor(L / spacing) equal pieces per edge (at least one), loops into at least three.
+void SkeletonRoadmap::subdivideEdges()
+{
     for (std::size_t e = 0; e < refined_.numEdges(); ++e)
     {
         const skeleton::SkeletonEdge& edge = refined_.edge(e);
@@ -81,23 +258,19 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         if (pieces >= 2 && length > 0.0)
             refined_.splitEdge(e, length / static_cast<double>(pieces));
     }
+}
 
-    // 3. Contract pieces shorter than a diameter (left between a split point and a junction): robots on
-    //    both ends would touch while MAPF sees two separate places. The kept end is a start/goal vertex if
-    //    either is one, else the one of higher degree; the other end's edges are extended to it.
+// Contracts pieces shorter than a diameter (left between a split point and a junction): robots on both
+// ends would touch while MAPF sees two separate places. The kept end is a start/goal vertex if either is
+// one, else the one of higher degree; the other end's edges are extended to it.
+void SkeletonRoadmap::contractShortPieces(Build& b)
+{
     const std::size_t nv = refined_.numVertices();
     std::vector<char> fixed(nv, 0);
-    for (const Attachment& a : attachments)
+    for (const Attachment& a : b.attachments)
         if (a.onSkeleton)
             fixed[a.vertex] = 1;
-    struct Piece
-    {
-        std::size_t u, v;
-        std::vector<Eigen::Vector3d> points;
-        std::vector<double> clearances;
-        bool alive{true};
-    };
-    std::vector<Piece> pieces;
+    std::vector<Piece>& pieces = b.pieces;
     for (const auto& e : refined_.edges())
         pieces.push_back(Piece{e.source, e.target, e.points, e.clearances});
     std::vector<std::size_t> degree(nv, 0);
@@ -106,20 +279,14 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         ++degree[p.u];
         ++degree[p.v];
     }
-    std::vector<std::size_t> alias(nv);
+    std::vector<std::size_t>& alias = b.alias;
+    alias.resize(nv);
     for (std::size_t v = 0; v < nv; ++v)
         alias[v] = v;
-    auto pieceLength = [](const Piece& p)
-    {
-        double l = 0.0;
-        for (std::size_t i = 1; i < p.points.size(); ++i)
-            l += (p.points[i] - p.points[i - 1]).norm();
-        return l;
-    };
     for (std::size_t k = 0; k < pieces.size(); ++k)
     {
         Piece& short_ = pieces[k];
-        if (!short_.alive || short_.u == short_.v || pieceLength(short_) >= maxDiameter * 1.05)
+        if (!short_.alive || short_.u == short_.v || pieceLength(short_) >= b.maxDiameter * 1.05)
             continue;
         if (fixed[short_.u] && fixed[short_.v])
             continue;
@@ -169,62 +336,57 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
     for (std::size_t v = 0; v < nv; ++v)
         while (alias[alias[v]] != alias[v])
             alias[v] = alias[alias[v]];
-    for (Attachment& a : attachments)
+    for (Attachment& a : b.attachments)
         if (a.onSkeleton)
             a.vertex = alias[a.vertex];
+}
 
-    // 4. The MAPF graph over the surviving vertices.
-    auto capacity = [&](double width) { return options.shareWidth ? width : std::min(width, maxDiameter); };
-    graphMutable_ = std::make_shared<mapf::Graph>();
-    std::vector<mapf::VertexId> id(nv, mapf::kNoVertex);
+// The MAPF graph over the surviving refined-skeleton vertices and pieces.
+void SkeletonRoadmap::addSkeletonGraph(Build& b)
+{
+    const std::size_t nv = refined_.numVertices();
+    b.id.assign(nv, mapf::kNoVertex);
     for (std::size_t v = 0; v < nv; ++v)
-    {
-        if (alias[v] != v)
-            continue;
-        id[v] = graphMutable_->addVertex(capacity(2.0 * refined_.vertex(v).clearance));
-        positions_.push_back(refined_.vertex(v).position);
-    }
-    for (const Piece& p : pieces)
+        if (b.alias[v] == v)
+            b.id[v] = addVertex(refined_.vertex(v).position, capacity(b, 2.0 * refined_.vertex(v).clearance));
+    for (const Piece& p : b.pieces)
     {
         if (!p.alive || p.u == p.v)
             continue;
-        double minClear = std::numeric_limits<double>::infinity();
-        for (double c : p.clearances)
-            minClear = std::min(minClear, c);
-        graphMutable_->addEdge(id[p.u], id[p.v], capacity(2.0 * minClear), pieceLength(p));
-        polylines_.push_back(p.points);
+        const double minClear = *std::min_element(p.clearances.begin(), p.clearances.end());
+        addEdge(b.id[p.u], b.id[p.v], capacity(b, 2.0 * minClear), p.points);
     }
+    b.skeletonVertices = positions_.size();
+}
 
-    const std::size_t skeletonVertices = positions_.size();
-    // 5. Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
-    //    skeleton vertex wide enough for the robot that it sees without passing within a diameter of
-    //    another robot's start or goal (a robot parked there would block the spur while MAPF sees it
-    //    free); only when there is none, to the nearest it sees. Coincident spur points share one vertex.
-    std::vector<Eigen::Vector3d> ends;
-    for (const Attachment& a : attachments)
-        ends.push_back(a.position);
+// Spurs for starts and goals off the skeleton: a private vertex at the point, joined to the nearest
+// skeleton vertex wide enough for the robot that it sees without passing within a diameter of another
+// robot's start or goal (a robot parked there would block the spur while MAPF sees it free); only when
+// there is none, to the nearest it sees. Coincident spur points share one vertex.
+void SkeletonRoadmap::attachSpurs(Build& b)
+{
+    const SkeletonRoadmapOptions& options = b.options;
+    const std::size_t n = b.robots;
     auto passesAnotherEnd = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double radius)
     {
-        const Eigen::Vector3d d = to - from;
-        const double dd = d.squaredNorm();
-        for (const Eigen::Vector3d& q : ends)
+        for (const Attachment& other : b.attachments)
         {
+            const Eigen::Vector3d& q = other.position;
             if ((q - from).norm() <= 0.5 * radius || (q - to).norm() <= 1e-9)
                 continue;
-            const double t = dd > 0.0 ? std::clamp((q - from).dot(d) / dd, 0.0, 1.0) : 0.0;
-            if ((from + t * d - q).norm() < maxDiameter)
+            if (pointSegmentDistance(q, from, to) < b.maxDiameter)
                 return true;
         }
         return false;
     };
     std::vector<std::pair<Eigen::Vector3d, mapf::VertexId>> spurs;
-    std::vector<mapf::VertexId> attached(2 * n);
+    b.ends.resize(2 * n);
     for (std::size_t k = 0; k < 2 * n; ++k)
     {
-        const Attachment& a = attachments[k];
+        const Attachment& a = b.attachments[k];
         if (a.onSkeleton)
         {
-            attached[k] = id[a.vertex];
+            b.ends[k] = b.id[a.vertex];
             continue;
         }
         auto same =
@@ -232,7 +394,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
                          [&](const auto& s) { return (s.first - a.position).norm() <= 0.5 * a.radius; });
         if (same != spurs.end())
         {
-            attached[k] = same->second;
+            b.ends[k] = same->second;
             continue;
         }
         const auto seen = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
@@ -245,7 +407,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
             throw std::invalid_argument("SkeletonRoadmap: robot " + std::to_string(k % n) + "'s " +
                                         (k < n ? "start" : "goal") +
                                         " sees no skeleton vertex wide enough for it");
-        target = alias[target];
+        target = b.alias[target];
         const Eigen::Vector3d& q = refined_.vertex(target).position;
         double clearance = refined_.vertex(target).clearance;
         if (options.clearance)
@@ -258,58 +420,166 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
                     clearance, options.clearance(a.position + (q - a.position) * (double(i) / samples)));
         }
         const double pointClearance = options.clearance ? options.clearance(a.position) : clearance;
-        const mapf::VertexId v = graphMutable_->addVertex(capacity(2.0 * pointClearance));
-        positions_.push_back(a.position);
-        graphMutable_->addEdge(v, id[target], capacity(2.0 * clearance), (q - a.position).norm());
-        polylines_.push_back({a.position, q});
+        const mapf::VertexId v = addVertex(a.position, capacity(b, 2.0 * pointClearance));
+        addEdge(v, b.id[target], capacity(b, 2.0 * clearance), {a.position, q});
         spurs.emplace_back(a.position, v);
-        attached[k] = v;
+        b.ends[k] = v;
     }
-    // 6. Side pockets where the free space is wide (bays, rooms, wide aisles): a vertex one spacing off
-    //    the skeleton along each axis direction, so that MAPF has places where robots can step aside and
-    //    let others pass. A skeleton of a single corridor between two rooms is a path, on which two robots
-    //    can never swap. Needs the workspace clearance; pockets never come closer than one spacing to
-    //    another roadmap vertex, spurs included (made first for that: a pocket next to a start or goal
-    //    is a place MAPF thinks two robots can stand that they cannot).
-    if (options.clearance && options.pockets)
+}
+
+// Side pockets where the free space is wide (bays, rooms, wide aisles): a vertex one spacing off the
+// skeleton along each axis direction, so that MAPF has places where robots can step aside and let others
+// pass. A skeleton of a single corridor between two rooms is a path, on which two robots can never swap.
+// Pockets never come closer than one spacing to another roadmap vertex, spurs included (made first for
+// that: a pocket next to a start or goal is a place MAPF thinks two robots can stand that they cannot).
+void SkeletonRoadmap::addSidePockets(Build& b)
+{
+    const SkeletonRoadmapOptions& options = b.options;
+    b.pocketsFirst = positions_.size();
+    if (!options.clearance || !options.pockets)
+        return;
+    const double r = b.maxDiameter / 2.0;
+    for (std::size_t v = 0; v < b.skeletonVertices; ++v)
     {
-        const int dims = refined_.dimension();
-        for (std::size_t v = 0; v < skeletonVertices; ++v)
+        const Eigen::Vector3d centre = positions_[v];
+        if (options.clearance(centre) < spacing_ + r)
+            continue;
+        for (int axis = 0; axis < refined_.dimension(); ++axis)
+            for (double sign : {1.0, -1.0})
+            {
+                Eigen::Vector3d p = centre;
+                p[axis] += sign * spacing_;
+                if (options.clearance(p) < r * 1.1)
+                    continue;
+                const bool crowded =
+                    std::any_of(positions_.begin(), positions_.end(),
+                                [&](const Eigen::Vector3d& q) { return (q - p).norm() < spacing_ * 0.999; });
+                if (crowded || (options.segmentFree && !options.segmentFree(centre, p, r)))
+                    continue;
+                const mapf::VertexId pocket = addVertex(p, capacity(b, 2.0 * options.clearance(p)));
+                addEdge(static_cast<mapf::VertexId>(v), pocket,
+                        capacity(b, 2.0 * std::min(options.clearance(centre), options.clearance(p))),
+                        {centre, p});
+            }
+    }
+}
+
+// Waiting vertices: the medial axis of a room or a junction is a tree whose vertices hold one robot each,
+// so MAPF sees no way for robots to pass each other there although the room has space for it. Points of
+// a lattice (half a spacing) over the free space are taken greedily where a robot fits (clearance 1.1 r),
+// at least one spacing from every vertex and a diameter from every edge, so that a robot waiting there
+// is out of the way of the robots MAPF moves along the roadmap. Each of them and each side pocket is
+// joined to the vertices within two spacings it reaches straight, by edges that pass no other vertex
+// within 1.1 diameters and no other edge within a diameter (crossing or grazing edges would be motions
+// MAPF thinks independent that collide). Rooms and wide areas so become loops MAPF can pass robots on.
+void SkeletonRoadmap::addWaitingVertices(Build& b)
+{
+    const SkeletonRoadmapOptions& options = b.options;
+    const int dims = refined_.dimension();
+    if (!options.waitingVertices || !options.clearance ||
+        ((options.boundsMax - options.boundsMin).head(dims).array() <= 0.0).any())
+        return;
+    const double d = b.maxDiameter, r = d / 2.0;
+    Eigen::Vector3d lo = options.boundsMin + Eigen::Vector3d::Constant(r);
+    Eigen::Vector3d hi = options.boundsMax - Eigen::Vector3d::Constant(r);
+    if (dims == 2)
+        lo.z() = hi.z() = 0.0;
+    if (((hi - lo).head(dims).array() < 0.0).any())
+        return;
+    double step = spacing_ / 2.0;
+    auto cells = [&](int axis) { return axis < dims ? std::floor((hi[axis] - lo[axis]) / step) + 1.0 : 1.0; };
+    while (cells(0) * cells(1) * cells(2) > kMaxWaitingCandidates)
+        step *= 1.25;
+
+    SpatialHash hash(spacing_);
+    for (std::size_t v = 0; v < positions_.size(); ++v)
+        hash.addPoint(positions_[v], v);
+    for (mapf::EdgeId e = 0; e < polylines_.size(); ++e)
+        for (std::size_t i = 1; i < polylines_[e].size(); ++i)
+            hash.addSegment(polylines_[e][i - 1], polylines_[e][i], graphMutable_->edgeSource(e),
+                            graphMutable_->edgeTarget(e));
+
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(spacing_);
+    std::vector<Eigen::Vector3d> waiting;
+    const std::size_t first = positions_.size();
+    const int nx = static_cast<int>(cells(0)), ny = static_cast<int>(cells(1)),
+              nz = static_cast<int>(cells(2));
+    for (int ix = 0; ix < nx; ++ix)
+        for (int iy = 0; iy < ny; ++iy)
+            for (int iz = 0; iz < nz; ++iz)
+            {
+                const Eigen::Vector3d p = lo + step * Eigen::Vector3d(ix, iy, iz);
+                bool near = false;
+                hash.forPointsNear(p - reach, p + reach,
+                                   [&](const Eigen::Vector3d& q, std::size_t)
+                                   { near = near || (q - p).norm() < spacing_ * 0.999; });
+                if (near || options.clearance(p) < 1.1 * r ||
+                    hash.segmentClearance(p, p, kNoId, kNoId, d) < d)
+                    continue;
+                hash.addPoint(p, first + waiting.size());
+                waiting.push_back(p);
+            }
+
+    // Edges first (ids: existing vertices, then first + k); waiting vertices without one are dropped.
+    const auto position = [&](std::size_t v) -> const Eigen::Vector3d&
+    { return v < first ? positions_[v] : waiting[v - first]; };
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    for (std::size_t w = b.pocketsFirst; w < first + waiting.size(); ++w)
+    {
+        const Eigen::Vector3d& p = position(w);
+        std::vector<std::pair<double, std::size_t>> near;
+        hash.forPointsNear(p - 2.0 * reach, p + 2.0 * reach,
+                           [&](const Eigen::Vector3d& q, std::size_t u)
+                           {
+                               // Pairs of open vertices once, from the later one.
+                               const double dist = (q - p).norm();
+                               if (dist <= 2.0 * spacing_ && (u < b.pocketsFirst || u < w))
+                                   near.emplace_back(dist, u);
+                           });
+        std::sort(near.begin(), near.end());
+        for (const auto& [dist, u] : near)
         {
-            const Eigen::Vector3d centre = positions_[v];
-            if (options.clearance(centre) < spacing_ + maxDiameter / 2.0)
+            const Eigen::Vector3d& q = position(u);
+            if ((w < first && graphMutable_->findEdge(static_cast<mapf::VertexId>(u),
+                                                      static_cast<mapf::VertexId>(w)) != mapf::kNoEdge) ||
+                (options.segmentFree && !options.segmentFree(p, q, r)))
                 continue;
-            for (int axis = 0; axis < dims; ++axis)
-                for (double sign : {1.0, -1.0})
-                {
-                    Eigen::Vector3d p = centre;
-                    p[axis] += sign * spacing_;
-                    if (options.clearance(p) < maxDiameter / 2.0 * 1.1)
-                        continue;
-                    bool crowded = false;
-                    for (const Eigen::Vector3d& q : positions_)
-                        if ((q - p).norm() < spacing_ * 0.999)
-                        {
-                            crowded = true;
-                            break;
-                        }
-                    if (crowded ||
-                        (options.segmentFree && !options.segmentFree(centre, p, maxDiameter / 2.0)))
-                        continue;
-                    const mapf::VertexId pocket =
-                        graphMutable_->addVertex(capacity(2.0 * options.clearance(p)));
-                    positions_.push_back(p);
-                    graphMutable_->addEdge(
-                        static_cast<mapf::VertexId>(v), pocket,
-                        capacity(2.0 * std::min(options.clearance(centre), options.clearance(p))), spacing_);
-                    polylines_.push_back({centre, p});
-                }
+            bool passesVertex = false;
+            hash.forPointsNear(p.cwiseMin(q) - reach, p.cwiseMax(q) + reach,
+                               [&](const Eigen::Vector3d& x, std::size_t id) {
+                                   passesVertex = passesVertex || (id != u && id != w &&
+                                                                   pointSegmentDistance(x, p, q) < 1.1 * d);
+                               });
+            if (passesVertex || hash.segmentClearance(p, q, u, w, d) < d)
+                continue;
+            hash.addSegment(p, q, u, w);
+            edges.emplace_back(u, w);
         }
     }
+    std::vector<mapf::VertexId> id(waiting.size(), mapf::kNoVertex);
+    for (const auto& [u, w] : edges)
+        for (std::size_t v : {u, w})
+            if (v >= first && id[v - first] == mapf::kNoVertex)
+                id[v - first] =
+                    addVertex(waiting[v - first], capacity(b, 2.0 * options.clearance(waiting[v - first])));
+    const auto graphId = [&](std::size_t v)
+    { return v < first ? static_cast<mapf::VertexId>(v) : id[v - first]; };
+    for (const auto& [u, w] : edges)
+        addEdge(graphId(u), graphId(w),
+                capacity(b, 2.0 * std::min(options.clearance(position(u)), options.clearance(position(w)))),
+                {position(u), position(w)});
+    waitingVertices_ = positions_.size() - first;
+}
 
-    startVertex_.assign(attached.begin(), attached.begin() + n);
-    goalVertex_.assign(attached.begin() + n, attached.end());
-    graph_ = graphMutable_;
+skeleton::Skeleton SkeletonRoadmap::asSkeleton() const
+{
+    skeleton::Skeleton out(refined_.dimension());
+    for (mapf::VertexId v = 0; v < positions_.size(); ++v)
+        out.addVertex(positions_[v], 0.5 * graph_->vertexCapacity(v));
+    for (mapf::EdgeId e = 0; e < polylines_.size(); ++e)
+        out.addEdge(graph_->edgeSource(e), graph_->edgeTarget(e), polylines_[e],
+                    std::vector<double>(polylines_[e].size(), 0.5 * graph_->edgeCapacity(e)));
+    return out;
 }
 
 std::vector<Eigen::Vector3d> SkeletonRoadmap::polyline(mapf::EdgeId e, mapf::VertexId from) const

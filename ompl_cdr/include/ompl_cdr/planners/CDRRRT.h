@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/datastructures/NearestNeighbors.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
@@ -159,6 +160,28 @@ private:
     /// Advances the composite region (and on to the next ones) while it contains \a p.
     void advanceRegion(const std::vector<Eigen::Vector3d>& p);
     void regionFailed(const ompl::base::PlannerTerminationCondition& ptc);
+    /// The robots the tree has not brought into their ball of the current region (the node nearest to
+    /// the ball centres counts).
+    std::vector<std::size_t> robotsShortOfRegion();
+
+    /// Result of growing a tree towards a state (as in RRTConnect).
+    enum class Extension
+    {
+        Trapped,
+        Advanced,
+        Reached
+    };
+    /// Extends \a tree from its node nearest to \a target by at most range_ in the space's metric (all
+    /// robots move or none, as RRTConnect); \a added is the new node (or the node equal to \a target).
+    Extension extendTree(ompl::NearestNeighbors<Motion*>& tree, const ompl::base::State* target,
+                         ompl::base::State* scratch, Motion*& added);
+    /// One bidirectional step without guidance: extend one tree towards a uniform sample, then connect
+    /// the other tree to the new node, alternating the trees (the reference behaviour of OMPL's
+    /// RRTConnect). Returns true with the joined nodes of the start tree and of the goal tree.
+    bool growBidirectional(ompl::base::State* sample, ompl::base::State* scratch,
+                           ompl::base::GoalSampleableRegion& goal, Motion*& startSide, Motion*& goalSide);
+    /// Largest per-robot travel (metres, a rotation counts by its arc at the bounding radius).
+    double longestTravel(const ompl::base::State* a, const ompl::base::State* b) const;
 
     Eigen::Vector3d position(const ompl::base::State* state, std::size_t robot) const;
     void setPosition(ompl::base::State* state, std::size_t robot, const Eigen::Vector3d& p) const;
@@ -207,6 +230,13 @@ private:
     bool shortcut_{true};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
+    /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).
+    std::shared_ptr<ompl::NearestNeighbors<Motion*>> goalTree_;
+    Motion* startRoot_{nullptr};
+    Motion* goalRoot_{nullptr};
+    bool startTreeTurn_{true};
+    /// Failed start/goal connection regions of the current guidance (after max_edges it is abandoned).
+    unsigned int connectionFailures_{0};
     ompl::RNG rng_;
 
     std::shared_ptr<const SkeletonRoadmap> roadmap_;
@@ -219,6 +249,8 @@ private:
     std::vector<Eigen::Vector3d> startPositions_;
     std::vector<Eigen::Vector3d> goalPositions_;
     Motion* lastGoalMotion_{nullptr};
+    /// The goal-tree node joined to lastGoalMotion_ (nullptr when the start tree reached the goal).
+    Motion* lastGoalSide_{nullptr};
 
     std::atomic<std::uint64_t> iterations_{0};
     std::atomic<std::uint64_t> edgesTraversed_{0};

@@ -72,9 +72,16 @@ public:
 
     /// \brief Re-plans from composite vertex \a from (dropping the queue). \a terminate ends MAPF early.
     GrowStatus grow(std::size_t from, const std::function<bool()>& terminate);
-    /// \brief The front edge of the queue failed: forbid it, count the failure at its source, forbid the
-    /// source and backtrack while a vertex has too many failures, then re-plan from there.
-    GrowStatus failFront(const std::function<bool()>& terminate);
+    /// \brief The front edge of the queue failed with robots \a stuck short of their places (empty: all):
+    /// forbid, at any time, the joint move of the robots it involves (the stuck ones and every robot whose
+    /// polyline passes within a diameter of one of theirs) so that no later guidance repeats it, count the
+    /// failure at its source, forbid the source and backtrack while a vertex has too many failures, then
+    /// re-plan from there. A constraint on the involved robots alone matters: one on the whole team is
+    /// dodged by any other robot waiting a step longer, and MAPF returns the same motion again.
+    GrowStatus failFront(const std::function<bool()>& terminate, const std::vector<std::size_t>& stuck = {});
+    /// \brief The robots a failure of \a edge with robots \a stuck short of their places involves.
+    std::vector<std::size_t> involvedRobots(const CompositeEdge& edge,
+                                            const std::vector<std::size_t>& stuck) const;
 
     bool hasEdge() const { return !queue_.empty(); }
     const CompositeEdge& front() const { return queue_.front(); }
@@ -95,9 +102,10 @@ public:
     std::uint64_t edgesCreated() const { return edgesCreated_; }
     std::uint64_t failedEdges() const { return failedEdges_; }
     std::uint64_t backtracks() const { return backtracks_; }
-    std::uint64_t constraintResets() const { return constraintResets_; }
     /// \brief Status and message of the last MAPF call ("solved", "no solution: ...").
     const std::string& lastMapfMessage() const { return lastMessage_; }
+    /// \brief Name of the solver that produced the current guidance (empty before the first solution).
+    const std::string& guidanceSolver() const { return guidanceSolver_; }
 
 private:
     struct Vertex
@@ -138,7 +146,7 @@ private:
     std::uint64_t edgesCreated_{0};
     std::uint64_t failedEdges_{0};
     std::uint64_t backtracks_{0};
-    std::uint64_t constraintResets_{0};
     std::string lastMessage_;
+    std::string guidanceSolver_;
 };
 }  // namespace ompl_cdr

@@ -7,6 +7,7 @@
 
 #include "ompl_cdr/mapf/Graph.h"
 #include "ompl_cdr/skeleton/Skeleton.h"
+#include "ompl_cdr/skeleton/Workspace.h"
 
 namespace ompl_cdr
 {
@@ -33,6 +34,18 @@ struct SkeletonRoadmapOptions
     /// Add side pockets (needs \a clearance): a vertex one spacing off each roadmap vertex that has room
     /// for it, along each axis, so that robots can let others pass in open areas.
     bool pockets{true};
+    /// Add waiting vertices (needs \a clearance and \a boundsMin / \a boundsMax): free points of open
+    /// areas (rooms, junctions, wide aisles) at least one spacing from every other vertex and a diameter
+    /// from every edge, joined to the vertices they see within two spacings. Gives MAPF the places where
+    /// robots can pass each other off the medial axis.
+    bool waitingVertices{true};
+    /// The workspace box the waiting vertices are sampled in (2D: z ignored).
+    Eigen::Vector3d boundsMin{Eigen::Vector3d::Zero()};
+    Eigen::Vector3d boundsMax{Eigen::Vector3d::Zero()};
+
+    /// \brief Defaults with \a workspace's segmentFree, clearance and bounds (\a workspace is kept by
+    /// reference and must outlive the roadmap's construction).
+    static SkeletonRoadmapOptions forWorkspace(const skeleton::Workspace& workspace);
 };
 
 /// \brief The refined workspace skeleton CDR-RRT plans MAPF on: the skeleton split at the robots' starts
@@ -63,9 +76,25 @@ public:
     /// \brief The skeleton after the start/goal splits and the subdivision (without the spurs).
     const skeleton::Skeleton& refinedSkeleton() const { return refined_; }
 
+    /// \brief The roadmap as a skeleton (vertex/edge clearance = half the capacity), e.g. for
+    /// skeleton::writeSkeletonSvg.
+    skeleton::Skeleton asSkeleton() const;
+    /// \brief Number of waiting vertices (the last ones of the graph).
+    std::size_t numWaitingVertices() const { return waitingVertices_; }
+
 private:
-    mapf::VertexId attach(const Eigen::Vector3d& p, double radius, const SkeletonRoadmapOptions& options,
-                          double capCap);
+    struct Build;  ///< the state shared by the construction steps (SkeletonRoadmap.cpp)
+
+    void snapEndsToSkeleton(Build& b);
+    void subdivideEdges();
+    void contractShortPieces(Build& b);
+    void addSkeletonGraph(Build& b);
+    void attachSpurs(Build& b);
+    void addSidePockets(Build& b);
+    void addWaitingVertices(Build& b);
+    double capacity(const Build& b, double width) const;
+    mapf::VertexId addVertex(const Eigen::Vector3d& p, double capacity);
+    void addEdge(mapf::VertexId u, mapf::VertexId v, double capacity, std::vector<Eigen::Vector3d> points);
 
     skeleton::Skeleton refined_;
     std::shared_ptr<mapf::Graph> graphMutable_;
@@ -75,5 +104,6 @@ private:
     std::vector<mapf::VertexId> startVertex_;
     std::vector<mapf::VertexId> goalVertex_;
     double spacing_{0.0};
+    std::size_t waitingVertices_{0};
 };
 }  // namespace ompl_cdr
