@@ -1,6 +1,7 @@
 #include "ompl_cdr/planners/CDRRRT.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -458,7 +459,7 @@ void CDRRRT::applyGrowStatus(CompositeSkeleton::GrowStatus status)
             startPhase(Phase::Goal);
             break;
         case CompositeSkeleton::GrowStatus::NoSolution:
-            OMPL_WARN("%s: MAPF finds no way on the skeleton; continuing as composite RRT",
+            OMPL_WARN("%s: MAPF finds no (further) way on the roadmap; growing without guidance",
                       getName().c_str());
             startPhase(Phase::None);
             break;
@@ -492,10 +493,13 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
         options.spacing = roadmapSpacing_ * largest;
     }
     options.shareWidth = shareWidth_;
+    double roadmapSeconds = 0.0;
     try
     {
+        const auto t0 = std::chrono::steady_clock::now();
         roadmap_ =
             std::make_shared<SkeletonRoadmap>(*skeleton_, startPositions_, goalPositions_, radii_, options);
+        roadmapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     }
     catch (const std::invalid_argument& e)
     {
@@ -528,8 +532,9 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     // (CBS on a long single-file corridor wastes its whole budget).
     composite_->setExpansionBudget(static_cast<std::uint64_t>(mapfBudget_) * 1000 * n);
     composite_->setTimeLimit(mapfTime_);
-    OMPL_INFORM("%s: roadmap of %zu vertices and %zu edges for %zu robots", getName().c_str(),
-                roadmap_->numVertices(), roadmap_->numEdges(), n);
+    OMPL_INFORM("%s: roadmap of %zu vertices (%zu waiting) and %zu edges for %zu robots in %.3f s",
+                getName().c_str(), roadmap_->numVertices(), roadmap_->numWaitingVertices(),
+                roadmap_->numEdges(), n, roadmapSeconds);
     const auto status = composite_->grow(composite_->startVertex(), [&ptc] { return ptc.eval(); });
     applyGrowStatus(status);
     if (status == CompositeSkeleton::GrowStatus::Grown || status == CompositeSkeleton::GrowStatus::AtGoal)

@@ -8,6 +8,7 @@
 
 #include "SegmentDistance.h"
 #include "ompl_cdr/mapf/CbsSolver.h"
+#include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 
 namespace ompl_cdr
@@ -15,6 +16,8 @@ namespace ompl_cdr
 namespace
 {
 constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+/// NeighborhoodImprover iterations on a LaCAM solution (feasible but full of detours and waits).
+constexpr std::uint64_t kLacamImproveIterations = 100;
 
 std::string upper(std::string s)
 {
@@ -45,25 +48,35 @@ CompositeSkeleton::CompositeSkeleton(std::shared_ptr<const SkeletonRoadmap> road
 void CompositeSkeleton::setSolver(const std::string& solver)
 {
     const std::string name = upper(solver);
+    if (name != "CBS" && name != "PBS")
+        throw std::invalid_argument("CDR-RRT: unknown MAPF solver '" + solver + "' (CBS or PBS)");
+    solverName_ = name;
+}
+
+std::unique_ptr<mapf::SolverChain> CompositeSkeleton::makeChain() const
+{
     // No joint-space feasibility proofs: a failed call is handled like an unsolvable one (forbid the
     // vertex, back up), and the prover's joint search costs far more than it saves on big teams.
     mapf::CbsOptions cbs;
     cbs.proverStates = 0;
     mapf::PbsOptions pbs;
     pbs.proverStates = 0;
-    if (name == "CBS")
-    {
-        solver_ = std::make_unique<mapf::CbsSolver>(cbs);
-        fallback_ = std::make_unique<mapf::PbsSolver>(pbs);
-    }
-    else if (name == "PBS")
-    {
-        solver_ = std::make_unique<mapf::PbsSolver>(pbs);
-        fallback_ = std::make_unique<mapf::CbsSolver>(cbs);
-    }
-    else
-        throw std::invalid_argument("CDR-RRT: unknown MAPF solver '" + solver + "' (CBS or PBS)");
-    solverName_ = name;
+    std::unique_ptr<mapf::Solver> cbsSolver = std::make_unique<mapf::CbsSolver>(cbs);
+    std::unique_ptr<mapf::Solver> pbsSolver = std::make_unique<mapf::PbsSolver>(pbs);
+    // The selected solver on the deterministic budget, the other one (PBS on dense teams, CBS where
+    // PBS's greedy priorities dead-end) on 20 times as much, then LaCAM, complete, until the planner's
+    // termination condition: MAPF does not give up while the roadmap has a solution.
+    mapf::StageLimits first, second;
+    first.maxLowLevelExpansions = budget_;
+    second.maxLowLevelExpansions = 20 * budget_;
+    first.maxSeconds = second.maxSeconds = timeLimit_;
+    auto chain = std::make_unique<mapf::SolverChain>();
+    chain->add(solverName_ == "CBS" ? std::move(cbsSolver) : std::move(pbsSolver), first)
+        .add(solverName_ == "CBS" ? std::move(pbsSolver) : std::move(cbsSolver), second);
+    mapf::LacamOptions lacam;
+    lacam.improveIterations = kLacamImproveIterations;
+    chain->add(std::make_unique<mapf::LacamSolver>(lacam));
+    return chain;
 }
 
 void CompositeSkeleton::clear()
@@ -117,31 +130,18 @@ mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& fro
         problem.agents[i] = mapf::Agent{from[i], goalTuple_[i], 2.0 * radii_[i]};
     problem.constraints = constraints_;
     mapf::Limits limits;
-    limits.maxLowLevelExpansions = budget_;
-    limits.timeSeconds = timeLimit_;
     limits.terminate = terminate;
 
     const auto t0 = std::chrono::steady_clock::now();
     ++mapfCalls_;
-    mapf::Result result = solver_->solve(problem, limits);
-    std::string answered = solver_->name();
-    if (result.status == mapf::Status::GaveUp && result.reason != mapf::StopReason::Terminated)
-    {
-        // The other solver often succeeds where one gives up (PBS on dense teams, CBS where PBS's
-        // greedy priorities dead-end).
-        ++mapfCalls_;
-        mapf::Limits fallbackLimits = limits;
-        fallbackLimits.maxLowLevelExpansions = 20 * budget_;
-        result = fallback_->solve(problem, fallbackLimits);
-        answered = fallback_->name();
-    }
+    mapf::Result result = makeChain()->solve(problem, limits);
     if (result.solved())
-        guidanceSolver_ = answered;
+        guidanceSolver_ = result.solver;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     mapfSeconds_ += seconds;
-    lastMessage_ = answered + ": " + mapf::toString(result.status) + " (" + mapf::toString(result.reason) +
-                   ", makespan " + std::to_string(result.makespan) + ", " + std::to_string(seconds) + " s) " +
-                   result.message;
+    lastMessage_ = result.solver + ": " + mapf::toString(result.status) + " (" +
+                   mapf::toString(result.reason) + ", makespan " + std::to_string(result.makespan) + ", " +
+                   std::to_string(seconds) + " s) " + result.message;
     return result;
 }
 

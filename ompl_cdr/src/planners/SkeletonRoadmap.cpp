@@ -106,18 +106,12 @@ private:
     template <typename F>
     void forCells(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, F f) const
     {
+        // Two cells of one box hashing alike only repeat a visit, harmless for these queries.
         const Eigen::Vector3i a = cellOf(lo), b = cellOf(hi);
-        std::vector<std::int64_t> seen;
         for (int x = a.x(); x <= b.x(); ++x)
             for (int y = a.y(); y <= b.y(); ++y)
                 for (int z = a.z(); z <= b.z(); ++z)
-                {
-                    const std::int64_t k = key({x, y, z});
-                    if (std::find(seen.begin(), seen.end(), k) != seen.end())
-                        continue;  // hash collision of two cells of this box
-                    seen.push_back(k);
-                    f(k);
-                }
+                    f(key({x, y, z}));
     }
 
     double cell_;
@@ -466,11 +460,11 @@ void SkeletonRoadmap::addSidePockets(Build& b)
 
 // Waiting vertices: the medial axis of a room or a junction is a tree whose vertices hold one robot each,
 // so MAPF sees no way for robots to pass each other there although the room has space for it. Points of
-// a lattice (half a spacing) over the free space are taken greedily where a robot fits (clearance 1.1 r),
-// at least one spacing from every vertex and a diameter from every edge, so that a robot waiting there
-// is out of the way of the robots MAPF moves along the roadmap. Each of them and each side pocket is
-// joined to the vertices within two spacings it reaches straight, by edges that pass no other vertex
-// within 1.1 diameters and no other edge within a diameter (crossing or grazing edges would be motions
+// a lattice (half a spacing in 2D, one in 3D) over the free space are taken greedily where a robot fits
+// (clearance 1.1 r), at least one spacing from every vertex and a diameter from every edge, so that a robot
+// waiting there is out of the way of the robots MAPF moves along the roadmap. Each of them and each side
+// pocket is joined to the vertices within two spacings it reaches straight, by edges that pass no other
+// vertex within 1.1 diameters and no other edge within a diameter (crossing or grazing edges would be motions
 // MAPF thinks independent that collide). Rooms and wide areas so become loops MAPF can pass robots on.
 void SkeletonRoadmap::addWaitingVertices(Build& b)
 {
@@ -486,7 +480,8 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
         lo.z() = hi.z() = 0.0;
     if (((hi - lo).head(dims).array() < 0.0).any())
         return;
-    double step = spacing_ / 2.0;
+    // Half a spacing in 2D; in 3D a whole one (eight times fewer clearance queries, ~0.2 s otherwise).
+    double step = dims == 2 ? spacing_ / 2.0 : spacing_;
     auto cells = [&](int axis) { return axis < dims ? std::floor((hi[axis] - lo[axis]) / step) + 1.0 : 1.0; };
     while (cells(0) * cells(1) * cells(2) > kMaxWaitingCandidates)
         step *= 1.25;
@@ -502,23 +497,37 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     const Eigen::Vector3d reach = Eigen::Vector3d::Constant(spacing_);
     std::vector<Eigen::Vector3d> waiting;
     const std::size_t first = positions_.size();
-    const int nx = static_cast<int>(cells(0)), ny = static_cast<int>(cells(1)),
-              nz = static_cast<int>(cells(2));
-    for (int ix = 0; ix < nx; ++ix)
-        for (int iy = 0; iy < ny; ++iy)
-            for (int iz = 0; iz < nz; ++iz)
-            {
-                const Eigen::Vector3d p = lo + step * Eigen::Vector3d(ix, iy, iz);
-                bool near = false;
-                hash.forPointsNear(p - reach, p + reach,
-                                   [&](const Eigen::Vector3d& q, std::size_t)
-                                   { near = near || (q - p).norm() < spacing_ * 0.999; });
-                if (near || options.clearance(p) < 1.1 * r ||
-                    hash.segmentClearance(p, p, kNoId, kNoId, d) < d)
-                    continue;
-                hash.addPoint(p, first + waiting.size());
-                waiting.push_back(p);
-            }
+    // Scanned in rows along the last axis; clearance is 1-Lipschitz, so a point with too little of it
+    // rules out the next (1.1 r - clearance) / step points of its row (walls, obstacle interiors).
+    const int last = dims - 1;
+    const Eigen::Vector3i count(static_cast<int>(cells(0)), static_cast<int>(cells(1)),
+                                static_cast<int>(cells(2)));
+    Eigen::Vector3i rowCount = count;
+    rowCount[last] = 1;
+    for (int ix = 0; ix < rowCount.x(); ++ix)
+        for (int iy = 0; iy < rowCount.y(); ++iy)
+            for (int iz = 0; iz < rowCount.z(); ++iz)
+                for (int k = 0; k < count[last];)
+                {
+                    Eigen::Vector3i index(ix, iy, iz);
+                    index[last] = k;
+                    const Eigen::Vector3d p = lo + step * index.cast<double>();
+                    const double clearance = options.clearance(p);
+                    if (clearance < 1.1 * r)
+                    {
+                        k += std::max(1, static_cast<int>((1.1 * r - clearance) / step));
+                        continue;
+                    }
+                    ++k;
+                    bool near = false;
+                    hash.forPointsNear(p - reach, p + reach,
+                                       [&](const Eigen::Vector3d& q, std::size_t)
+                                       { near = near || (q - p).norm() < spacing_ * 0.999; });
+                    if (near || hash.segmentClearance(p, p, kNoId, kNoId, d) < d)
+                        continue;
+                    hash.addPoint(p, first + waiting.size());
+                    waiting.push_back(p);
+                }
 
     // Edges first (ids: existing vertices, then first + k); waiting vertices without one are dropped.
     const auto position = [&](std::size_t v) -> const Eigen::Vector3d&
@@ -537,12 +546,12 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
                                    near.emplace_back(dist, u);
                            });
         std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
         for (const auto& [dist, u] : near)
         {
             const Eigen::Vector3d& q = position(u);
-            if ((w < first && graphMutable_->findEdge(static_cast<mapf::VertexId>(u),
-                                                      static_cast<mapf::VertexId>(w)) != mapf::kNoEdge) ||
-                (options.segmentFree && !options.segmentFree(p, q, r)))
+            if (w < first && graphMutable_->findEdge(static_cast<mapf::VertexId>(u),
+                                                     static_cast<mapf::VertexId>(w)) != mapf::kNoEdge)
                 continue;
             bool passesVertex = false;
             hash.forPointsNear(p.cwiseMin(q) - reach, p.cwiseMax(q) + reach,
@@ -550,7 +559,8 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
                                    passesVertex = passesVertex || (id != u && id != w &&
                                                                    pointSegmentDistance(x, p, q) < 1.1 * d);
                                });
-            if (passesVertex || hash.segmentClearance(p, q, u, w, d) < d)
+            if (passesVertex || hash.segmentClearance(p, q, u, w, d) < d ||
+                (options.segmentFree && !options.segmentFree(p, q, r)))
                 continue;
             hash.addSegment(p, q, u, w);
             edges.emplace_back(u, w);

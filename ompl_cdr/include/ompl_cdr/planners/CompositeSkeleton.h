@@ -11,6 +11,7 @@
 
 #include "ompl_cdr/mapf/Constraints.h"
 #include "ompl_cdr/mapf/Solver.h"
+#include "ompl_cdr/mapf/SolverChain.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
 namespace ompl_cdr
@@ -55,10 +56,10 @@ public:
     /// \brief Failed outgoing edges a vertex may have before it is forbidden and growth backtracks.
     void setMaxEdges(unsigned int maxEdges) { maxEdges_ = maxEdges; }
     /// \brief Low-level expansion budget of one call of the selected solver (a deterministic limit); when it
-    /// gives up, the other solver gets 20 times as much.
+    /// gives up, the other solver gets 20 times as much, then LaCAM (complete) runs until \a terminate.
     void setExpansionBudget(std::uint64_t budget) { budget_ = budget; }
-    /// \brief Wall-clock cap of one solver call in seconds: a safety net behind the expansion budget (a
-    /// solver that hits it makes the run depend on the machine's speed).
+    /// \brief Wall-clock cap of each of the first two solvers of a call in seconds: a safety net behind the
+    /// expansion budget (a solver that hits it makes the run depend on the machine's speed).
     void setTimeLimit(double seconds) { timeLimit_ = seconds; }
 
     /// \brief Forgets every vertex, edge and constraint.
@@ -120,14 +121,14 @@ private:
     };
 
     std::size_t vertexFor(const std::vector<mapf::VertexId>& tuple, std::size_t predecessor);
+    /// The MAPF chain of one call: the selected solver, the other one, then LaCAM (complete).
+    std::unique_ptr<mapf::SolverChain> makeChain() const;
     mapf::Result solveMapf(const std::vector<mapf::VertexId>& from, const std::function<bool()>& terminate);
     void collectGarbage(std::size_t from);
 
     std::shared_ptr<const SkeletonRoadmap> roadmap_;
     std::vector<double> radii_;
     std::string solverName_;
-    std::unique_ptr<mapf::Solver> solver_;
-    std::unique_ptr<mapf::Solver> fallback_;
     unsigned int maxEdges_{10};
     std::uint64_t budget_{500000};
     double timeLimit_{10.0};

@@ -1,0 +1,246 @@
+// CDR-RRT in junction rooms: the roadmap has waiting vertices and loops where the room has space for
+// robots to pass, MAPF then finds guidance there, a failed composite edge never comes back, and every
+// plan returned (guided, or from the bidirectional growth without guidance) passes the validator.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/WorkspaceSkeleton.h"
+#include "ompl_cdr/planners/CDRRRT.h"
+#include "ompl_cdr/planners/CompositeSkeleton.h"
+#include "ompl_cdr/planners/SkeletonRoadmap.h"
+
+namespace
+{
+using ompl_cdr::CDRRRT;
+using ompl_cdr::CompositeSkeleton;
+using ompl_cdr::SkeletonRoadmap;
+using ompl_cdr::mapf::VertexId;
+
+std::string scenarioPath(const std::string& name)
+{
+    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+bool haveScenario(const std::string& name)
+{
+    return std::filesystem::exists(scenarioPath(name));
+}
+
+/// The roadmap CDR-RRT builds for a shipped scenario (with or without waiting vertices).
+struct Junction
+{
+    ompl_cdr::Scenario scenario;
+    std::shared_ptr<SkeletonRoadmap> roadmap;
+    std::vector<double> radii;
+};
+
+Junction junction(const std::string& name, bool waiting)
+{
+    Junction j;
+    j.scenario = ompl_cdr::loadScenario(scenarioPath(name), std::nullopt);
+    std::vector<Eigen::Vector3d> starts, goals;
+    for (const auto& robot : j.scenario.robots)
+    {
+        starts.push_back(robot.start.position);
+        goals.push_back(robot.goal.position);
+        j.radii.push_back(robot.geometry.boundingRadius(2));
+    }
+    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 2.0 * j.radii.front();
+    const auto skel = ompl_cdr::workspaceSkeleton(j.scenario, skeletonOptions);
+    auto options = ompl_cdr::SkeletonRoadmapOptions::forWorkspace(j.scenario.workspace);
+    options.waitingVertices = waiting;
+    j.roadmap = std::make_shared<SkeletonRoadmap>(skel, starts, goals, j.radii, options);
+    return j;
+}
+
+bool inRoom(const Eigen::Vector3d& p)
+{
+    return std::abs(p.x()) < 1.0 && std::abs(p.y()) < 1.0;
+}
+}  // namespace
+
+TEST(OpenSpace, JunctionRoomHasWaitingVerticesAndLoops)
+{
+    if (!haveScenario("junction_plus"))
+        GTEST_SKIP() << "scenarios/junction_plus.yaml not found";
+    const Junction j = junction("junction_plus", true);
+    const SkeletonRoadmap& roadmap = *j.roadmap;
+    const auto& graph = *roadmap.graph();
+    const double r = j.radii.front(), d = 2.0 * r;
+    ASSERT_GT(roadmap.numWaitingVertices(), 0u);
+    // Waiting vertices (the last ones) have room for a robot, keep a spacing from every other vertex
+    // and a diameter from every edge they are not on.
+    for (VertexId w = static_cast<VertexId>(roadmap.numVertices() - roadmap.numWaitingVertices());
+         w < roadmap.numVertices(); ++w)
+    {
+        const Eigen::Vector3d& p = roadmap.position(w);
+        EXPECT_GE(j.scenario.workspace.clearance(p), 1.1 * r);
+        for (VertexId v = 0; v < roadmap.numVertices(); ++v)
+        {
+            if (v == w)
+                continue;
+            EXPECT_GE((roadmap.position(v) - p).norm(), 0.999 * roadmap.spacing());
+        }
+        for (ompl_cdr::mapf::EdgeId e = 0; e < roadmap.numEdges(); ++e)
+        {
+            if (graph.edgeSource(e) == w || graph.edgeTarget(e) == w)
+                continue;
+            const auto line = roadmap.polyline(e, graph.edgeSource(e));
+            for (std::size_t i = 1; i < line.size(); ++i)
+            {
+                const Eigen::Vector3d u = line[i] - line[i - 1];
+                const double t = std::clamp((p - line[i - 1]).dot(u) / u.squaredNorm(), 0.0, 1.0);
+                EXPECT_GE((line[i - 1] + t * u - p).norm(), d * 0.999);
+            }
+        }
+    }
+    // The room's part of the graph has a cycle (edges >= vertices): robots can go round each other.
+    std::size_t roomVertices = 0, roomEdges = 0;
+    for (VertexId v = 0; v < roadmap.numVertices(); ++v)
+        roomVertices += inRoom(roadmap.position(v));
+    for (ompl_cdr::mapf::EdgeId e = 0; e < roadmap.numEdges(); ++e)
+        roomEdges +=
+            inRoom(roadmap.position(graph.edgeSource(e))) && inRoom(roadmap.position(graph.edgeTarget(e)));
+    EXPECT_GE(roomEdges, roomVertices);
+    // Without waiting vertices the room is a tree (the failure this rule fixes).
+    const Junction bare = junction("junction_plus", false);
+    std::size_t bareVertices = 0, bareEdges = 0;
+    for (VertexId v = 0; v < bare.roadmap->numVertices(); ++v)
+        bareVertices += inRoom(bare.roadmap->position(v));
+    for (ompl_cdr::mapf::EdgeId e = 0; e < bare.roadmap->numEdges(); ++e)
+        bareEdges += inRoom(bare.roadmap->position(bare.roadmap->graph()->edgeSource(e))) &&
+                     inRoom(bare.roadmap->position(bare.roadmap->graph()->edgeTarget(e)));
+    EXPECT_LT(bareEdges, bareVertices);
+}
+
+TEST(OpenSpace, MapfGuidesThroughAJunctionRoom)
+{
+    if (!haveScenario("junction_plus"))
+        GTEST_SKIP() << "scenarios/junction_plus.yaml not found";
+    const auto never = [] { return false; };
+    const Junction j = junction("junction_plus", true);
+    CompositeSkeleton composite(j.roadmap, j.radii, "CBS");
+    ASSERT_EQ(composite.grow(composite.startVertex(), never), CompositeSkeleton::GrowStatus::Grown)
+        << composite.lastMapfMessage();
+    EXPECT_FALSE(composite.guidanceSolver().empty());
+}
+
+TEST(OpenSpace, NeverReturnsTheSameFailingMoveTwice)
+{
+    if (!haveScenario("junction_plus"))
+        GTEST_SKIP() << "scenarios/junction_plus.yaml not found";
+    // Fail the front edge again and again (its moving robots "stuck", as CDR-RRT reports them) until MAPF
+    // has nothing left: no later guidance may contain a failed local move (the involved robots from the
+    // same vertices to the same vertices). Forbidding the whole team's joint move did not prevent this:
+    // another robot waiting one more step made it a different joint move (the maze livelock).
+    const auto never = [] { return false; };
+    const Junction j = junction("junction_plus", true);
+    CompositeSkeleton composite(j.roadmap, j.radii, "CBS");
+    composite.setMaxEdges(1000);  // no backtracking: every failure is answered from the same vertex chain
+    ASSERT_EQ(composite.grow(composite.startVertex(), never), CompositeSkeleton::GrowStatus::Grown);
+    using Move = std::vector<std::tuple<std::size_t, VertexId, VertexId>>;
+    std::vector<Move> failed;
+    const auto local = [&](const ompl_cdr::CompositeEdge& e, const std::vector<std::size_t>& robots)
+    {
+        Move m;
+        for (std::size_t i : robots)
+            m.emplace_back(i, composite.tuple(e.source)[i], composite.tuple(e.target)[i]);
+        return m;
+    };
+    int rounds = 0;
+    for (; rounds < 40 && composite.hasEdge(); ++rounds)
+    {
+        for (const auto& e : composite.queue())
+            for (const Move& f : failed)
+            {
+                std::vector<std::size_t> robots;
+                for (const auto& [i, from, to] : f)
+                    robots.push_back(i);
+                EXPECT_NE(local(e, robots), f) << "round " << rounds << ": a failed move came back";
+            }
+        // The moving robots are the ones short of their balls (waiting ones far away are not involved).
+        const auto& front = composite.front();
+        std::vector<std::size_t> stuck;
+        for (std::size_t i = 0; i < front.edges.size(); ++i)
+            if (front.edges[i] != ompl_cdr::mapf::kNoEdge)
+                stuck.push_back(i);
+        failed.push_back(local(front, composite.involvedRobots(front, stuck)));
+        const auto status = composite.failFront(never, stuck);
+        if (status != CompositeSkeleton::GrowStatus::Grown)
+            break;
+    }
+    EXPECT_GE(rounds, 5);
+    EXPECT_EQ(composite.constraints().jointMoves.size(), failed.size());
+}
+
+namespace
+{
+struct PlanResult
+{
+    bool solved{false};
+    std::string violation;
+    std::string solver;
+    long goalTree{0};
+};
+
+PlanResult plan(const std::string& scenario, std::uint32_t seed, double seconds)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto problem = ompl_cdr::ProblemFactory::fromFile(scenarioPath(scenario), std::nullopt);
+    auto planner = CDRRRT::forProblem(*problem);
+    planner->setSeed(seed);
+    auto& ss = *problem->setup();
+    ss.setPlanner(planner);
+    PlanResult run;
+    run.solved = ss.solve(seconds) == ompl::base::PlannerStatus::EXACT_SOLUTION;
+    ompl::base::PlannerData data(problem->spaceInformation());
+    planner->getPlannerData(data);
+    run.solver = data.properties["mapf solver STRING"];
+    run.goalTree = std::stol(data.properties["goal tree states INTEGER"]);
+    if (!run.solved)
+        return run;
+    auto& path = *ss.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    if (const auto violation = problem->validator().firstViolation(problem->makePlan(path)))
+        run.violation = violation->describe();
+    return run;
+}
+}  // namespace
+
+TEST(OpenSpace, SolvesJunctionRoomsWithValidPlans)
+{
+    for (const std::string name : {"junction_plus", "junction_t", "junction_doors"})
+    {
+        if (!haveScenario(name))
+            GTEST_SKIP() << "scenarios/" << name << ".yaml not found";
+        const PlanResult run = plan(name, 1, 30.0);
+        ASSERT_TRUE(run.solved) << name;
+        EXPECT_EQ(run.violation, "") << name;
+        EXPECT_NE(run.solver, "none") << name << ": guidance came from no MAPF solver";
+    }
+}
+
+TEST(OpenSpace, GrowsBidirectionallyWithoutGuidance)
+{
+    // open_cross has no skeleton edges, so no roadmap: the start and goal trees of the bidirectional
+    // growth find the plan (goal-tree states are used), and it is valid.
+    if (!haveScenario("open_cross"))
+        GTEST_SKIP() << "scenarios/open_cross.yaml not found";
+    const PlanResult run = plan("open_cross", 1, 30.0);
+    ASSERT_TRUE(run.solved);
+    EXPECT_EQ(run.violation, "");
+    EXPECT_EQ(run.solver, "none");
+    EXPECT_GT(run.goalTree, 0);
+}
