@@ -185,10 +185,13 @@ def check_time(browser, robots, dimension, t, tolerance_px, min_colour_share):
             failures.append("t=%.3f %s: drawn at (%.1f, %.1f), the plan says (%.1f, %.1f)" %
                             (t, robot["name"], screen["x"], screen["y"], expected[0], expected[1]))
         # The pixel there has the robot's colour, or that of a robot drawn over it (overlapping on screen).
-        pixel = browser.evaluate("viewer.pixel(%r, %r)" % (expected[0], expected[1]))
+        # Robots drawn as anti-aliased dots a few pixels wide blend at one pixel where they pass close to
+        # each other: a pixel within one of the plan position counts.
+        pixels = [browser.evaluate("viewer.pixel(%r, %r)" % (expected[0] + dx, expected[1] + dy))
+                  for dx in (0, -1, 1) for dy in (0, -1, 1)]
         over = [c for d, c in zip(drawn, colours)
                 if math.hypot(d["x"] - expected[0], d["y"] - expected[1]) <= d["r"]]
-        if any(max(abs(pixel[k] - c[k]) for k in range(3)) <= 40 for c in [colour] + over):
+        if any(max(abs(p[k] - c[k]) for k in range(3)) <= 40 for c in [colour] + over for p in pixels):
             coloured += 1
     if robots and coloured < min_colour_share * len(robots):
         failures.append("t=%.3f: only %d of %d robots show their colour at their plan position" %
