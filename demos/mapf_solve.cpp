@@ -44,6 +44,8 @@ Solves a multi-agent path finding instance and checks the solution.
                        (default 0 = plain PBS); same seed, same result
   --improve-seconds S  wall-clock cap of that phase (default none; stopping on it is not reproducible)
   --neighborhood K     agents re-planned per improvement iteration (default 8)
+  --restart-steps N    LaCAM: steps of its first attempt before a restart with the next seed and
+                       twice the steps (default 20000, 0 = no restarts)
   --no-prioritize      CBS without conflict prioritisation
   --no-bypass          CBS without bypass
   --no-heuristic       CBS without the cardinal-conflict heuristic
@@ -123,6 +125,7 @@ int main(int argc, char** argv)
     bool json = false, printPaths = false, exempt = false;
     mapf::CbsOptions cbsOptions;
     mapf::PbsOptions pbsOptions;
+    std::uint64_t restartSteps = mapf::LacamOptions{}.restartSteps;
     try
     {
         for (int i = 1; i < argc; ++i)
@@ -172,6 +175,8 @@ int main(int argc, char** argv)
                 pbsOptions.improveSeconds = parsePositive(arg, value());
             else if (arg == "--neighborhood")
                 pbsOptions.neighborhoodSize = static_cast<std::size_t>(parseInteger(arg, value(), 2));
+            else if (arg == "--restart-steps")
+                restartSteps = static_cast<std::uint64_t>(parseInteger(arg, value(), 0));
             else if (arg == "--exempt")
                 exempt = true;
             else if (arg == "--no-prioritize")
@@ -230,6 +235,7 @@ int main(int argc, char** argv)
     lacamOptions.seed = pbsOptions.seed;
     lacamOptions.improveIterations = pbsOptions.improveIterations;
     lacamOptions.neighborhoodSize = pbsOptions.neighborhoodSize;
+    lacamOptions.restartSteps = restartSteps;
     std::unique_ptr<mapf::Solver> solver;
     if (solverName == "cbs")
         solver = std::make_unique<mapf::CbsSolver>(cbsOptions);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -53,9 +54,12 @@ struct SearchNode
 class LacamSearch
 {
 public:
+    /// \a expansionCap: this attempt's own limit on high-level steps (restarts, see capped()).
     LacamSearch(const Problem& problem, DistanceCache& cache, const LacamOptions& options,
-                SearchBudget& budget);
+                SearchBudget& budget, std::uint64_t seed, std::uint64_t expansionCap);
     Result run();
+    /// Whether run() stopped at the attempt's own cap (not at the caller's limits).
+    bool capped() const { return capped_; }
 
 private:
     static constexpr std::uint32_t kRoot = UINT32_MAX;
@@ -93,6 +97,9 @@ private:
     std::vector<SearchNode> nodes_;
     std::unordered_multimap<std::uint64_t, std::uint32_t> explored_;
     std::uint64_t storedPositions_{0};
+    std::uint64_t expansionCap_;
+    std::uint64_t expansions_{0};
+    bool capped_{false};
     std::uint64_t chargedSteps_{0};
     std::vector<AgentStep> fixed_;
     std::vector<char> isFixed_;
@@ -100,7 +107,7 @@ private:
 };
 
 LacamSearch::LacamSearch(const Problem& problem, DistanceCache& cache, const LacamOptions& options,
-                         SearchBudget& budget)
+                         SearchBudget& budget, std::uint64_t seed, std::uint64_t expansionCap)
     : problem_(problem),
       graph_(*problem.graph),
       cache_(cache),
@@ -116,7 +123,8 @@ LacamSearch::LacamSearch(const Problem& problem, DistanceCache& cache, const Lac
               return d;
           }()),
       pibt_(rules_, distances_),
-      rng_(options.seed),
+      rng_(seed),
+      expansionCap_(expansionCap),
       fixed_(problem.numAgents()),
       isFixed_(problem.numAgents(), 0)
 {
@@ -392,6 +400,14 @@ Result LacamSearch::run()
             open.pop_back();
             continue;
         }
+        if (++expansions_ > expansionCap_)
+        {
+            capped_ = true;
+            result.status = Status::GaveUp;
+            result.reason = StopReason::HighLevelLimit;
+            result.message = "attempt capped at " + std::to_string(expansionCap_) + " steps";
+            return finish(result);
+        }
         if (!budget_.chargeHighLevel())
         {
             detail::gaveUp(result, budget_);
@@ -456,7 +472,22 @@ Result LacamSolver::solve(const Problem& problem, const Limits& limits)
     if (!error.empty())
         throw std::invalid_argument("mapf::LacamSolver: " + error);
     SearchBudget budget(limits);
-    LacamSearch search(problem, distanceCache(problem), options_, budget);
-    return search.run();
+    // Restarts with doubling caps and fresh seeds: run lengths vary a lot with the seed on puzzles
+    // (junction rooms), and a cap that keeps doubling keeps the search complete.
+    std::uint64_t cap =
+        options_.restartSteps == 0 ? std::numeric_limits<std::uint64_t>::max() : options_.restartSteps;
+    for (std::uint64_t attempt = 0;; ++attempt)
+    {
+        LacamSearch search(problem, distanceCache(problem), options_, budget, options_.seed + attempt, cap);
+        Result r = search.run();
+        if (!search.capped())
+        {
+            if (attempt > 0)
+                r.message += " (attempt " + std::to_string(attempt + 1) + ")";
+            return r;
+        }
+        cap = cap > std::numeric_limits<std::uint64_t>::max() / 2 ? std::numeric_limits<std::uint64_t>::max()
+                                                                  : 2 * cap;
+    }
 }
 }  // namespace ompl_cdr::mapf

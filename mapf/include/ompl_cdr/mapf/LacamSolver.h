@@ -21,6 +21,9 @@ struct LacamOptions
     std::uint64_t improveIterations{0};
     /// \brief Agents re-planned per improvement iteration.
     std::size_t neighborhoodSize{8};
+    /// \brief High-level steps of the first attempt; when it ends without an answer the search restarts
+    /// with the next seed (seed + 1, ...) and twice the steps, so it stays complete (0: a single attempt).
+    std::uint64_t restartSteps{20000};
 };
 
 /// \brief LaCAM (Okumura, AAAI 2023): a complete search over joint configurations. The high level is a
@@ -36,7 +39,8 @@ struct LacamOptions
 /// parked at their goal for good), and every caller constraint (time-specific ones by including the time
 /// in the configuration until the last constrained time). Solutions are valid but not optimal
 /// (optimal == false); their paths end at each agent's final arrival, and
-/// LacamOptions::improveIterations can shorten them.
+/// LacamOptions::improveIterations can shorten them. Attempts restart with a new seed and a doubled
+/// step cap (LacamOptions::restartSteps): run lengths on puzzles vary a lot with the seed.
 class LacamSolver : public Solver
 {
 public:
