@@ -119,6 +119,20 @@ def targets(summary):
     return "\n".join(lines)
 
 
+def success_and_time_axes(ax_success, ax_time, points, cap, **style):
+    """Plots one line of success (%) and median time against the team size, and labels both axes."""
+    ns = [p[0] for p in points]
+    ax_success.plot(ns, [100.0 * p[1]["success"] / p[1]["runs"] for p in points], **style)
+    ax_time.plot(ns, [p[1]["median_time"] for p in points], **style)
+    ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
+    ax_time.set_yscale("log")
+    ax_success.set_ylim(-5, 105)
+    ax_success.set_xlabel("robots")
+    ax_success.set_ylabel("validated successes (%)")
+    ax_time.set_xlabel("robots")
+    ax_time.set_ylabel("median planning time (s), failures at cap")
+
+
 def plot(summary, out):
     by_scenario = collections.defaultdict(lambda: collections.defaultdict(list))
     for (scenario, robots, planner), s in summary.items():
@@ -128,20 +142,11 @@ def plot(summary, out):
         fig, (ax_success, ax_time, ax_span) = plt.subplots(1, 3, figsize=(14, 3.6))
         for planner, points in sorted(planners.items()):
             points.sort(key=lambda p: p[0])
-            ns = [p[0] for p in points]
-            ax_success.plot(ns, [100.0 * p[1]["success"] / p[1]["runs"] for p in points], marker="o", label=planner)
-            ax_time.plot(ns, [p[1]["median_time"] for p in points], marker="o", label=planner)
+            cap = points[0][1]["cap"]
+            success_and_time_axes(ax_success, ax_time, points, cap, marker="o", label=planner)
             spans = [(n, p["median_makespan"]) for n, p in points if p["median_makespan"] is not None]
             if spans:
                 ax_span.plot(*zip(*spans), marker="o", label=planner)
-        cap = next(iter(next(iter(planners.values()))))[1]["cap"]
-        ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
-        ax_time.set_yscale("log")
-        ax_success.set_ylim(-5, 105)
-        ax_success.set_xlabel("robots")
-        ax_success.set_ylabel("validated successes (%)")
-        ax_time.set_xlabel("robots")
-        ax_time.set_ylabel("median planning time (s), failures at cap")
         ax_span.set_xlabel("robots")
         ax_span.set_ylabel("median makespan (s)")
         ax_time.legend(fontsize=8)
@@ -165,18 +170,8 @@ def overview(summary, out):
         points.sort(key=lambda p: p[0])
         colour = styles.setdefault(scenario, f"C{len(styles) % 10}")
         marker = {"CDR-RRT": "o", "RRTConnect": "s", "PRM": "^"}.get(planner, "x")
-        kw = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":", label=f"{scenario} {planner}")
-        ns = [p[0] for p in points]
-        ax_success.plot(ns, [100.0 * p[1]["success"] / p[1]["runs"] for p in points], **kw)
-        ax_time.plot(ns, [p[1]["median_time"] for p in points], **kw)
-    cap = max(s["cap"] for s in summary.values())
-    ax_time.axhline(cap, color="grey", linestyle=":", linewidth=1)
-    ax_time.set_yscale("log")
-    ax_success.set_ylim(-5, 105)
-    ax_success.set_xlabel("robots")
-    ax_success.set_ylabel("validated successes (%)")
-    ax_time.set_xlabel("robots")
-    ax_time.set_ylabel("median planning time (s), failures at cap")
+        style = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":")
+        success_and_time_axes(ax_success, ax_time, points, points[0][1]["cap"], label=f"{scenario} {planner}", **style)
     ax_time.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     path = os.path.join(out, "overview.png")
