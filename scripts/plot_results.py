@@ -169,7 +169,7 @@ def overview(summary, out):
     for (scenario, planner), points in sorted(lines.items()):
         points.sort(key=lambda p: p[0])
         colour = styles.setdefault(scenario, f"C{len(styles) % 10}")
-        marker = {"CDR-RRT": "o", "RRTConnect": "s", "PRM": "^"}.get(planner, "x")
+        marker = next((m for name, m in (("CDR", "o"), ("RRTConnect", "s"), ("PRM", "^")) if name in planner), "x")
         style = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":")
         success_and_time_axes(ax_success, ax_time, points, points[0][1]["cap"], label=f"{scenario} {planner}", **style)
     ax_time.legend(fontsize=7, ncol=2)
