@@ -4,7 +4,8 @@
 Per (scenario, robots, planner): runs, successes (an exact solution the independent validator accepted),
 median planning time with failures counted at the time cap, median makespan over the successes, and the
 number of solutions the validator checked. Runs of one (scenario, robots, planner) from several logs are
-pooled (e.g. the maps preset: one run per scen file, the scenario being the map). Plots: one PNG per
+pooled (e.g. the maps preset: one run per scen file, the scenario being the map); cells.md has the same
+figures with one row per (scenario, N) and a column group per planner. Plots: one PNG per
 scenario (success, median time, median makespan against the team size) and overview.png (success and median
 time of every scenario and planner in one figure).
 
@@ -82,6 +83,25 @@ def markdown(summary):
             f"| {scenario} | {robots} | {planner} | {s['success']}/{s['runs']} | {s['median_time']:.3f} "
             f"| {span} | {s['checked'] - s['rejected']}/{s['checked']} |"
         )
+    return "\n".join(lines)
+
+
+def pivot(summary):
+    """One row per (scenario, N), one column group per planner: success, median time, median makespan."""
+    planners = sorted({planner for (_, _, planner) in summary}, key=lambda p: ("CDR" not in p, p))
+    cells = sorted({(scenario, robots) for (scenario, robots, _) in summary})
+    head = "| scenario | N | " + " | ".join(f"{p} success | median s | makespan s" for p in planners) + " |"
+    lines = [head, "|---|---|" + "---|---|---|" * len(planners)]
+    for scenario, robots in cells:
+        row = [scenario, str(robots)]
+        for planner in planners:
+            s = summary.get((scenario, robots, planner))
+            if s is None:
+                row += ["", "", ""]
+                continue
+            span = f"{s['median_makespan']:.1f}" if s["median_makespan"] is not None else "–"
+            row += [f"{s['success']}/{s['runs']}", f"{s['median_time']:.2f}", span]
+        lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
 
 
@@ -190,6 +210,8 @@ def main():
     table = markdown(summary)
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(table + "\n")
+    with open(os.path.join(args.out, "cells.md"), "w") as f:  # the same, one row per (scenario, N)
+        f.write(pivot(summary) + "\n")
     print(table)
     comparison = targets(summary)
     if comparison.count("\n") > 1:
