@@ -134,6 +134,9 @@ SkeletonRoadmapOptions SkeletonRoadmapOptions::forWorkspace(const skeleton::Work
     options.clearance = [ws](const Eigen::Vector3d& p) { return ws->clearance(p); };
     options.boundsMin = workspace.bounds.min;
     options.boundsMax = workspace.bounds.max;
+    // 2D only by default: in 3D the lattice fills every tube of a maze (maze_cross_3d N = 2: 281 instead
+    // of 77 vertices, median 0.58 s instead of 0.12 s, seeds 1-10), and the side pockets cover the bays.
+    options.waitingVertices = workspace.dimension == 2;
     return options;
 }
 
@@ -497,37 +500,25 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     const Eigen::Vector3d reach = Eigen::Vector3d::Constant(spacing_);
     std::vector<Eigen::Vector3d> waiting;
     const std::size_t first = positions_.size();
-    // Scanned in rows along the last axis; clearance is 1-Lipschitz, so a point with too little of it
-    // rules out the next (1.1 r - clearance) / step points of its row (walls, obstacle interiors).
-    const int last = dims - 1;
+    // The hash checks first: clearance costs a pass over every obstacle (warehouse_1m N = 256: 3.8 s
+    // for the lattice with clearance first, most points lie next to the roadmap anyway).
     const Eigen::Vector3i count(static_cast<int>(cells(0)), static_cast<int>(cells(1)),
                                 static_cast<int>(cells(2)));
-    Eigen::Vector3i rowCount = count;
-    rowCount[last] = 1;
-    for (int ix = 0; ix < rowCount.x(); ++ix)
-        for (int iy = 0; iy < rowCount.y(); ++iy)
-            for (int iz = 0; iz < rowCount.z(); ++iz)
-                for (int k = 0; k < count[last];)
-                {
-                    Eigen::Vector3i index(ix, iy, iz);
-                    index[last] = k;
-                    const Eigen::Vector3d p = lo + step * index.cast<double>();
-                    const double clearance = options.clearance(p);
-                    if (clearance < 1.1 * r)
-                    {
-                        k += std::max(1, static_cast<int>((1.1 * r - clearance) / step));
-                        continue;
-                    }
-                    ++k;
-                    bool near = false;
-                    hash.forPointsNear(p - reach, p + reach,
-                                       [&](const Eigen::Vector3d& q, std::size_t)
-                                       { near = near || (q - p).norm() < spacing_ * 0.999; });
-                    if (near || hash.segmentClearance(p, p, kNoId, kNoId, d) < d)
-                        continue;
-                    hash.addPoint(p, first + waiting.size());
-                    waiting.push_back(p);
-                }
+    for (int ix = 0; ix < count.x(); ++ix)
+        for (int iy = 0; iy < count.y(); ++iy)
+            for (int iz = 0; iz < count.z(); ++iz)
+            {
+                const Eigen::Vector3d p = lo + step * Eigen::Vector3d(ix, iy, iz);
+                bool near = false;
+                hash.forPointsNear(p - reach, p + reach,
+                                   [&](const Eigen::Vector3d& q, std::size_t)
+                                   { near = near || (q - p).norm() < spacing_ * 0.999; });
+                if (near || hash.segmentClearance(p, p, kNoId, kNoId, d) < d ||
+                    options.clearance(p) < 1.1 * r)
+                    continue;
+                hash.addPoint(p, first + waiting.size());
+                waiting.push_back(p);
+            }
 
     // Edges first (ids: existing vertices, then first + k); waiting vertices without one are dropped.
     const auto position = [&](std::size_t v) -> const Eigen::Vector3d&

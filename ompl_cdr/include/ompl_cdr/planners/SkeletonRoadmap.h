@@ -44,7 +44,7 @@ struct SkeletonRoadmapOptions
     Eigen::Vector3d boundsMax{Eigen::Vector3d::Zero()};
 
     /// \brief Defaults with \a workspace's segmentFree, clearance and bounds (\a workspace is kept by
-    /// reference and must outlive the roadmap's construction).
+    /// reference and must outlive the roadmap's construction); waiting vertices in 2D only.
     static SkeletonRoadmapOptions forWorkspace(const skeleton::Workspace& workspace);
 };
 
