@@ -7,6 +7,7 @@
 
 #include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/DRRRT.h"
+#include "ompl_cdr/planners/DecoupledPRM.h"
 
 namespace og = ompl::geometric;
 
@@ -31,8 +32,8 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("PRM", "Composite PRM",
                 [](const MultiRobotProblem& p) { return std::make_shared<og::PRM>(p.spaceInformation()); });
     factory.add("DRRRT", "DR-RRT", &DRRRT::forProblem);
-    factory.add("CDRRRT", "CDR-RRT",
-                [](const MultiRobotProblem& p) { return CDRRRT::forProblem(p); });
+    factory.add("CDRRRT", "CDR-RRT", [](const MultiRobotProblem& p) { return CDRRRT::forProblem(p); });
+    factory.add("DecoupledPRM", "Decoupled PRM", &DecoupledPRM::forProblem);
 }
 }  // namespace
 
