@@ -8,6 +8,7 @@
 #include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/DRRRT.h"
 #include "ompl_cdr/planners/DecoupledPRM.h"
+#include "ompl_cdr/planners/MRdRRT.h"
 
 namespace og = ompl::geometric;
 
@@ -34,6 +35,7 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("DRRRT", "DR-RRT", &DRRRT::forProblem);
     factory.add("CDRRRT", "CDR-RRT", [](const MultiRobotProblem& p) { return CDRRRT::forProblem(p); });
     factory.add("DecoupledPRM", "Decoupled PRM", &DecoupledPRM::forProblem);
+    factory.add("MRdRRT", "MRdRRT", &MRdRRT::forProblem);
 }
 }  // namespace
 

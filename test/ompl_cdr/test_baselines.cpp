@@ -10,6 +10,7 @@
 #include "FoundationTestUtil.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/MRdRRT.h"
 #include "ompl_cdr/planners/RobotRoadmap.h"
 #include "ompl_cdr/planners/SpaceTimeSearch.h"
 
@@ -126,5 +127,43 @@ TEST(DecoupledPRM, SolvesInletAndHallwayCross)
         if (!std::filesystem::exists(shipped(name)))
             GTEST_SKIP() << shipped(name) << " not found";
         solveAndValidate(ProblemFactory::fromFile(shipped(name), 2), "DecoupledPRM", 20.0);
+    }
+}
+
+// The MRdRRT direction oracle on a hand-made star: the neighbour closest in direction to the sample, per
+// robot, and no move when every neighbour points away from it.
+TEST(MRdRRT, DirectionOraclePicksTheNeighbourClosestInDirection)
+{
+    Scenario s = room2(6, 6);
+    s.robots.push_back(robot("A", disc(0.15), pose2(3, 3), pose2(4, 3)));
+    auto p = ProblemFactory::create(s);
+    RobotRoadmap roadmap(*p, 0);
+    const std::size_t centre = addPoint(roadmap, 3.0, 3.0);
+    const std::size_t east = addPoint(roadmap, 4.0, 3.0);
+    const std::size_t north = addPoint(roadmap, 3.0, 4.0);
+    const std::size_t west = addPoint(roadmap, 2.0, 3.0);
+    const std::size_t southEast = addPoint(roadmap, 3.7, 2.3);
+    for (std::size_t v : {east, north, west, southEast})
+        roadmap.addEdge(centre, v);
+    roadmap.setQuery(centre, east);
+
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {5.0, 3.5, 0.0}), east);
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {3.2, 10.0, 0.0}), north);
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {3.0, -5.0, 0.0}), southEast);
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {0.5, 3.2, 0.0}), west);
+    // The nearer neighbour is not preferred: direction is what counts.
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {5.0, 1.0, 0.0}), southEast);
+    // West's only neighbour points away from a target further west: stay.
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, west, {0.0, 3.0, 0.0}), west);
+    EXPECT_EQ(MRdRRT::directionNeighbour(roadmap, centre, {3.0, 3.0, 0.0}), centre);
+}
+
+TEST(MRdRRT, SolvesInletAndHallwayCross)
+{
+    for (const char* name : {"inlet", "hallway_cross"})
+    {
+        if (!std::filesystem::exists(shipped(name)))
+            GTEST_SKIP() << shipped(name) << " not found";
+        solveAndValidate(ProblemFactory::fromFile(shipped(name), 2), "MRdRRT", 20.0);
     }
 }
