@@ -27,7 +27,10 @@ const fs::path kBenchmark = fs::path(OMPL_CDR_SHARED_DIR) / "mapf-benchmark";
 
 fs::path tmpDir()
 {
-    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_map_import_tmp";
+    // One folder per test: ctest runs the tests of this file as parallel processes.
+    const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_map_import_tmp" /
+                         (std::string(test->test_suite_name()) + "." + test->name());
     fs::create_directories(dir);
     return dir;
 }
