@@ -21,6 +21,7 @@
   <depend>cgal</depend>
   <depend>urdfdom</depend>
   <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
 
   <test_depend>gtest</test_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -150,9 +150,19 @@ inline void applyPlannerParams(const std::vector<ompl::base::PlannerPtr>& planne
                 continue;
             }
             declared = true;
-            if (!planner->params().setParam(name, value))
+            std::string why;
+            try
+            {
+                if (!planner->params().setParam(name, value))
+                    why = "not a value of its type";
+            }
+            catch (const std::exception& e)  // a setter's ompl::Exception
+            {
+                why = e.what();
+            }
+            if (!why.empty())
                 throw std::invalid_argument("option --param: planner " + planner->getName() + " rejects " +
-                                            name + " = '" + value + "'");
+                                            name + " = '" + value + "': " + why);
         }
         if (!declared)
             throw std::invalid_argument("option --param: no planner has a parameter '" + name + "' (" +

@@ -16,6 +16,7 @@
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/ScenarioWriter.h"
 
 using namespace ompl_cdr;
 
@@ -48,6 +49,8 @@ int main(int argc, char** argv)
     cli.addOption("out", "PLAN", "write the plan (YAML) here when solved and valid");
     cli.addOption("svg", "FILE", "write an SVG picture of the scenario and the plan here");
     tools::addViewerOptions(cli);
+    cli.addOption("dump-scenario", "FILE",
+                  "write the fully expanded scenario (fixed YAML format, no family) here before planning");
     tools::addProblemOptions(cli);
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters (OMPL's declared ones, e.g. CDRRRT mapf=PBS,explore=0.1)");
@@ -100,6 +103,18 @@ int main(int argc, char** argv)
         return tools::reportBadProblem("cdr_plan", scenarioFile);
     }
     const Scenario& scenario = problem->scenario();
+    if (cli.has("dump-scenario"))
+    {
+        try
+        {
+            writeScenario(scenario, cli.get("dump-scenario"));
+        }
+        catch (const ScenarioError& e)
+        {
+            std::cerr << "cdr_plan: option --dump-scenario: " << e.what() << "\n";
+            return 2;
+        }
+    }
 
     JsonObject out;
     out.add("scenario", scenario.name)

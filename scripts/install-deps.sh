@@ -6,7 +6,7 @@ packages=(
   libompl-dev ompl-demos libfcl-dev libeigen3-dev
   libboost-dev libboost-graph-dev libboost-program-options-dev libboost-serialization-dev
   libboost-filesystem-dev libboost-system-dev
-  libcgal-dev liburdfdom-dev libgtest-dev libyaml-cpp-dev libpng-dev
+  libcgal-dev liburdfdom-dev libgtest-dev libyaml-cpp-dev libpng-dev nlohmann-json3-dev
   python3 python3-matplotlib sqlite3
   chromium
 )

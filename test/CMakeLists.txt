@@ -10,7 +10,7 @@ if(OMPL_CDR_WITH_CGAL)
   list(APPEND test_skeleton_libs ompl_cdr_skeleton_cgal)
 endif()
 set(test_mapf_libs ompl_cdr_mapf)
-set(test_ompl_cdr_libs ompl_cdr PNG::PNG)  # PNG: the map tests write images
+set(test_ompl_cdr_libs ompl_cdr ompl_cdr_tools PNG::PNG)  # PNG: the map tests write images
 foreach(part skeleton mapf ompl_cdr)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
   if(sources)

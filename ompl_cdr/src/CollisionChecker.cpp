@@ -1,5 +1,7 @@
 #include "ompl_cdr/CollisionChecker.h"
 
+#include "ompl_cdr/Scenario.h"
+
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -163,26 +165,62 @@ struct ThreadObjects
 };
 }  // namespace
 
+namespace
+{
+std::vector<RobotGeometry> geometriesOf(const Scenario& scenario)
+{
+    std::vector<RobotGeometry> out;
+    out.reserve(scenario.robots.size());
+    for (const Robot& r : scenario.robots)
+        out.push_back(r.geometry);
+    return out;
+}
+
+/// The scenario's dimension is the robots' (a hand-built scenario may leave its workspace's at 2).
+skeleton::Workspace workspaceOf(const Scenario& scenario)
+{
+    skeleton::Workspace workspace = scenario.workspace;
+    workspace.dimension = scenario.dimension;
+    return workspace;
+}
+}  // namespace
+
 CollisionChecker::CollisionChecker(const Scenario& scenario, double safetyMargin)
-    : dimension_(scenario.dimension)
+    : CollisionChecker(workspaceOf(scenario), geometriesOf(scenario), safetyMargin)
+{
+}
+
+std::shared_ptr<CollisionChecker> CollisionChecker::forDiscs(const skeleton::Workspace& workspace,
+                                                             const std::vector<double>& radii,
+                                                             double safetyMargin)
+{
+    std::vector<RobotGeometry> robots(radii.size());
+    for (std::size_t i = 0; i < radii.size(); ++i)
+    {
+        robots[i].shape =
+            workspace.dimension == 3 ? RobotGeometry::Shape::Sphere : RobotGeometry::Shape::Disc;
+        robots[i].radius = radii[i];
+    }
+    return std::make_shared<CollisionChecker>(workspace, std::move(robots), safetyMargin);
+}
+
+CollisionChecker::CollisionChecker(const skeleton::Workspace& workspace, std::vector<RobotGeometry> robots,
+                                   double safetyMargin)
+    : dimension_(workspace.dimension), geometries_(std::move(robots))
 {
     if (dimension_ != 2 && dimension_ != 3)
         throw std::invalid_argument("CollisionChecker: dimension must be 2 or 3");
-    boundsMin_ = scenario.workspace.bounds.min;
-    boundsMax_ = scenario.workspace.bounds.max;
-    geometries_.reserve(scenario.robots.size());
+    boundsMin_ = workspace.bounds.min;
+    boundsMax_ = workspace.bounds.max;
     double maxRobot = 0.0;
-    for (const Robot& r : scenario.robots)
-    {
-        geometries_.push_back(r.geometry);
-        maxRobot = std::max(maxRobot, r.geometry.boundingRadius(dimension_));
-    }
-    buildRobots(std::vector<double>(scenario.robots.size(), safetyMargin));
+    for (const RobotGeometry& g : geometries_)
+        maxRobot = std::max(maxRobot, g.boundingRadius(dimension_));
+    buildRobots(std::vector<double>(geometries_.size(), safetyMargin));
 
     auto obstacles = std::make_shared<Obstacles>();
     // 2D prisms reach well beyond any robot's z extent, so the check is the planar one.
     const double zHalf = 2.0 * maxRobot + 1.0;
-    for (const skeleton::Box& b : scenario.workspace.boxes)
+    for (const skeleton::Box& b : workspace.boxes)
     {
         Eigen::Vector3d lo = b.min, hi = b.max;
         if (dimension_ == 2)
@@ -196,7 +234,7 @@ CollisionChecker::CollisionChecker(const Scenario& scenario, double safetyMargin
         obstacles->objects.push_back(std::make_unique<fcl::CollisionObjectd>(box, tf));
     }
     if (dimension_ == 2)
-        for (const skeleton::Polygon& poly : scenario.workspace.polygons)
+        for (const skeleton::Polygon& poly : workspace.polygons)
             for (const auto& tri : triangulate(poly.vertices))
                 obstacles->objects.push_back(
                     std::make_unique<fcl::CollisionObjectd>(prism(tri, -zHalf, zHalf)));

@@ -405,41 +405,105 @@ PlanValidator::PlanValidator(Scenario scenario, Options options)
 
 PlanValidator::~PlanValidator() = default;
 
-std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) const
+namespace
 {
-    const Impl& m = *impl_;
-    using Kind = PlanViolation::Kind;
-    auto violation = [](Kind kind, double time, std::vector<std::string> robots, std::string detail) {
-        return PlanViolation{kind, time, std::move(robots), std::move(detail)};
-    };
-    const std::size_t n = scenario_.robots.size();
+using Kind = PlanViolation::Kind;
+using Tracks = std::vector<const std::vector<Waypoint>*>;
 
-    // ---- structure
-    // -------------------------------------------------------------------------------------------
-    if (plan.dimension != m.dim)
-        return violation(Kind::Malformed, 0.0, {},
-                         "plan dimension " + std::to_string(plan.dimension) + " but scenario dimension " +
-                             std::to_string(m.dim));
-    std::map<std::string, std::size_t> byName;
-    for (std::size_t k = 0; k < plan.robots.size(); ++k)
-        if (!byName.emplace(plan.robots[k].name, k).second)
-            return violation(Kind::Malformed, 0.0, {plan.robots[k].name}, "robot listed twice");
-    std::vector<const std::vector<Waypoint>*> tracks(n);
-    for (std::size_t i = 0; i < n; ++i)
+PlanViolation violation(Kind kind, double time, std::vector<std::string> robots, std::string detail)
+{
+    return PlanViolation{kind, time, std::move(robots), std::move(detail)};
+}
+
+/// The earliest violation found within one interval of the plan, by fraction of the interval.
+class EarliestInInterval
+{
+public:
+    EarliestInInterval(double start, double span) : start_(start), span_(span) {}
+    /// A violation at fraction \a frac (if any) replaces the current one when it is earlier.
+    void consider(std::optional<double> frac, Kind kind, std::vector<std::string> who, const char* what)
     {
-        auto it = byName.find(scenario_.robots[i].name);
-        if (it == byName.end())
-            return violation(Kind::Malformed, 0.0, {scenario_.robots[i].name}, "robot missing from the plan");
-        tracks[i] = &plan.robots[it->second].waypoints;
-        byName.erase(it);
+        if (frac && (!best_ || *frac < *best_))
+        {
+            best_ = frac;
+            found_ = violation(kind, start_ + *frac * span_, std::move(who), what);
+        }
     }
-    if (!byName.empty())
-        return violation(Kind::Malformed, 0.0, {byName.begin()->first}, "robot not in the scenario");
-    double lastTime = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
+    /// True when a violation at \a frac or earlier is already known (later samples are pointless).
+    bool before(double frac) const { return best_ && frac >= *best_; }
+    const std::optional<PlanViolation>& found() const { return found_; }
+
+private:
+    double start_, span_;
+    std::optional<double> best_;
+    std::optional<PlanViolation> found_;
+};
+
+/// The distinct waypoint times of all robots, sorted (a plan that never moves gets one empty interval).
+std::vector<double> intervalTimes(const Tracks& tracks)
+{
+    std::vector<double> times;
+    for (const auto* w : tracks)
+        for (const Waypoint& p : *w)
+            times.push_back(p.time);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    if (times.size() == 1)
+        times.push_back(times.front());  // check the start configuration
+    return times;
+}
+}  // namespace
+
+/// The steps of firstViolation(), in the order they run.
+struct PlanValidator::Steps
+{
+    const Scenario& scenario;
+    const Options& options;
+    const Impl& m;
+    std::size_t n;
+
+    /// Dimension, robot names, times; fills \a tracks (scenario order).
+    std::optional<PlanViolation> structure(const Plan& plan, Tracks& tracks) const
     {
-        const auto& w = *tracks[i];
-        const std::string& name = scenario_.robots[i].name;
+        if (plan.dimension != m.dim)
+            return violation(Kind::Malformed, 0.0, {},
+                             "plan dimension " + std::to_string(plan.dimension) + " but scenario dimension " +
+                                 std::to_string(m.dim));
+        std::map<std::string, std::size_t> byName;
+        for (std::size_t k = 0; k < plan.robots.size(); ++k)
+            if (!byName.emplace(plan.robots[k].name, k).second)
+                return violation(Kind::Malformed, 0.0, {plan.robots[k].name}, "robot listed twice");
+        tracks.assign(n, nullptr);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            auto it = byName.find(scenario.robots[i].name);
+            if (it == byName.end())
+                return violation(Kind::Malformed, 0.0, {scenario.robots[i].name},
+                                 "robot missing from the plan");
+            tracks[i] = &plan.robots[it->second].waypoints;
+            byName.erase(it);
+        }
+        if (!byName.empty())
+            return violation(Kind::Malformed, 0.0, {byName.begin()->first}, "robot not in the scenario");
+        double lastTime = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (auto v = timeline(*tracks[i], scenario.robots[i].name))
+                return v;
+            lastTime = std::max(lastTime, tracks[i]->back().time);
+        }
+        if (std::abs(plan.makespan - lastTime) > 1e-6 * std::max(1.0, lastTime))
+        {
+            std::ostringstream s;
+            s << "makespan " << plan.makespan << " but the last waypoint is at t=" << lastTime;
+            return violation(Kind::Malformed, 0.0, {}, s.str());
+        }
+        return std::nullopt;
+    }
+
+    /// One robot's waypoints: some, finite, from t = 0, never back in time.
+    static std::optional<PlanViolation> timeline(const std::vector<Waypoint>& w, const std::string& name)
+    {
         if (w.empty())
             return violation(Kind::Malformed, 0.0, {name}, "no waypoints");
         if (std::abs(w.front().time) > 1e-9)
@@ -452,154 +516,157 @@ std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) con
                 return violation(Kind::Malformed, w[k - 1].time, {name},
                                  "waypoint " + std::to_string(k) + " goes back in time");
         }
-        lastTime = std::max(lastTime, w.back().time);
-    }
-    if (std::abs(plan.makespan - lastTime) > 1e-6 * std::max(1.0, lastTime))
-    {
-        std::ostringstream s;
-        s << "makespan " << plan.makespan << " but the last waypoint is at t=" << lastTime;
-        return violation(Kind::Malformed, 0.0, {}, s.str());
+        return std::nullopt;
     }
 
-    // ---- starts
-    // -----------------------------------------------------------------------------------------------
-    for (std::size_t i = 0; i < n; ++i)
+    std::optional<PlanViolation> starts(const Tracks& tracks) const
     {
-        const Robot& r = scenario_.robots[i];
-        const Pose& first = tracks[i]->front().pose;
-        const double offset = (first.position - r.start.position).head(m.dim).norm();
-        const bool turned = !m.bodies[i].round && turnAngle(first, r.start, m.dim) > options_.poseTolerance;
-        if (offset > options_.poseTolerance || turned)
-        {
-            std::ostringstream s;
-            s << "first pose is " << offset << " m" << (turned ? " and a rotation" : "")
-              << " away from the start";
-            return violation(Kind::WrongStart, 0.0, {r.name}, s.str());
-        }
-    }
-
-    // ---- speeds
-    // ---------------------------------------------------------------------------------------------
-    std::optional<PlanViolation> tooFast;
-    const bool limitTurns = options_.angularSpeed > 0.0 && std::isfinite(options_.angularSpeed);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const auto& w = *tracks[i];
-        const Body& b = m.bodies[i];
-        for (std::size_t k = 0; k + 1 < w.size(); ++k)
-        {
-            if (tooFast && w[k].time >= tooFast->time)
-                break;
-            const double dt = w[k + 1].time - w[k].time;
-            const double dist = (w[k + 1].pose.position - w[k].pose.position).norm();
-            const double turn = b.round ? 0.0 : turnAngle(w[k].pose, w[k + 1].pose, m.dim);
-            std::ostringstream s;
-            if (dt <= 0.0)
-            {
-                if (dist > options_.poseTolerance || turn > options_.poseTolerance)
-                    s << "jumps " << dist << " m in no time (waypoint " << k << ")";
-            }
-            else if (dist / dt > b.speed * (1.0 + options_.speedTolerance) + 1e-12)
-                s << "moves at " << dist / dt << " m/s, limit " << b.speed << " (waypoint " << k << ")";
-            else if (limitTurns &&
-                     turn / dt > options_.angularSpeed * (1.0 + options_.speedTolerance) + 1e-12)
-                s << "turns at " << turn / dt << " rad/s, limit " << options_.angularSpeed << " (waypoint "
-                  << k << ")";
-            if (!s.str().empty())
-            {
-                tooFast = violation(Kind::TooFast, w[k].time, {b.name}, s.str());
-                break;
-            }
-        }
-    }
-
-    // ---- continuous motion
-    // ------------------------------------------------------------------------------------
-    std::vector<double> times;
-    for (const auto* w : tracks)
-        for (const Waypoint& p : *w)
-            times.push_back(p.time);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end()), times.end());
-    if (times.size() == 1)
-        times.push_back(times.front());  // a plan that never moves: check the start configuration
-    const double step = options_.resolution * options_.sampleFraction;
-    std::vector<Move> moves(n);
-    std::optional<PlanViolation> spatial;
-    for (std::size_t iv = 0; iv + 1 < times.size() && !spatial; ++iv)
-    {
-        const double ta = times[iv], tb = times[iv + 1];
-        if (tooFast && ta > tooFast->time)
-            break;
-        const double span = tb - ta;
-        // Each robot is on one straight segment over [ta, tb].
         for (std::size_t i = 0; i < n; ++i)
         {
-            Move& mv = moves[i];
-            const auto& w = *tracks[i];
-            mv.waypoints = &w;
-            const auto up = std::upper_bound(w.begin(), w.end(), ta,
-                                             [](double t, const Waypoint& p) { return t < p.time; });
-            mv.parked = up == w.end();
-            if (mv.parked)
+            const Robot& r = scenario.robots[i];
+            const Pose& first = tracks[i]->front().pose;
+            const double offset = (first.position - r.start.position).head(m.dim).norm();
+            const bool turned =
+                !m.bodies[i].round && turnAngle(first, r.start, m.dim) > options.poseTolerance;
+            if (offset > options.poseTolerance || turned)
             {
-                mv.from = mv.to = w.back().pose.position;
-                mv.travel = 0.0;
-                continue;
+                std::ostringstream s;
+                s << "first pose is " << offset << " m" << (turned ? " and a rotation" : "")
+                  << " away from the start";
+                return violation(Kind::WrongStart, 0.0, {r.name}, s.str());
             }
-            mv.segment = static_cast<std::size_t>(up - w.begin()) - 1;
-            const double t0 = w[mv.segment].time, t1 = w[mv.segment + 1].time;
-            mv.s0 = (ta - t0) / (t1 - t0);
-            mv.s1 = (tb - t0) / (t1 - t0);
-            const Pose pa = m.poseOf(mv, mv.s0), pb = m.poseOf(mv, mv.s1);
-            mv.from = pa.position;
-            mv.to = pb.position;
-            mv.travel = (mv.to - mv.from).norm();
-            if (!m.bodies[i].round)
-                mv.travel += turnAngle(pa, pb, m.dim) * m.bodies[i].bounding;
         }
-        auto poseAt = [&](std::size_t i, double frac)
+        return std::nullopt;
+    }
+
+    /// The earliest segment on which a robot exceeds its speed or the angular speed.
+    std::optional<PlanViolation> speeds(const Tracks& tracks) const
+    {
+        std::optional<PlanViolation> tooFast;
+        const bool limitTurns = options.angularSpeed > 0.0 && std::isfinite(options.angularSpeed);
+        for (std::size_t i = 0; i < n; ++i)
         {
-            const Move& mv = moves[i];
-            return m.poseOf(mv, mv.s0 + frac * (mv.s1 - mv.s0));
-        };
-        auto samples = [&](double travel)
-        { return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / step))); };
-        std::optional<double> best;  // earliest fraction of the interval with a violation
-        auto consider =
-            [&](std::optional<double> frac, Kind kind, std::vector<std::string> who, const char* what)
-        {
-            if (frac && (!best || *frac < *best))
+            const auto& w = *tracks[i];
+            const Body& b = m.bodies[i];
+            for (std::size_t k = 0; k + 1 < w.size(); ++k)
             {
-                best = frac;
-                spatial = violation(kind, ta + *frac * span, std::move(who), what);
+                if (tooFast && w[k].time >= tooFast->time)
+                    break;
+                const double dt = w[k + 1].time - w[k].time;
+                const double dist = (w[k + 1].pose.position - w[k].pose.position).norm();
+                const double turn = b.round ? 0.0 : turnAngle(w[k].pose, w[k + 1].pose, m.dim);
+                std::ostringstream s;
+                if (dt <= 0.0)
+                {
+                    if (dist > options.poseTolerance || turn > options.poseTolerance)
+                        s << "jumps " << dist << " m in no time (waypoint " << k << ")";
+                }
+                else if (dist / dt > b.speed * (1.0 + options.speedTolerance) + 1e-12)
+                    s << "moves at " << dist / dt << " m/s, limit " << b.speed << " (waypoint " << k << ")";
+                else if (limitTurns &&
+                         turn / dt > options.angularSpeed * (1.0 + options.speedTolerance) + 1e-12)
+                    s << "turns at " << turn / dt << " rad/s, limit " << options.angularSpeed << " (waypoint "
+                      << k << ")";
+                if (!s.str().empty())
+                {
+                    tooFast = violation(Kind::TooFast, w[k].time, {b.name}, s.str());
+                    break;
+                }
             }
-        };
+        }
+        return tooFast;
+    }
+
+    /// The earliest contact or bounds violation of the continuous motion (not past \a notAfter).
+    std::optional<PlanViolation> motion(const Tracks& tracks, std::optional<double> notAfter) const
+    {
+        const std::vector<double> times = intervalTimes(tracks);
+        std::vector<Move> moves(n);
+        for (std::size_t iv = 0; iv + 1 < times.size(); ++iv)
+        {
+            const double ta = times[iv], tb = times[iv + 1];
+            if (notAfter && ta > *notAfter)
+                break;
+            for (std::size_t i = 0; i < n; ++i)
+                moves[i] = moveOver(*tracks[i], i, ta, tb);
+            EarliestInInterval earliest(ta, tb - ta);
+            robotsAlone(moves, earliest);
+            robotPairs(moves, earliest);
+            if (earliest.found())
+                return earliest.found();
+        }
+        return std::nullopt;
+    }
+
+    /// Robot \a i over [ta, tb]: on one straight segment of its track, or parked after its last waypoint.
+    Move moveOver(const std::vector<Waypoint>& w, std::size_t i, double ta, double tb) const
+    {
+        Move mv;
+        mv.waypoints = &w;
+        const auto up =
+            std::upper_bound(w.begin(), w.end(), ta, [](double t, const Waypoint& p) { return t < p.time; });
+        mv.parked = up == w.end();
+        if (mv.parked)
+        {
+            mv.from = mv.to = w.back().pose.position;
+            return mv;
+        }
+        mv.segment = static_cast<std::size_t>(up - w.begin()) - 1;
+        const double t0 = w[mv.segment].time, t1 = w[mv.segment + 1].time;
+        mv.s0 = (ta - t0) / (t1 - t0);
+        mv.s1 = (tb - t0) / (t1 - t0);
+        const Pose pa = m.poseOf(mv, mv.s0), pb = m.poseOf(mv, mv.s1);
+        mv.from = pa.position;
+        mv.to = pb.position;
+        mv.travel = (mv.to - mv.from).norm();
+        if (!m.bodies[i].round)
+            mv.travel += turnAngle(pa, pb, m.dim) * m.bodies[i].bounding;
+        return mv;
+    }
+
+    Pose poseAt(const Move& mv, double frac) const { return m.poseOf(mv, mv.s0 + frac * (mv.s1 - mv.s0)); }
+
+    /// Sampled instants over an interval in which a point moves \a travel: none farther apart than the step.
+    std::size_t samples(double travel) const
+    {
+        const double step = options.resolution * options.sampleFraction;
+        return std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(travel / step)));
+    }
+
+    /// Each robot against the bounds and the obstacles: exact sweeps for round robots, sampled otherwise.
+    void robotsAlone(const std::vector<Move>& moves, EarliestInInterval& earliest) const
+    {
         for (std::size_t i = 0; i < n; ++i)
         {
             const Body& b = m.bodies[i];
             const Move& mv = moves[i];
             if (b.round)
             {
-                consider(m.sweptOutOfBounds(i, mv.from, mv.to), Kind::OutOfBounds, {b.name},
-                         "leaves the workspace");
-                consider(m.sweptObstacle(i, mv.from, mv.to), Kind::ObstacleContact, {b.name},
-                         "touches an obstacle");
+                earliest.consider(m.sweptOutOfBounds(i, mv.from, mv.to), Kind::OutOfBounds, {b.name},
+                                  "leaves the workspace");
+                earliest.consider(m.sweptObstacle(i, mv.from, mv.to), Kind::ObstacleContact, {b.name},
+                                  "touches an obstacle");
                 continue;
             }
             const std::size_t k = samples(mv.travel);
             for (std::size_t s = 0; s <= k; ++s)
             {
                 const double frac = static_cast<double>(s) / k;
-                if (best && frac >= *best)
+                if (earliest.before(frac))
                     break;
-                const Pose p = poseAt(i, frac);
+                const Pose p = poseAt(mv, frac);
                 if (m.outOfBounds(i, p))
-                    consider(frac, Kind::OutOfBounds, {b.name}, "leaves the workspace");
+                    earliest.consider(frac, Kind::OutOfBounds, {b.name}, "leaves the workspace");
                 else if (m.hitsObstacle(i, p))
-                    consider(frac, Kind::ObstacleContact, {b.name}, "touches an obstacle");
+                    earliest.consider(frac, Kind::ObstacleContact, {b.name}, "touches an obstacle");
             }
         }
+    }
+
+    /// Robot pairs whose swept boxes overlap: closed-form closest approach for two round robots, sampled
+    /// static tests otherwise.
+    void robotPairs(const std::vector<Move>& moves, EarliestInInterval& earliest) const
+    {
         for (std::size_t i = 0; i < n; ++i)
         {
             const Move& mi = moves[i];
@@ -617,44 +684,60 @@ std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) con
                     continue;
                 if (bi.round && bj.round)
                 {
-                    consider(m.sweptPair(i, mi, j, mj), Kind::RobotContact, {bi.name, bj.name},
-                             "robots touch");
+                    earliest.consider(m.sweptPair(i, mi, j, mj), Kind::RobotContact, {bi.name, bj.name},
+                                      "robots touch");
                     continue;
                 }
                 const std::size_t k = samples(std::max(mi.travel, mj.travel));
                 for (std::size_t s = 0; s <= k; ++s)
                 {
                     const double frac = static_cast<double>(s) / k;
-                    if (best && frac >= *best)
+                    if (earliest.before(frac))
                         break;
-                    if (m.touch(i, poseAt(i, frac), j, poseAt(j, frac)))
-                        consider(frac, Kind::RobotContact, {bi.name, bj.name}, "robots touch");
+                    if (m.touch(i, poseAt(mi, frac), j, poseAt(mj, frac)))
+                        earliest.consider(frac, Kind::RobotContact, {bi.name, bj.name}, "robots touch");
                 }
             }
         }
     }
+
+    std::optional<PlanViolation> goals(const Plan& plan, const Tracks& tracks) const
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Robot& r = scenario.robots[i];
+            const Waypoint& last = tracks[i]->back();
+            const double offset = (last.pose.position - r.goal.position).head(m.dim).norm();
+            const double turn = m.bodies[i].round ? 0.0 : turnAngle(last.pose, r.goal, m.dim);
+            if (offset > scenario.goalTolerance + 1e-9 || turn > options.goalAngleTolerance + 1e-9)
+            {
+                std::ostringstream s;
+                s << "ends " << offset << " m from its goal (tolerance " << scenario.goalTolerance << ")";
+                if (turn > options.goalAngleTolerance + 1e-9)
+                    s << ", turned " << turn << " rad away";
+                return violation(Kind::WrongGoal, plan.makespan, {r.name}, s.str());
+            }
+        }
+        return std::nullopt;
+    }
+};
+
+std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) const
+{
+    const Steps steps{scenario_, options_, *impl_, scenario_.robots.size()};
+    Tracks tracks;
+    if (auto v = steps.structure(plan, tracks))
+        return v;
+    if (auto v = steps.starts(tracks))
+        return v;
+    // Speeds and the continuous motion are both checked; the earlier violation is reported.
+    const std::optional<PlanViolation> tooFast = steps.speeds(tracks);
+    const std::optional<PlanViolation> spatial =
+        steps.motion(tracks, tooFast ? std::optional<double>(tooFast->time) : std::nullopt);
     if (tooFast && (!spatial || tooFast->time <= spatial->time))
         return tooFast;
     if (spatial)
         return spatial;
-
-    // ---- goals
-    // ------------------------------------------------------------------------------------------------
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const Robot& r = scenario_.robots[i];
-        const Waypoint& last = tracks[i]->back();
-        const double offset = (last.pose.position - r.goal.position).head(m.dim).norm();
-        const double turn = m.bodies[i].round ? 0.0 : turnAngle(last.pose, r.goal, m.dim);
-        if (offset > scenario_.goalTolerance + 1e-9 || turn > options_.goalAngleTolerance + 1e-9)
-        {
-            std::ostringstream s;
-            s << "ends " << offset << " m from its goal (tolerance " << scenario_.goalTolerance << ")";
-            if (turn > options_.goalAngleTolerance + 1e-9)
-                s << ", turned " << turn << " rad away";
-            return violation(Kind::WrongGoal, plan.makespan, {r.name}, s.str());
-        }
-    }
-    return std::nullopt;
+    return steps.goals(plan, tracks);
 }
 }  // namespace ompl_cdr

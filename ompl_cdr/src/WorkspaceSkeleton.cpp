@@ -45,6 +45,22 @@ std::string toString(SkeletonSource source)
     return "unknown";
 }
 
+skeleton::Skeleton computeWorkspaceSkeleton(const skeleton::Workspace& workspace, double minWidth)
+{
+    skeleton::Skeleton result(workspace.dimension);
+    if (workspace.dimension == 2)
+        result = skeleton::computeMedialAxis2D(workspace);
+    else
+#ifdef OMPL_CDR_WITH_CGAL
+        result = skeleton::computeCurvatureSkeleton3D(workspace);
+#else
+        throw std::invalid_argument(
+            "a 3D workspace needs the mean-curvature skeleton, and this build has no "
+            "CGAL (configure with -DOMPL_CDR_WITH_CGAL=ON)");
+#endif
+    return minWidth > 0.0 ? result.pruned(minWidth) : result;
+}
+
 skeleton::Skeleton workspaceSkeleton(const Scenario& scenario, const WorkspaceSkeletonOptions& options,
                                      WorkspaceSkeletonInfo* info)
 {

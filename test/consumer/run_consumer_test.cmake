@@ -19,3 +19,11 @@ execute_process(COMMAND ${build}/consumer RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "consumer run failed (${rc})")
 endif()
+# The drop-in example: 3 SE2 robots through a doorway, goal headings differing from the start ones, with
+# CDRRRT's default parameters, checked by the example's own validity checker; then a short Benchmark
+# beside RRTConnect and PRM.
+execute_process(COMMAND ${build}/dropin_example --time 10 --runs 2 --log ${build}/dropin_benchmark.log
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "dropin_example failed (${rc})")
+endif()

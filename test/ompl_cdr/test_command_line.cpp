@@ -74,6 +74,18 @@ TEST(FoundationCommandLine, RejectsBadInput)
     EXPECT_NE(errorOf({"--scenario", "a", "--scenario", "b"}).find("twice"), std::string::npos);
     EXPECT_NE(errorOf({"--scenario", "a", "stray"}).find("stray"), std::string::npos);
     EXPECT_NE(errorOf({"--scenario", "a", "--json=1"}).find("no value"), std::string::npos);
+    EXPECT_NE(errorOf({"--scenario", "a", "--sce", "b"}).find("--sce"), std::string::npos);  // no guessing
+    EXPECT_NE(errorOf({"--scenario="}).find("--scenario"), std::string::npos);
+}
+
+TEST(FoundationCommandLine, NegativeNumbersAreValues)
+{
+    CommandLine cli = makeCli();
+    cli.addOption("range", "R", "range", "4");
+    const char* args[] = {"prog", "--scenario", "a", "--range", "-1", "-h"};
+    cli.parse(6, args);
+    EXPECT_DOUBLE_EQ(cli.getDouble("range", -10, 10), -1.0);
+    EXPECT_TRUE(cli.helpRequested());
 }
 
 TEST(FoundationCommandLine, RepeatableOptionKeepsEveryValueInOrder)

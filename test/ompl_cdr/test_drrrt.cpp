@@ -336,22 +336,22 @@ TEST_F(DRRRTTest, StopsOnTheTerminationConditionWhenUnsolvable)
 TEST_F(DRRRTTest, RejectsWhatItCannotPlanFor)
 {
     auto twoRobots = ProblemFactory::fromFile(scenarioPath("inlet"));
-    EXPECT_THROW(PlannerFactory::instance().create("DRRRT", *twoRobots), std::invalid_argument);
+    EXPECT_THROW(PlannerFactory::instance().create("DRRRT", *twoRobots), ompl::Exception);
 
     auto skeleton = std::make_shared<const skeleton::Skeleton>(skeleton::computeMedialAxis2D(uTurn()));
     auto rv = std::make_shared<ob::RealVectorStateSpace>(2);
     rv->setBounds(0, 1);
-    EXPECT_THROW(DRRRT(std::make_shared<ob::SpaceInformation>(rv), skeleton, 0.15), std::invalid_argument);
+    EXPECT_THROW(DRRRT(std::make_shared<ob::SpaceInformation>(rv), skeleton, 0.15), ompl::Exception);
 
     auto pair = std::make_shared<ob::CompoundStateSpace>();
     pair->addSubspace(std::make_shared<ob::SE2StateSpace>(), 1.0);
     pair->addSubspace(std::make_shared<ob::SE2StateSpace>(), 1.0);
-    EXPECT_THROW(DRRRT(std::make_shared<ob::SpaceInformation>(pair), skeleton, 0.15), std::invalid_argument);
+    EXPECT_THROW(DRRRT(std::make_shared<ob::SpaceInformation>(pair), skeleton, 0.15), ompl::Exception);
 
     auto se2 = std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE2StateSpace>());
-    EXPECT_THROW(DRRRT(se2, nullptr, 0.15), std::invalid_argument);
-    EXPECT_THROW(DRRRT(se2, skeleton, 0.0), std::invalid_argument);
+    EXPECT_THROW(DRRRT(se2, nullptr, 0.15), ompl::Exception);
+    EXPECT_THROW(DRRRT(se2, skeleton, 0.0), ompl::Exception);
     EXPECT_THROW(
         DRRRT(std::make_shared<ob::SpaceInformation>(std::make_shared<ob::SE3StateSpace>()), skeleton, 0.15),
-        std::invalid_argument);  // a 2D skeleton for a 3D robot
+        ompl::Exception);  // a 2D skeleton for a 3D robot
 }

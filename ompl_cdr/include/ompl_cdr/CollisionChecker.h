@@ -5,7 +5,8 @@
 #include <memory>
 #include <vector>
 
-#include "ompl_cdr/Scenario.h"
+#include "ompl_cdr/RobotGeometry.h"
+#include "ompl_cdr/skeleton/Workspace.h"
 
 namespace fcl
 {
@@ -17,6 +18,8 @@ class CollisionObject;
 
 namespace ompl_cdr
 {
+struct Scenario;
+
 /// \brief FCL collision checking for a team of robots in a scenario's workspace: robot vs workspace
 /// bounds, robot vs obstacles (FCL broadphase over the static obstacles) and robot vs robot (a spatial
 /// hash on the robot centres, so one composite check costs about O(N) rather than O(N^2)).
@@ -32,6 +35,15 @@ class CollisionChecker
 public:
     /// \brief Builds the obstacle broadphase and the robot shapes of \a scenario.
     explicit CollisionChecker(const Scenario& scenario, double safetyMargin = 1e-5);
+    /// \brief The checker for robots of shapes \a robots (robot i = robots[i]) in \a workspace (its
+    /// dimension is the robots'). Throws std::invalid_argument for a dimension other than 2 or 3.
+    CollisionChecker(const skeleton::Workspace& workspace, std::vector<RobotGeometry> robots,
+                     double safetyMargin = 1e-5);
+    /// \brief The checker for a team of discs (2D) or spheres (3D) of radii \a radii in \a workspace:
+    /// what a planner knows from an OMPL user's bounding radii.
+    static std::shared_ptr<CollisionChecker> forDiscs(const skeleton::Workspace& workspace,
+                                                      const std::vector<double>& radii,
+                                                      double safetyMargin = 1e-5);
     ~CollisionChecker();
 
     /// \brief A checker on the same (shared) obstacles whose robot i is grown by \a extra[i] metres more.

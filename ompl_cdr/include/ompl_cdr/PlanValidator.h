@@ -72,6 +72,7 @@ public:
 
 private:
     struct Impl;
+    struct Steps;
     Scenario scenario_;
     Options options_;
     std::unique_ptr<Impl> impl_;

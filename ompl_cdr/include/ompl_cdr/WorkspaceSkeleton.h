@@ -46,6 +46,12 @@ struct WorkspaceSkeletonInfo
 skeleton::Skeleton workspaceSkeleton(const Scenario& scenario, const WorkspaceSkeletonOptions& options = {},
                                      WorkspaceSkeletonInfo* info = nullptr);
 
+/// \brief The skeleton a planner computes from a bare workspace (no scenario): the 2D medial axis or the
+/// 3D mean-curvature skeleton (needs CGAL), with the parts narrower than \a minWidth removed. Throws
+/// std::invalid_argument for an invalid workspace or a 3D one in a build without CGAL, and
+/// std::runtime_error when CGAL's method cannot take the free space.
+skeleton::Skeleton computeWorkspaceSkeleton(const skeleton::Workspace& workspace, double minWidth);
+
 /// \brief "file", "medial_axis_2d" or "curvature_skeleton_3d".
 std::string toString(SkeletonSource source);
 }  // namespace ompl_cdr

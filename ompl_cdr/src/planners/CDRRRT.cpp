@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -37,30 +36,103 @@ ob::State* component(ob::State* s, std::size_t i)
 {
     return s->as<ob::CompoundState>()->components[i];
 }
+
+bool isRigidBody(const ob::StateSpace& space)
+{
+    return space.getType() == ob::STATE_SPACE_SE2 || space.getType() == ob::STATE_SPACE_SE3;
+}
 }  // namespace
 
 CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton::Skeleton> skeleton,
                std::vector<double> radii)
     : ob::Planner(si, "CDRRRT"), skeleton_(std::move(skeleton)), radii_(std::move(radii))
 {
+    checkArguments();
+    if (!skeleton_)
+        throw ompl::Exception(getName(),
+                              "the skeleton is null (pass a skeleton::Skeleton, or use the "
+                              "constructor that takes the workspace)");
+    if (skeleton_->dimension() != dimension_)
+        throw ompl::Exception(getName(), "a " + std::to_string(skeleton_->dimension()) +
+                                             "D skeleton for robots in " + std::to_string(dimension_) + "D");
+    declareParameters();
+}
+
+CDRRRT::CDRRRT(const ob::SpaceInformationPtr& si, const skeleton::Workspace& workspace,
+               std::vector<double> radii)
+    : ob::Planner(si, "CDRRRT"), radii_(std::move(radii))
+{
+    checkArguments();
+    if (workspace.dimension != dimension_)
+        throw ompl::Exception(getName(), "a " + std::to_string(workspace.dimension) +
+                                             "D workspace for robots in " + std::to_string(dimension_) + "D");
+    const double smallest = *std::min_element(radii_.begin(), radii_.end());
+    try
+    {
+        skeleton_ =
+            std::make_shared<const skeleton::Skeleton>(computeWorkspaceSkeleton(workspace, 2.0 * smallest));
+        checker_ = CollisionChecker::forDiscs(workspace, radii_);
+    }
+    catch (const std::exception& e)
+    {
+        throw ompl::Exception(getName(), std::string("workspace: ") + e.what());
+    }
+    workspace_ = workspace;
+    OMPL_DEBUG("%s: workspace skeleton of %zu vertices and %zu edges (pruned to width %g)", getName().c_str(),
+               skeleton_->numVertices(), skeleton_->numEdges(), 2.0 * smallest);
+    declareParameters();
+}
+
+void CDRRRT::checkArguments()
+{
+    if (radii_.empty())
+        throw ompl::Exception(getName(), "radii: one bounding radius per robot needed, got none");
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+        if (!std::isfinite(radii_[i]) || radii_[i] <= 0.0)
+            throw ompl::Exception(getName(), "radii: the radius of robot " + std::to_string(i) +
+                                                 " must be positive and finite, got " +
+                                                 std::to_string(radii_[i]));
+    const ob::StateSpacePtr& space = si_->getStateSpace();
+    if (!space->isCompound() || isRigidBody(*space))
+        throw ompl::Exception(getName(), "state space '" + space->getName() +
+                                             "': must be a compound of one SE2 or SE3 space per robot (" +
+                                             std::to_string(radii_.size()) + " radii given)");
+    const auto* compound = space->as<ob::CompoundStateSpace>();
+    if (compound->getSubspaceCount() != radii_.size())
+        throw ompl::Exception(getName(), "radii: " + std::to_string(radii_.size()) + " radii for " +
+                                             std::to_string(compound->getSubspaceCount()) +
+                                             " robot subspaces of '" + space->getName() + "'");
+    const int type = compound->getSubspace(0)->getType();
+    for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
+        if (!isRigidBody(*compound->getSubspace(i)) || compound->getSubspace(i)->getType() != type)
+            throw ompl::Exception(getName(), "state space '" + space->getName() + "': subspace " +
+                                                 std::to_string(i) + " ('" +
+                                                 compound->getSubspace(i)->getName() +
+                                                 "') is not of the same SE2/SE3 type as subspace 0");
+    dimension_ = type == ob::STATE_SPACE_SE2 ? 2 : 3;
+    rotationMatters_.assign(radii_.size(), true);
+}
+
+void CDRRRT::declareParameters()
+{
     specs_.approximateSolutions = false;
     specs_.directed = true;
     specs_.multithreaded = false;
-    rotationMatters_.assign(radii_.size(), false);
 
     declareParam<double>("range", this, &CDRRRT::setRange, &CDRRRT::getRange, "0.:0.1:100.");
+    declareParam<double>("goal_bias", this, &CDRRRT::setGoalBias, &CDRRRT::getGoalBias, "0.:.05:1.");
     declareParam<double>("explore", this, &CDRRRT::setExplore, &CDRRRT::getExplore, "0.:.05:1.");
     declareParam<double>("region_factor", this, &CDRRRT::setRegionFactor, &CDRRRT::getRegionFactor,
                          "1.:.5:10.");
-    declareParam<unsigned int>("max_sample_fails", this, &CDRRRT::setMaxSampleFails,
-                               &CDRRRT::getMaxSampleFails, "1:1:1000");
+    declareParam<unsigned int>("max_failures", this, &CDRRRT::setMaxFailures, &CDRRRT::getMaxFailures,
+                               "1:1:1000");
+    declareParam<double>("intermediate_spacing", this, &CDRRRT::setIntermediateSpacing,
+                         &CDRRRT::getIntermediateSpacing, "0.:.05:100.");
     declareParam<unsigned int>("max_edges", this, &CDRRRT::setMaxEdges, &CDRRRT::getMaxEdges, "1:1:1000");
-    declareParam<double>("intermediate_factor", this, &CDRRRT::setIntermediateFactor,
-                         &CDRRRT::getIntermediateFactor, "0.1:.5:100.");
-    declareParam<std::string>("mapf", this, &CDRRRT::setMapf, &CDRRRT::getMapf);
-    declareParam<double>("goal_bias", this, &CDRRRT::setGoalBias, &CDRRRT::getGoalBias, "0.:.05:1.");
     declareParam<double>("roadmap_spacing", this, &CDRRRT::setRoadmapSpacing, &CDRRRT::getRoadmapSpacing,
-                         "1.:.1:10.");
+                         "0.:.05:100.");
+    declareParam<std::string>("mapf", this, &CDRRRT::setMapf, &CDRRRT::getMapf);
+    declareParam<std::string>("mapf_objective", this, &CDRRRT::setMapfObjective, &CDRRRT::getMapfObjective);
     declareParam<unsigned int>("mapf_budget", this, &CDRRRT::setMapfBudget, &CDRRRT::getMapfBudget,
                                "1:100:1000000");
     declareParam<double>("mapf_time", this, &CDRRRT::setMapfTime, &CDRRRT::getMapfTime, "0.1:1.:600.");
@@ -108,13 +180,18 @@ void CDRRRT::setWorkspace(const skeleton::Workspace& workspace)
 
 void CDRRRT::setCollisionChecker(CollisionCheckerPtr checker)
 {
+    if (checker && checker->robotCount() != radii_.size())
+        throw ompl::Exception(getName(), "setCollisionChecker: the checker has " +
+                                             std::to_string(checker->robotCount()) + " robots, the planner " +
+                                             std::to_string(radii_.size()) + " radii");
     checker_ = std::move(checker);
 }
 
 void CDRRRT::setRotationMatters(std::vector<bool> matters)
 {
     if (matters.size() != radii_.size())
-        throw std::invalid_argument("CDRRRT::setRotationMatters: one flag per robot");
+        throw ompl::Exception(getName(), "setRotationMatters: " + std::to_string(matters.size()) +
+                                             " flags for " + std::to_string(radii_.size()) + " robots");
     rotationMatters_ = std::move(matters);
 }
 
@@ -124,32 +201,38 @@ void CDRRRT::setMapf(const std::string& mapf)
     for (char& c : name)
         c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
     if (name != "CBS" && name != "PBS")
-        throw std::invalid_argument("CDRRRT: mapf must be CBS or PBS, not '" + mapf + "'");
+        throw ompl::Exception(getName(), "mapf must be CBS or PBS, not '" + mapf + "'");
     mapf_ = name;
     if (composite_)
         composite_->setSolver(name);
 }
 
+void CDRRRT::setMapfObjective(const std::string& objective)
+{
+    const std::optional<mapf::Objective> parsed = mapf::parseObjective(objective);
+    if (!parsed)
+        throw ompl::Exception(getName(), "mapf_objective must be makespan or soc, not '" + objective + "'");
+    mapfObjective_ = *parsed;
+    if (composite_)
+        composite_->setObjective(mapfObjective_);
+}
+
+std::string CDRRRT::getMapfObjective() const
+{
+    return mapf::toString(mapfObjective_);
+}
+
 void CDRRRT::setup()
 {
     ob::Planner::setup();
-    const auto* compound = si_->getStateSpace()->as<ob::CompoundStateSpace>();
-    if (!si_->getStateSpace()->isCompound() || compound->getSubspaceCount() != radii_.size() ||
-        radii_.empty())
-        throw ompl::Exception(getName(),
-                              "the state space must be a compound of one SE2/SE3 space per robot radius");
-    const int type = compound->getSubspace(0)->getType();
-    if (type == ob::STATE_SPACE_SE2)
-        dimension_ = 2;
-    else if (type == ob::STATE_SPACE_SE3)
-        dimension_ = 3;
-    else
-        throw ompl::Exception(getName(), "robot subspaces must be SE2 or SE3");
-    for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
-        if (compound->getSubspace(i)->getType() != type)
-            throw ompl::Exception(getName(), "all robot subspaces must be of the same type");
-    if (checker_ && checker_->robotCount() != radii_.size())
-        throw ompl::Exception(getName(), "the collision checker has a different number of robots");
+    if (!checker_)
+        OMPL_WARN(
+            "%s: no collision checker: the per-robot motion filter and detour are off (use the "
+            "constructor that takes the workspace, or setCollisionChecker())",
+            getName().c_str());
+    else if (!checker_->allSpheres())
+        OMPL_INFORM("%s: not every robot is a disc or sphere: the per-robot motion filter and detour are off",
+                    getName().c_str());
     if (!nn_)
         nn_.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Motion*>(this));
     nn_->setDistanceFunction([this](const Motion* a, const Motion* b)
@@ -190,6 +273,7 @@ void CDRRRT::clear()
     pendingGrow_ = false;
     lastGoalMotion_ = nullptr;
     lastGoalSide_ = nullptr;
+    solutionPath_.reset();
     startRoot_ = nullptr;
     goalRoot_ = nullptr;
     startTreeTurn_ = true;
@@ -418,10 +502,12 @@ void CDRRRT::startPhase(Phase phase)
     region_.reset();
     const double spacing = [&]
     {
+        if (intermediateSpacing_ > 0.0)
+            return intermediateSpacing_;
         double mean = 0.0;
         for (double r : radii_)
             mean += 2.0 * r;
-        return std::max(1e-6, intermediateFactor_ * mean / static_cast<double>(radii_.size()));
+        return mean / static_cast<double>(radii_.size());
     }();
     const std::size_t n = radii_.size();
     std::vector<std::vector<Eigen::Vector3d>> polylines(n);
@@ -485,13 +571,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
 
     SkeletonRoadmapOptions options =
         workspace_ ? SkeletonRoadmapOptions::forWorkspace(*workspace_) : SkeletonRoadmapOptions{};
-    if (roadmapSpacing_ > 0.0)
-    {
-        double largest = 0.0;
-        for (double r : radii_)
-            largest = std::max(largest, 2.0 * r);
-        options.spacing = roadmapSpacing_ * largest;
-    }
+    options.spacing = roadmapSpacing_;  // <= 0: 1.5 x the largest robot diameter
     options.shareWidth = shareWidth_;
     double roadmapSeconds = 0.0;
     try
@@ -518,6 +598,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
             roadmap_->startVertex(i), s.x(), s.y(), s.z(), roadmap_->goalVertex(i), g.x(), g.y(), g.z(),
             goalPositions_[i].x(), goalPositions_[i].y(), goalPositions_[i].z());
     }
+    checkRoadmapAgainstValidity();
     detourPoints_.clear();
     for (mapf::EdgeId e = 0; e < roadmap_->numEdges(); ++e)
     {
@@ -527,6 +608,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     std::sort(detourPoints_.begin(), detourPoints_.end(),
               [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return a.x() < b.x(); });
     composite_ = std::make_unique<CompositeSkeleton>(roadmap_, radii_, mapf_);
+    composite_->setObjective(mapfObjective_);
     composite_->setMaxEdges(maxEdges_);
     // Per robot: CBS needs more room on bigger teams, and small teams should reach the fallback quickly
     // (CBS on a long single-file corridor wastes its whole budget).
@@ -540,6 +622,40 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     if (status == CompositeSkeleton::GrowStatus::Grown || status == CompositeSkeleton::GrowStatus::AtGoal)
         startPhase(Phase::Start);
     return true;
+}
+
+void CDRRRT::checkRoadmapAgainstValidity() const
+{
+    // The skeleton is pruned to the smallest diameter, so the smallest robot fits on every roadmap vertex
+    // unless the skeleton's world and the validity checker's differ. It is put on each vertex with the
+    // others at their starts (vertices next to another robot's start are skipped).
+    const std::size_t n = radii_.size();
+    const std::size_t k =
+        static_cast<std::size_t>(std::min_element(radii_.begin(), radii_.end()) - radii_.begin());
+    ob::State* probe = si_->cloneState(pdef_->getStartState(0));
+    std::size_t tested = 0, invalid = 0;
+    for (mapf::VertexId v = 0; v < roadmap_->numVertices(); ++v)
+    {
+        const Eigen::Vector3d& p = roadmap_->position(v);
+        bool nearOther = false;
+        for (std::size_t j = 0; j < n && !nearOther; ++j)
+            nearOther = j != k && (startPositions_[j] - p).norm() < radii_[j] + radii_[k];
+        if (nearOther)
+            continue;
+        setPosition(probe, k, p);
+        ++tested;
+        if (!si_->satisfiesBounds(probe) || !si_->isValid(probe))
+            ++invalid;
+    }
+    si_->freeState(probe);
+    OMPL_DEBUG("%s: %zu of %zu roadmap vertices invalid for robot %zu", getName().c_str(), invalid, tested,
+               k);
+    if (invalid > 0 && 20 * invalid >= tested)
+        OMPL_WARN(
+            "%s: %zu of %zu roadmap vertices are invalid for robot %zu (radius %g) under the space "
+            "information's validity checker: the skeleton's workspace and the checker's world differ "
+            "(obstacles, bounds or radii), so guided growth fails there and MAPF re-plans around it",
+            getName().c_str(), invalid, tested, k, radii_[k]);
 }
 
 void CDRRRT::nextRegion()
@@ -579,13 +695,6 @@ void CDRRRT::regionFailed(const ob::PlannerTerminationCondition& ptc)
     OMPL_DEBUG("%s: region failed in phase %d at intermediate %zu/%zu (%u successes, %u failures)",
                getName().c_str(), static_cast<int>(phase_), region_->index(), region_->steps(),
                region_->successes(), region_->failures());
-    if (phase_ == Phase::Edge && std::getenv("CDR_DEBUG_EDGES"))
-        for (std::size_t i = 0; i < radii_.size(); ++i)
-        {
-            const auto& pl = composite_->front().polylines[i];
-            OMPL_DEBUG("  robot %zu: (%.2f %.2f) -> (%.2f %.2f) [%zu points]", i, pl.front().x(),
-                       pl.front().y(), pl.back().x(), pl.back().y(), pl.size());
-        }
     if (phase_ == Phase::Edge)
         applyGrowStatus(composite_->failFront([&ptc] { return ptc.eval(); }, robotsShortOfRegion()));
     else if (++connectionFailures_ > maxEdges_)
@@ -715,7 +824,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
     auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
     if (!goal)
     {
-        OMPL_ERROR("%s: the goal must be sampleable", getName().c_str());
+        OMPL_ERROR("%s: the goal must be sampleable (e.g. GoalState or MultiRobotGoal)", getName().c_str());
         return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
     }
     while (const ob::State* st = pis_.nextStart())
@@ -731,21 +840,24 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
         OMPL_ERROR("%s: no valid start state", getName().c_str());
         return ob::PlannerStatus::INVALID_START;
     }
+    if (lastGoalMotion_)
+    {
+        OMPL_INFORM("%s: already solved (call clear() to plan anew): returning the same solution",
+                    getName().c_str());
+        return reportSolution(lastGoalMotion_, lastGoalSide_);
+    }
     if (!composite_ && phase_ == Phase::None && !roadmap_)
         initGuidance(ptc);
 
-    const std::size_t n = radii_.size();
     Motion* solution = nullptr;
     Motion* goalSide = nullptr;
-    auto* rmotion = new Motion;
-    rmotion->state = si_->allocState();
-    ob::State* rstate = rmotion->state;
-    si_->copyState(rstate, pdef_->getStartState(0));  // region samples leave some orientations as they are
-    ob::State* xstate = si_->allocState();
-    std::vector<char> sampled(n);
+    Motion query;
+    query.state = si_->allocState();
+    // Region samples leave the orientations of rotation-invariant robots as they are.
+    si_->copyState(query.state, pdef_->getStartState(0));
+    ob::State* scratch = si_->allocState();
     const std::function<bool()> terminate = [&ptc] { return ptc.eval(); };
-
-    while (!ptc)
+    while (!ptc && !solution)
     {
         ++iterations_;
         if (pendingGrow_)
@@ -754,139 +866,145 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
             if (pendingGrow_)
                 break;
         }
-        if (!region_ || phase_ == Phase::None || phase_ == Phase::Done)
+        if (!guided())
         {
             // No guidance (none found, used up or abandoned): grow at least as RRTConnect would.
-            if (growBidirectional(rstate, xstate, *goal, solution, goalSide))
-                break;
+            growBidirectional(query.state, scratch, *goal, solution, goalSide);
             continue;
         }
-        const double u = rng_.uniform01();
-        enum class Mode
-        {
-            Explore,
-            Goal,
-            Region
-        } mode;
-        if (u < explore_)
-            mode = Mode::Explore;
-        else if (u < explore_ + goalBias_)
-            mode = Mode::Goal;
-        else
-            mode = Mode::Region;
-
-        if (mode == Mode::Explore)
-            for (std::size_t i = 0; i < n; ++i)
-                sampleUniform(rstate, i);
-        else if (mode == Mode::Goal)
-            goal->sampleGoal(rstate);
-        else
-        {
-            ++regionSamples_;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                if (rotationMatters_[i])
-                    sampleUniform(rstate, i);  // for the orientation
-                setPosition(rstate, i, sampleInRegion(i));
-            }
-        }
-
-        Motion* nmotion = nn_->nearest(rmotion);
-        if (mode == Mode::Region && region_->containsAll(positions(nmotion->state)))
+        const Mode mode = chooseMode();
+        sampleTarget(mode, *goal, query.state);
+        Motion* nearest = nn_->nearest(&query);
+        if (mode == Mode::Region && region_->containsAll(positions(nearest->state)))
         {
             // The tree already reaches this region (a new region, or one reset after a failure): move it on.
-            advanceRegion(positions(nmotion->state));
+            advanceRegion(positions(nearest->state));
             continue;
         }
-        // Robots keep their pose where moving them is pointless: inside their ball already (region
-        // sampling), and the rotation of robots for which it does not matter.
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (mode == Mode::Region && region_->contains(i, position(nmotion->state, i)))
-            {
-                // Usually kept; sometimes pulled to its ball centre, where the MAPF plan keeps it clear of
-                // the others (a robot kept at the rim of its ball can block a follower for good).
-                copyRobot(rstate, nmotion->state, i);
-                if (rng_.uniform01() < centreBias_)
-                    setPosition(rstate, i, region_->center(i));
-            }
-            else if (!rotationMatters_[i])
-                copyRotation(rstate, nmotion->state, i);
-        }
-
-        // Extend: no robot moves more than range.
-        const double longest = longestTravel(nmotion->state, rstate);
-        ob::State* dstate = rstate;
-        if (longest > range_)
-        {
-            si_->getStateSpace()->interpolate(nmotion->state, rstate, range_ / longest, xstate);
-            dstate = xstate;
-        }
-
-        const bool moves = filterMotion(nmotion->state, dstate, detour_ && mode == Mode::Region);
-        bool extended = moves && si_->checkMotion(nmotion->state, dstate);
-        Motion* added = nullptr;
-        if (extended)
-        {
-            added = new Motion;
-            added->state = si_->cloneState(dstate);
-            added->parent = nmotion;
-            nn_->add(added);
-            double dist = 0.0;
-            if (goal->isSatisfied(added->state, &dist))
-                solution = added;
-        }
-
-        if (mode == Mode::Region && region_)
-        {
-            if (extended)
-                region_->recordSuccess();
-            else
-                region_->recordFailure();
-        }
-        if (added && region_)
-            advanceRegion(positions(added->state));
-        if (region_ && mode == Mode::Region &&
-            (region_->failures() > maxSampleFails_ || region_->attempts() > 5 * maxSampleFails_))
-            regionFailed(ptc);
-        if (solution)
-            break;
+        keepSettledRobots(mode, nearest->state, query.state);
+        Motion* added = extend(nearest, limitToRange(nearest->state, query.state, scratch), mode);
+        updateRegion(mode, added, ptc);
+        if (added && goal->isSatisfied(added->state))
+            solution = added;
     }
-
-    si_->freeState(xstate);
-    si_->freeState(rmotion->state);
-    delete rmotion;
-
+    si_->freeState(scratch);
+    si_->freeState(query.state);
     if (!solution)
     {
-        solution = lastGoalMotion_;
-        goalSide = lastGoalSide_;
-    }
-    if (!solution)
-    {
-        OMPL_INFORM("%s: no solution after %lu iterations, %zu + %zu states (phase %d)", getName().c_str(),
+        OMPL_INFORM("%s: no solution after %lu iterations, %u + %u states (phase %d)", getName().c_str(),
                     static_cast<unsigned long>(iterations_.load()), nn_->size(), goalTree_->size(),
                     static_cast<int>(phase_));
         return ob::PlannerStatus::TIMEOUT;
     }
-    lastGoalMotion_ = solution;
-    lastGoalSide_ = goalSide;
-    std::vector<Motion*> chain;
-    for (Motion* m = solution; m; m = m->parent)
-        chain.push_back(m);
-    auto path = std::make_shared<og::PathGeometric>(si_);
-    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-        path->append((*it)->state);
-    // The goal-tree node equals the start-tree one; its parents lead to the goal.
-    for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
-        path->append(m->state);
-    if (shortcut_)
-        shortenPath(*path);
-    pdef_->addSolutionPath(path, false, 0.0, getName());
-    OMPL_INFORM("%s: solved after %lu iterations, %zu states, %lu composite edges, %lu MAPF calls (%.3f s)",
-                getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
-                static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
-                mapfSeconds());
+    return reportSolution(solution, goalSide);
+}
+
+CDRRRT::Mode CDRRRT::chooseMode()
+{
+    const double u = rng_.uniform01();
+    if (u < explore_)
+        return Mode::Explore;
+    return u < explore_ + goalBias_ ? Mode::Goal : Mode::Region;
+}
+
+void CDRRRT::sampleTarget(Mode mode, const ob::GoalSampleableRegion& goal, ob::State* target)
+{
+    const std::size_t n = radii_.size();
+    if (mode == Mode::Explore)
+        for (std::size_t i = 0; i < n; ++i)
+            sampleUniform(target, i);
+    else if (mode == Mode::Goal)
+        goal.sampleGoal(target);
+    else
+    {
+        ++regionSamples_;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (rotationMatters_[i])
+                sampleUniform(target, i);  // for the orientation
+            setPosition(target, i, sampleInRegion(i));
+        }
+    }
+}
+
+void CDRRRT::keepSettledRobots(Mode mode, const ob::State* nearest, ob::State* target)
+{
+    for (std::size_t i = 0; i < radii_.size(); ++i)
+    {
+        if (mode == Mode::Region && region_->contains(i, position(nearest, i)))
+        {
+            // Usually kept; sometimes pulled to its ball centre, where the MAPF plan keeps it clear of the
+            // others (a robot kept at the rim of its ball can block a follower for good).
+            copyRobot(target, nearest, i);
+            if (rng_.uniform01() < centreBias_)
+                setPosition(target, i, region_->center(i));
+        }
+        else if (!rotationMatters_[i])
+            copyRotation(target, nearest, i);
+    }
+}
+
+ob::State* CDRRRT::limitToRange(const ob::State* from, ob::State* target, ob::State* scratch) const
+{
+    const double longest = longestTravel(from, target);
+    if (longest <= range_)
+        return target;
+    si_->getStateSpace()->interpolate(from, target, range_ / longest, scratch);
+    return scratch;
+}
+
+CDRRRT::Motion* CDRRRT::extend(Motion* nearest, ob::State* target, Mode mode)
+{
+    if (!filterMotion(nearest->state, target, detour_ && mode == Mode::Region) ||
+        !si_->checkMotion(nearest->state, target))
+        return nullptr;
+    auto* added = new Motion;
+    added->state = si_->cloneState(target);
+    added->parent = nearest;
+    nn_->add(added);
+    return added;
+}
+
+void CDRRRT::updateRegion(Mode mode, const Motion* added, const ob::PlannerTerminationCondition& ptc)
+{
+    if (mode == Mode::Region && region_)
+    {
+        if (added)
+            region_->recordSuccess();
+        else
+            region_->recordFailure();
+    }
+    if (added && guided())
+        advanceRegion(positions(added->state));
+    if (region_ && mode == Mode::Region &&
+        (region_->failures() > maxFailures_ || region_->attempts() > 5 * maxFailures_))
+        regionFailed(ptc);
+}
+
+ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide)
+{
+    if (solution != lastGoalMotion_ || !solutionPath_)
+    {
+        lastGoalMotion_ = solution;
+        lastGoalSide_ = goalSide;
+        std::vector<Motion*> chain;
+        for (Motion* m = solution; m; m = m->parent)
+            chain.push_back(m);
+        solutionPath_ = std::make_shared<og::PathGeometric>(si_);
+        for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+            solutionPath_->append((*it)->state);
+        // The goal-tree node equals the start-tree one; its parents lead to the goal.
+        for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
+            solutionPath_->append(m->state);
+        if (shortcut_)
+            shortenPath(*solutionPath_);
+        OMPL_INFORM(
+            "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
+            getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
+            static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
+            mapfSeconds());
+    }
+    pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*solutionPath_), false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

@@ -124,7 +124,7 @@ mapf::Result CompositeSkeleton::solveMapf(const std::vector<mapf::VertexId>& fro
 {
     mapf::Problem problem;
     problem.graph = roadmap_->graph();
-    problem.objective = mapf::Objective::Makespan;
+    problem.objective = objective_;
     problem.agents.resize(radii_.size());
     for (std::size_t i = 0; i < radii_.size(); ++i)
         problem.agents[i] = mapf::Agent{from[i], goalTuple_[i], 2.0 * radii_[i]};

@@ -1,5 +1,6 @@
 #include "ompl_cdr/planners/DRRRT.h"
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -33,11 +34,42 @@ DRRRT::DRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton::
     : ob::Planner(si, "DRRRT"), skeleton_(std::move(skeleton)), robotRadius_(robotRadius)
 {
     if (!skeleton_)
-        throw std::invalid_argument("DRRRT: no skeleton");
-    if (!(robotRadius_ > 0.0))
-        throw std::invalid_argument("DRRRT: the robot radius must be positive, got " +
-                                    std::to_string(robotRadius));
+        throw ompl::Exception(getName(),
+                              "the skeleton is null (pass a skeleton::Skeleton, or use the "
+                              "constructor that takes the workspace)");
+    checkArguments();
+    if (skeleton_->dimension() != dimension_)
+        throw ompl::Exception(getName(), "a " + std::to_string(skeleton_->dimension()) + "D skeleton for a " +
+                                             std::to_string(dimension_) + "D robot");
+    declareParameters();
+}
 
+DRRRT::DRRRT(const ob::SpaceInformationPtr& si, const skeleton::Workspace& workspace, double robotRadius)
+    : ob::Planner(si, "DRRRT"), robotRadius_(robotRadius)
+{
+    checkArguments();
+    if (workspace.dimension != dimension_)
+        throw ompl::Exception(getName(), "a " + std::to_string(workspace.dimension) + "D workspace for a " +
+                                             std::to_string(dimension_) + "D robot");
+    try
+    {
+        skeleton_ = std::make_shared<const skeleton::Skeleton>(
+            computeWorkspaceSkeleton(workspace, 2.0 * robotRadius_));
+    }
+    catch (const std::exception& e)
+    {
+        throw ompl::Exception(getName(), std::string("workspace: ") + e.what());
+    }
+    setSkeletonVisibility([workspace, robotRadius](const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+                          { return workspace.segmentFree(a, b, robotRadius); });
+    declareParameters();
+}
+
+void DRRRT::checkArguments()
+{
+    if (!std::isfinite(robotRadius_) || robotRadius_ <= 0.0)
+        throw ompl::Exception(
+            getName(), "robotRadius: must be positive and finite, got " + std::to_string(robotRadius_));
     const ob::StateSpacePtr& space = si_->getStateSpace();
     const ob::StateSpace* body = nullptr;
     if (isRigidBodySpace(*space))
@@ -45,41 +77,46 @@ DRRRT::DRRRT(const ob::SpaceInformationPtr& si, std::shared_ptr<const skeleton::
     else if (space->isCompound())
     {
         const auto* compound = space->as<ob::CompoundStateSpace>();
+        unsigned int bodies = 0;
         for (unsigned int i = 0; i < compound->getSubspaceCount(); ++i)
             if (isRigidBodySpace(*compound->getSubspace(i)))
             {
-                if (body)
-                    throw std::invalid_argument("DRRRT: the compound space '" + space->getName() +
-                                                "' has more than one SE2/SE3 subspace (one robot only)");
+                ++bodies;
                 body = compound->getSubspace(i).get();
                 component_ = static_cast<int>(i);
             }
+        if (bodies > 1)
+            throw ompl::Exception(getName(),
+                                  "state space '" + space->getName() + "' has " + std::to_string(bodies) +
+                                      " SE2/SE3 subspaces: DR-RRT plans for one robot (use CDRRRT)");
     }
     if (!body)
-        throw std::invalid_argument("DRRRT: the space '" + space->getName() +
-                                    "' is neither SE2/SE3 nor a compound space with one SE2/SE3 subspace");
+        throw ompl::Exception(getName(),
+                              "state space '" + space->getName() +
+                                  "' is neither SE2/SE3 nor a compound space with one SE2/SE3 subspace");
+    body_ = body;
     dimension_ = body->getType() == ob::STATE_SPACE_SE2 ? 2 : 3;
-    if (skeleton_->dimension() != dimension_)
-        throw std::invalid_argument("DRRRT: a " + std::to_string(skeleton_->dimension()) +
-                                    "D skeleton for a " + std::to_string(dimension_) + "D robot");
+}
 
+void DRRRT::declareParameters()
+{
     specs_.approximateSolutions = true;
     specs_.directed = true;
     specs_.multithreaded = false;
 
     declareParam<double>("range", this, &DRRRT::setRange, &DRRRT::getRange, "0.:0.1:10000.");
+    declareParam<double>("goal_bias", this, &DRRRT::setGoalBias, &DRRRT::getGoalBias, "0.:.05:1.");
     declareParam<double>("explore", this, &DRRRT::setExplore, &DRRRT::getExplore, "0.:.05:1.");
     declareParam<double>("region_factor", this, &DRRRT::setRegionFactor, &DRRRT::getRegionFactor,
                          "1.25:.25:20.");
     declareParam<unsigned int>("max_failures", this, &DRRRT::setMaxFailures, &DRRRT::getMaxFailures,
                                "0:1:100000");
+    declareParam<double>("intermediate_spacing", this, &DRRRT::setIntermediateSpacing,
+                         &DRRRT::getIntermediateSpacing, "0.:.05:100.");
     declareParam<bool>("failures_since_advance", this, &DRRRT::setFailuresSinceAdvance,
                        &DRRRT::getFailuresSinceAdvance, "0,1");
     declareParam<double>("vertex_radius", this, &DRRRT::setVertexRadius, &DRRRT::getVertexRadius,
                          "0.:.05:100.");
-    declareParam<double>("intermediate_spacing", this, &DRRRT::setIntermediateSpacing,
-                         &DRRRT::getIntermediateSpacing, "0.:.05:100.");
-    declareParam<double>("goal_bias", this, &DRRRT::setGoalBias, &DRRRT::getGoalBias, "0.:.05:1.");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("active regions INTEGER",
@@ -95,9 +132,9 @@ ob::PlannerPtr DRRRT::forProblem(const MultiRobotProblem& problem)
 {
     const Scenario& scenario = problem.scenario();
     if (problem.robotCount() != 1)
-        throw std::invalid_argument("DR-RRT plans for one robot; scenario '" + scenario.name + "' has " +
-                                    std::to_string(problem.robotCount()) +
-                                    " (use --robots 1 if its family allows)");
+        throw ompl::Exception("DRRRT", "plans for one robot; scenario '" + scenario.name + "' has " +
+                                           std::to_string(problem.robotCount()) +
+                                           " (use --robots 1 if its family allows)");
     const double radius = scenario.robots.front().geometry.boundingRadius(scenario.dimension);
     WorkspaceSkeletonOptions options;
     options.minWidth = 2.0 * radius;
@@ -132,6 +169,18 @@ void DRRRT::setPosition(ob::State* state, const Eigen::Vector3d& p) const
         body->as<ob::SE2StateSpace::StateType>()->setXY(p.x(), p.y());
     else
         body->as<ob::SE3StateSpace::StateType>()->setXYZ(p.x(), p.y(), p.z());
+}
+
+double DRRRT::travel(const ob::State* a, const ob::State* b) const
+{
+    // SE2 and SE3 are compounds of (position, rotation): the rotation subspace's distance is the angle.
+    const auto* rigid = body_->as<ob::CompoundStateSpace>();
+    const auto* ra =
+        (component_ < 0 ? a : a->as<ob::CompoundState>()->components[component_])->as<ob::CompoundState>();
+    const auto* rb =
+        (component_ < 0 ? b : b->as<ob::CompoundState>()->components[component_])->as<ob::CompoundState>();
+    return (position(a) - position(b)).norm() +
+           robotRadius_ * rigid->getSubspace(1)->distance(ra->components[1], rb->components[1]);
 }
 
 void DRRRT::setup()
@@ -284,7 +333,7 @@ ob::PlannerStatus DRRRT::solve(const ob::PlannerTerminationCondition& ptc)
 
         Motion* nearest = nn_->nearest(&query);
         ob::State* target = rstate;
-        const double d = si_->distance(nearest->state, rstate);
+        const double d = travel(nearest->state, rstate);
         if (d > maxDistance_)
         {
             si_->getStateSpace()->interpolate(nearest->state, rstate, maxDistance_ / d, xstate);

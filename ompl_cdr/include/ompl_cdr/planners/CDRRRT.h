@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_cdr/CollisionChecker.h"
+#include "ompl_cdr/mapf/Objective.h"
 #include "ompl_cdr/planners/CompositeRegion.h"
 #include "ompl_cdr/planners/CompositeSkeleton.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
@@ -37,45 +38,77 @@ namespace ompl_cdr
 /// with probability `goal_bias` the goal, and otherwise every robot inside its own region ball; extends
 /// the nearest tree node so that no robot moves more than `range` metres; and advances the composite
 /// region while it contains the new node. Robots already inside their ball (and robots that wait on the
-/// composite edge) keep their pose from the nearest node. With a collision checker set (a team of discs or
-/// spheres), robots whose own motion would hit an obstacle or another robot are held back so that the
-/// others still move; every motion added to the tree is checked by the space information's motion
-/// validator, so paths are valid whatever the filter does.
+/// composite edge) keep their pose from the nearest node. With a collision checker (built from the
+/// workspace by the workspace constructor, or set with setCollisionChecker()), robots whose own motion
+/// would hit an obstacle or another robot are held back so that the others still move; every motion added
+/// to the tree is checked by the space information's motion validator, so paths are valid whatever the
+/// filter does. Orientations are sampled and reached for every robot unless setRotationMatters() declares
+/// a robot rotation invariant.
+///
+/// @anchor gCDRRRT
+/// @par External documentation
+/// C. McBeth, J. Motes, D. Uwacu, M. Morales and N. M. Amato, Scalable Multi-robot Motion Planning for
+/// Congested Environments With Topological Guidance (the CDR-RRT paper; this implementation follows its
+/// Algorithms 1-3, deviations in docs/cdrrrt.md).
+/// @par
+/// J. Denny, R. Sandström, A. Bregger and N. M. Amato, Dynamic Region-biased Rapidly-exploring Random
+/// Trees, in Algorithmic Foundations of Robotics XII (WAFR 2016), Springer, 2020.
+/// @par
+/// Design, parameters (one vocabulary with DRRRT) and measurements: docs/cdrrrt.md.
 class CDRRRT : public ompl::base::Planner
 {
 public:
     /// \brief A planner for the team whose robots have bounding radii \a radii (robot i = subspace i),
-    /// guided by \a skeleton. Usable from plain OMPL code; setWorkspace() and setCollisionChecker() add
-    /// optional speed-ups.
+    /// guided by \a skeleton (in the frame of the robots' positions). setWorkspace() and
+    /// setCollisionChecker() add the per-robot motion filter and the roadmap detour. Throws
+    /// ompl::Exception naming the argument for a null skeleton, a radius that is not positive and finite,
+    /// or a space that is not a compound of one SE2/SE3 space per radius.
     CDRRRT(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const skeleton::Skeleton> skeleton,
+           std::vector<double> radii);
+    /// \brief A planner for the team of bounding radii \a radii in \a workspace (the obstacles the
+    /// validity checker also sees): builds the workspace skeleton (2D medial axis, 3D mean-curvature
+    /// skeleton) pruned to the smallest robot diameter, and a checker of discs/spheres of these radii for
+    /// the per-robot motion filter. Throws ompl::Exception as the skeleton constructor does, and when the
+    /// workspace has another dimension than the robots' spaces or no skeleton can be built from it.
+    CDRRRT(const ompl::base::SpaceInformationPtr& si, const skeleton::Workspace& workspace,
            std::vector<double> radii);
     ~CDRRRT() override;
 
     /// \brief The planner for a problem built by ProblemFactory: the scenario's workspace skeleton (pruned
-    /// to the smallest robot diameter), the checker's robot radii, the workspace and the checker.
+    /// to the smallest robot diameter), the checker's robot radii, the workspace and the checker; robots
+    /// checked as discs/spheres are declared rotation invariant.
     static std::shared_ptr<CDRRRT> forProblem(const MultiRobotProblem& problem);
 
     /// \brief Workspace geometry: region samples are rejected per robot against it (cheap clearance test)
     /// and off-skeleton starts and goals are joined to the roadmap by visible spurs.
     void setWorkspace(const skeleton::Workspace& workspace);
     /// \brief Per-robot motion filtering (used when every robot is a disc or sphere): a robot whose own
-    /// swept motion hits an obstacle or another robot stays at the nearest node's pose.
+    /// swept motion hits an obstacle or another robot stays at the nearest node's pose. Throws
+    /// ompl::Exception when its robot count differs from the number of radii.
     void setCollisionChecker(CollisionCheckerPtr checker);
-    /// \brief Marks robots whose orientation matters (not rotation invariant): their orientation is sampled
-    /// instead of being kept.
+    /// \brief Which robots' orientations are planned (default: all). A robot marked false is declared
+    /// rotation invariant: it keeps the nearest node's orientation, also at the goal, so only mark
+    /// robots whose orientation neither the validity checker nor the goal looks at.
     void setRotationMatters(std::vector<bool> matters);
+    const std::vector<bool>& getRotationMatters() const { return rotationMatters_; }
 
     /// \brief Seeds the planner's random numbers (its only source of randomness): the same seed on the same
     /// problem gives the same tree and path, also within one process.
     void setSeed(std::uint32_t seed) { rng_.setLocalSeed(seed); }
 
     using ompl::base::Planner::solve;
+    /// \brief Grows the tree until a goal is reached or \a ptc fires. Called again after a success without
+    /// clear(), it returns the solution found at once (as OMPL's RRT does).
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
     void clear() override;
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// \brief Largest distance (metres) any one robot moves in one extension.
+    // Parameters (declared with declareParam; table with units and defaults in docs/cdrrrt.md, shared
+    // vocabulary with DRRRT).
+
+    /// \brief Largest distance (metres) any one robot moves in one extension; a robot whose rotation
+    /// matters counts its rotation angle times its radius as distance.
     void setRange(double range) { range_ = range; }
     double getRange() const { return range_; }
     /// \brief Probability of sampling the whole composite space (epsilon).
@@ -84,23 +117,28 @@ public:
     /// \brief Region ball radius / robot radius.
     void setRegionFactor(double factor) { regionFactor_ = factor; }
     double getRegionFactor() const { return regionFactor_; }
-    /// \brief Failed extensions (tau) after which a composite edge is forbidden.
-    void setMaxSampleFails(unsigned int fails) { maxSampleFails_ = fails; }
-    unsigned int getMaxSampleFails() const { return maxSampleFails_; }
+    /// \brief Failed extensions towards a region (tau) after which its composite edge is forbidden.
+    void setMaxFailures(unsigned int failures) { maxFailures_ = failures; }
+    unsigned int getMaxFailures() const { return maxFailures_; }
     /// \brief Failed edges from one composite vertex before it is forbidden and growth backtracks.
     void setMaxEdges(unsigned int edges) { maxEdges_ = edges; }
     unsigned int getMaxEdges() const { return maxEdges_; }
-    /// \brief Intermediate spacing / mean robot diameter.
-    void setIntermediateFactor(double factor) { intermediateFactor_ = factor; }
-    double getIntermediateFactor() const { return intermediateFactor_; }
-    /// \brief "CBS" or "PBS".
+    /// \brief Arc length (metres) between a region's consecutive stops on its edge; 0 means the mean
+    /// robot diameter.
+    void setIntermediateSpacing(double spacing) { intermediateSpacing_ = spacing; }
+    double getIntermediateSpacing() const { return intermediateSpacing_; }
+    /// \brief "CBS" or "PBS" (case-insensitive); the other one is the fallback.
     void setMapf(const std::string& mapf);
     std::string getMapf() const { return mapf_; }
+    /// \brief What the MAPF solver minimises on the roadmap: "makespan" or "soc" (sum of costs).
+    void setMapfObjective(const std::string& objective);
+    std::string getMapfObjective() const;
     /// \brief Probability of sampling the goal.
     void setGoalBias(double bias) { goalBias_ = bias; }
     double getGoalBias() const { return goalBias_; }
-    /// \brief Roadmap vertex spacing / largest robot diameter.
-    void setRoadmapSpacing(double factor) { roadmapSpacing_ = factor; }
+    /// \brief Roadmap vertex spacing along skeleton edges (metres); 0 means 1.5 x the largest robot
+    /// diameter.
+    void setRoadmapSpacing(double spacing) { roadmapSpacing_ = spacing; }
     double getRoadmapSpacing() const { return roadmapSpacing_; }
     /// \brief Low-level expansion budget of one MAPF call, in thousands per robot (deterministic).
     void setMapfBudget(unsigned int kiloExpansions) { mapfBudget_ = kiloExpansions; }
@@ -111,11 +149,13 @@ public:
     /// \brief Probability that a robot already inside its ball is moved to the ball centre.
     void setCentreBias(double bias) { centreBias_ = bias; }
     double getCentreBias() const { return centreBias_; }
-    /// \brief Whether region-guided robots blocked by an obstacle detour via a visible roadmap vertex.
+    /// \brief Whether region-guided robots blocked by an obstacle detour via a visible roadmap vertex
+    /// (needs the collision checker).
     void setDetour(bool detour) { detour_ = detour; }
     bool getDetour() const { return detour_; }
-    /// \brief Whether the solution is shortened (OMPL's reduceVertices and shortcutPath) before it is
-    /// returned.
+    /// \brief Whether the solution is shortened before it is returned: random shortcuts between points
+    /// of two path segments, drawn from the planner's own RNG (so the seed fixes the result; OMPL's
+    /// PathSimplifier seeds its own generator), each checked with the motion validator.
     void setShortcut(bool shortcut) { shortcut_ = shortcut; }
     bool getShortcut() const { return shortcut_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
@@ -126,6 +166,10 @@ public:
     const std::shared_ptr<const SkeletonRoadmap>& roadmap() const { return roadmap_; }
     /// \brief The composite skeleton (after the first solve()).
     const CompositeSkeleton* compositeSkeleton() const { return composite_.get(); }
+    /// \brief The skeleton that guides the planner.
+    const skeleton::Skeleton& guideSkeleton() const { return *skeleton_; }
+    /// \brief The checker of the per-robot motion filter (null when there is none).
+    const CollisionCheckerPtr& collisionChecker() const { return checker_; }
 
     // Statistics of the current run (since clear()).
     std::uint64_t iterations() const { return iterations_; }
@@ -151,7 +195,16 @@ private:
         Goal,   ///< from the goal roadmap vertices to the goal configuration
         Done    ///< guidance used up: goal-biased sampling
     };
+    /// What one iteration samples.
+    enum class Mode
+    {
+        Explore,  ///< the whole space
+        Goal,     ///< the goal
+        Region    ///< every robot in its region ball
+    };
 
+    void checkArguments();
+    void declareParameters();
     void freeMemory();
     bool initGuidance(const ompl::base::PlannerTerminationCondition& ptc);
     void startPhase(Phase phase);
@@ -182,6 +235,27 @@ private:
                            ompl::base::GoalSampleableRegion& goal, Motion*& startSide, Motion*& goalSide);
     /// Largest per-robot travel (metres, a rotation counts by its arc at the bounding radius).
     double longestTravel(const ompl::base::State* a, const ompl::base::State* b) const;
+    /// Warns when roadmap vertices are invalid for the space information's validity checker (skeleton
+    /// and checker describe different worlds).
+    void checkRoadmapAgainstValidity() const;
+
+    // The steps of one solve() iteration.
+    bool guided() const { return region_ && phase_ != Phase::None && phase_ != Phase::Done; }
+    Mode chooseMode();
+    void sampleTarget(Mode mode, const ompl::base::GoalSampleableRegion& goal, ompl::base::State* target);
+    /// Robots whose move would be pointless keep \a nearest's pose in \a target: those already inside
+    /// their ball (region sampling), and the rotation of rotation-invariant robots.
+    void keepSettledRobots(Mode mode, const ompl::base::State* nearest, ompl::base::State* target);
+    /// \a target, or the point of the way there (in \a scratch) where the farthest robot has moved range.
+    ompl::base::State* limitToRange(const ompl::base::State* from, ompl::base::State* target,
+                                    ompl::base::State* scratch) const;
+    /// Adds the motion from \a nearest to \a target to the tree when it is valid (after the filter).
+    Motion* extend(Motion* nearest, ompl::base::State* target, Mode mode);
+    /// Books the extension's outcome on the region and moves guidance on.
+    void updateRegion(Mode mode, const Motion* added, const ompl::base::PlannerTerminationCondition& ptc);
+    /// Adds the path to \a solution (joined to the goal tree at \a goalSide, if any; shortened when
+    /// shortcut is on) to the problem definition.
+    ompl::base::PlannerStatus reportSolution(Motion* solution, Motion* goalSide);
 
     Eigen::Vector3d position(const ompl::base::State* state, std::size_t robot) const;
     void setPosition(ompl::base::State* state, std::size_t robot, const Eigen::Vector3d& p) const;
@@ -216,12 +290,13 @@ private:
     double range_{4.0};
     double explore_{0.05};
     double regionFactor_{2.0};
-    unsigned int maxSampleFails_{20};
+    unsigned int maxFailures_{20};
     unsigned int maxEdges_{10};
-    double intermediateFactor_{1.0};
+    double intermediateSpacing_{0.0};
     std::string mapf_{"CBS"};
+    mapf::Objective mapfObjective_{mapf::Objective::Makespan};
     double goalBias_{0.05};
-    double roadmapSpacing_{1.5};
+    double roadmapSpacing_{0.0};
     unsigned int mapfBudget_{10};
     double mapfTime_{5.0};
     bool shareWidth_{false};
@@ -251,6 +326,8 @@ private:
     Motion* lastGoalMotion_{nullptr};
     /// The goal-tree node joined to lastGoalMotion_ (nullptr when the start tree reached the goal).
     Motion* lastGoalSide_{nullptr};
+    /// The path returned for lastGoalMotion_ (a repeated solve() returns it again).
+    std::shared_ptr<ompl::geometric::PathGeometric> solutionPath_;
 
     std::atomic<std::uint64_t> iterations_{0};
     std::atomic<std::uint64_t> edgesTraversed_{0};

@@ -53,6 +53,8 @@ public:
     /// \brief "CBS" or "PBS" (case-insensitive); throws std::invalid_argument otherwise.
     void setSolver(const std::string& solver);
     const std::string& solverName() const { return solverName_; }
+    /// \brief What MAPF minimises (default makespan).
+    void setObjective(mapf::Objective objective) { objective_ = objective; }
     /// \brief Failed outgoing edges a vertex may have before it is forbidden and growth backtracks.
     void setMaxEdges(unsigned int maxEdges) { maxEdges_ = maxEdges; }
     /// \brief Low-level expansion budget of one call of the selected solver (a deterministic limit); when it
@@ -129,6 +131,7 @@ private:
     std::shared_ptr<const SkeletonRoadmap> roadmap_;
     std::vector<double> radii_;
     std::string solverName_;
+    mapf::Objective objective_{mapf::Objective::Makespan};
     unsigned int maxEdges_{10};
     std::uint64_t budget_{500000};
     double timeLimit_{10.0};

@@ -14,6 +14,7 @@
 #include "ompl_cdr/planners/DynamicRegions.h"
 #include "ompl_cdr/skeleton/QuerySkeleton.h"
 #include "ompl_cdr/skeleton/Skeleton.h"
+#include "ompl_cdr/skeleton/Workspace.h"
 
 namespace ompl_cdr
 {
@@ -34,18 +35,33 @@ class MultiRobotProblem;
 ///
 /// Works on a plain SE2StateSpace / SE3StateSpace or on a compound space with exactly one SE2/SE3
 /// subspace (e.g. the one-robot MultiRobotSpace); the skeleton is in the same frame as the positions.
+/// Parameters share CDRRRT's names and units (table in docs/cdrrrt.md).
+///
+/// @anchor gDRRRT
+/// @par External documentation
+/// J. Denny, R. Sandström, A. Bregger and N. M. Amato, Dynamic Region-biased Rapidly-exploring Random
+/// Trees, in Algorithmic Foundations of Robotics XII (WAFR 2016), Springer, 2020.
+/// @par
+/// C. McBeth, J. Motes, D. Uwacu, M. Morales and N. M. Amato, Scalable Multi-robot Motion Planning for
+/// Congested Environments With Topological Guidance (Algorithms 1 and 2 restate DR-RRT).
 class DRRRT : public ompl::base::Planner
 {
 public:
     /// \brief A planner on \a si guided by \a skeleton for a robot whose bounding ball has \a robotRadius.
-    /// Throws std::invalid_argument for an unsupported space, a null skeleton or a non-positive radius.
+    /// Throws ompl::Exception naming the argument for an unsupported space, a null skeleton, a skeleton
+    /// of another dimension or a radius that is not positive and finite.
     DRRRT(const ompl::base::SpaceInformationPtr& si, std::shared_ptr<const skeleton::Skeleton> skeleton,
+          double robotRadius);
+    /// \brief A planner for a robot of bounding radius \a robotRadius in \a workspace (the obstacles the
+    /// validity checker also sees): builds the workspace skeleton pruned to the robot's diameter and
+    /// attaches start and goal only to skeleton points the robot reaches in a straight line.
+    DRRRT(const ompl::base::SpaceInformationPtr& si, const skeleton::Workspace& workspace,
           double robotRadius);
     ~DRRRT() override;
 
     /// \brief A DR-RRT for a one-robot problem of the foundation: its space information, the workspace
     /// skeleton of its scenario (pruned to the robot's diameter), its robot's bounding radius and the
-    /// problem's range. Throws std::invalid_argument unless the problem has exactly one robot.
+    /// problem's range. Throws ompl::Exception unless the problem has exactly one robot.
     static ompl::base::PlannerPtr forProblem(const MultiRobotProblem& problem);
 
     using ompl::base::Planner::solve;
@@ -54,7 +70,8 @@ public:
     void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
-    /// \brief Maximum length of one extension (Delta) in the space's metric; 0 picks OMPL's default.
+    /// \brief Largest distance (metres) the robot moves in one extension (Delta), its rotation angle times
+    /// its radius counted as distance; 0 picks 0.2 x the space's extent (OMPL's RRT default).
     void setRange(double range) { maxDistance_ = range; }
     double getRange() const { return maxDistance_; }
     /// \brief Probability (epsilon) of sampling the whole space instead of a region.
@@ -64,7 +81,7 @@ public:
     /// nodes whose robot lies wholly inside it).
     void setRegionFactor(double factor) { regionFactor_ = factor; }
     double getRegionFactor() const { return regionFactor_; }
-    /// \brief A region is deleted once its failed extensions exceed this (tau).
+    /// \brief Failed extensions towards a region (tau) after which it is deleted.
     void setMaxFailures(unsigned int failures) { maxFailures_ = failures; }
     unsigned int getMaxFailures() const { return maxFailures_; }
     /// \brief Count only a region's failures since it last advanced against max_failures (true), or all
@@ -108,6 +125,11 @@ private:
     };
 
     void setPosition(ompl::base::State* state, const Eigen::Vector3d& p) const;
+    /// Checks the space and skeleton, finds the robot's subspace; throws ompl::Exception.
+    void checkArguments();
+    void declareParameters();
+    /// How far the robot moves from \a a to \a b: position distance + rotation angle x radius.
+    double travel(const ompl::base::State* a, const ompl::base::State* b) const;
     /// Builds the query skeleton from \a start to the goal and opens the start vertex's regions.
     void startQuery(const ompl::base::State* start);
     /// Samples \a state with its position in \a region, preferring a valid state.
@@ -123,6 +145,8 @@ private:
     int dimension_{2};
     /// Index of the SE2/SE3 subspace holding the position, or -1 when the space itself is SE2/SE3.
     int component_{-1};
+    /// The robot's SE2/SE3 space.
+    const ompl::base::StateSpace* body_{nullptr};
     skeleton::Skeleton::VisibilityFn visible_;
 
     double maxDistance_{0.0};

@@ -1,4 +1,4 @@
-#include "ompl_cdr/Scenario.h"
+#include "ompl_cdr/RobotGeometry.h"
 
 #include <cmath>
 

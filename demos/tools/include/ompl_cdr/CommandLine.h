@@ -15,8 +15,10 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// \brief A small strict parser for the executables' `--name value` / `--name=value` / `--flag` options.
-/// Unknown options, missing values, repeated options and stray arguments are errors.
+/// \brief The executables' strict `--name value` / `--name=value` / `--flag` options, parsed by
+/// Boost.Program_options (no abbreviations, no short options but -h). Unknown options, missing or empty
+/// values, repeated options and stray arguments are errors; the getters check numbers and ranges and
+/// name the option in every message.
 class CommandLine
 {
 public:
@@ -72,8 +74,7 @@ private:
     std::string summary_;
     std::vector<std::string> order_;
     std::map<std::string, Spec> specs_;
-    std::map<std::string, std::string> values_;  // the last value of a repeatable option
-    std::map<std::string, std::vector<std::string>> repeatedValues_;
+    std::map<std::string, std::vector<std::string>> values_;  // every value given, in order
     bool help_{false};
 };
 }  // namespace ompl_cdr

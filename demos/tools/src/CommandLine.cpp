@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <sstream>
 
+#include <boost/program_options.hpp>
+
 namespace ompl_cdr
 {
 CommandLine::CommandLine(std::string program, std::string summary)
@@ -42,47 +44,60 @@ const CommandLine::Spec& CommandLine::spec(const std::string& name) const
 
 void CommandLine::parse(int argc, const char* const* argv)
 {
-    for (int i = 1; i < argc; ++i)
+    namespace po = boost::program_options;
+    po::options_description described;
+    described.add_options()("help,h", "");
+    for (const auto& name : order_)
     {
-        std::string arg = argv[i];
-        if (arg == "--help" || arg == "-h")
+        const Spec& s = specs_.at(name);
+        if (s.isFlag)
+            described.add_options()(name.c_str(), "");
+        else if (s.repeatable)
+            described.add_options()(name.c_str(), po::value<std::vector<std::string>>(), "");
+        else
+            described.add_options()(name.c_str(), po::value<std::string>(), "");
+    }
+    // Stray arguments are collected under a hidden name so the error can name them.
+    const char* const stray = "\x01stray";
+    described.add_options()(stray, po::value<std::vector<std::string>>(), "");
+    po::positional_options_description positional;
+    positional.add(stray, -1);
+    const int style = po::command_line_style::allow_long | po::command_line_style::long_allow_adjacent |
+                      po::command_line_style::long_allow_next | po::command_line_style::allow_short |
+                      po::command_line_style::allow_dash_for_short | po::command_line_style::short_allow_next;
+    po::parsed_options parsed(&described);
+    try
+    {
+        parsed =
+            po::command_line_parser(argc, argv).options(described).positional(positional).style(style).run();
+    }
+    catch (const po::invalid_command_line_syntax& e)
+    {
+        if (e.kind() == po::invalid_syntax::extra_parameter)
+            throw UsageError("option " + e.get_option_name() + " takes no value");
+        throw UsageError(e.what());
+    }
+    catch (const po::error& e)
+    {
+        throw UsageError(e.what());
+    }
+    for (const po::option& option : parsed.options)
+    {
+        if (option.string_key == stray)
+            throw UsageError("unexpected argument '" + option.value.front() + "'");
+        if (option.string_key == "help")
         {
             help_ = true;
             continue;
         }
-        if (arg.rfind("--", 0) != 0 || arg.size() == 2)
-            throw UsageError("unexpected argument '" + arg + "'");
-        std::string name = arg.substr(2);
-        std::optional<std::string> inlineValue;
-        if (const auto eq = name.find('='); eq != std::string::npos)
-        {
-            inlineValue = name.substr(eq + 1);
-            name = name.substr(0, eq);
-        }
-        auto it = specs_.find(name);
-        if (it == specs_.end())
-            throw UsageError("unknown option --" + name);
-        if (values_.count(name) && !it->second.repeatable)
+        const std::string& name = option.string_key;
+        const Spec& s = specs_.at(name);
+        if (values_.count(name) && !s.repeatable)
             throw UsageError("option --" + name + " given twice");
-        if (it->second.isFlag)
-        {
-            if (inlineValue)
-                throw UsageError("option --" + name + " takes no value");
-            values_[name] = "1";
-            continue;
-        }
-        if (inlineValue)
-            values_[name] = *inlineValue;
-        else
-        {
-            if (i + 1 >= argc)
-                throw UsageError("option --" + name + " needs a value (" + it->second.valueName + ")");
-            values_[name] = argv[++i];
-        }
-        if (values_[name].empty())
+        const std::string value = s.isFlag ? "1" : option.value.front();
+        if (value.empty())
             throw UsageError("option --" + name + " needs a non-empty value");
-        if (it->second.repeatable)
-            repeatedValues_[name].push_back(values_[name]);
+        values_[name].push_back(value);
     }
     if (help_)
         return;
@@ -137,7 +152,7 @@ std::string CommandLine::get(const std::string& name) const
 {
     auto it = values_.find(name);
     if (it != values_.end())
-        return it->second;
+        return it->second.back();
     const Spec& s = spec(name);
     if (!s.defaultValue)
         throw UsageError("missing option --" + name);
@@ -183,8 +198,8 @@ std::vector<std::string> CommandLine::getAll(const std::string& name) const
 {
     if (!spec(name).repeatable)
         throw std::logic_error("CommandLine: --" + name + " is not repeatable");
-    auto it = repeatedValues_.find(name);
-    return it == repeatedValues_.end() ? std::vector<std::string>{} : it->second;
+    auto it = values_.find(name);
+    return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
 std::vector<long long> CommandLine::getIntList(const std::string& name, long long lo, long long hi) const
