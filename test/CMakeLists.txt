@@ -48,3 +48,10 @@ if(Python3_Interpreter_FOUND)
     set_tests_properties(viewer_headless_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
   endforeach()
 endif()
+
+# cdr_plan --dump-scenario end to end: the dumped scenario plans to the same plan file.
+add_test(NAME cli_dump_scenario_roundtrip
+         COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/bin -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/track.yaml
+                 -DROBOTS=6 -DWORK=${PROJECT_BINARY_DIR}/dump-roundtrip
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_scenario_roundtrip.cmake)
+set_tests_properties(cli_dump_scenario_roundtrip PROPERTIES TIMEOUT 120)
