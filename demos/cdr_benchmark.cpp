@@ -8,6 +8,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <algorithm>
 #include <cctype>
+#include <chrono>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -16,8 +17,10 @@
 #include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/LowerBound.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/ScenarioLoader.h"
 
 using namespace ompl_cdr;
@@ -54,6 +57,9 @@ int main(int argc, char** argv)
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters, set on every listed planner that declares them (e.g. mapf=PBS)");
     cli.addFlag("simplify", "let Benchmark simplify each solution (makespan is then the simplified one's)");
+    cli.addFlag("retime",
+                "retime every solution along its temporal plan graph (column retime_time; makespan and soc "
+                "are then the retimed plan's, lockstep_makespan the path's)");
     cli.addFlag("json", "print a one-line JSON summary as the last line of stdout");
     cli.addFlag("verbose", "show OMPL's informational messages");
 
@@ -136,19 +142,36 @@ int main(int argc, char** argv)
     for (const auto& planner : made)
         benchmark.addPlanner(planner);
 
+    const LowerBound bound = LowerBound::compute(scenario);
+    const bool retime = cli.flag("retime");
+    const Retimer retimer = Retimer::forProblem(*problem);
+    if (retime)
+        benchmark.addExperimentParameter("retime", "BOOLEAN", "1");
     unsigned int validated = 0, solvedRuns = 0;
     tools::ProgressLine progress("cdr_benchmark", runs * static_cast<unsigned int>(planners.size()), "runs");
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
             bool valid = false;
+            run["makespan_lb REAL"] = JsonObject::number(bound.makespan);
+            run["soc_lb REAL"] = JsonObject::number(bound.sumOfCosts);
             const auto& pdef = planner->getProblemDefinition();
             if (pdef->hasExactSolution())
             {
                 ++solvedRuns;
                 const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
-                const Plan plan = problem->makePlan(*path);
+                Plan plan = problem->makePlan(*path);
+                run["lockstep_makespan REAL"] = JsonObject::number(plan.makespan);
+                if (retime)
+                {
+                    const auto begin = std::chrono::steady_clock::now();
+                    if (auto retimed = retimer.retime(plan))
+                        plan = std::move(*retimed);
+                    run["retime_time REAL"] = JsonObject::number(
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());
+                }
                 run["makespan REAL"] = JsonObject::number(plan.makespan);
+                run["soc REAL"] = JsonObject::number(plan.sumOfCosts());
                 const auto violation = problem->validator().firstViolation(plan);
                 valid = !violation;
                 if (violation)

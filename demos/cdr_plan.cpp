@@ -3,6 +3,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -11,10 +12,12 @@
 #include "ViewerSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/LowerBound.h"
 #include "ompl_cdr/PlanIO.h"
 #include "ompl_cdr/PlanSvg.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/ScenarioWriter.h"
 
@@ -55,13 +58,18 @@ int main(int argc, char** argv)
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters (OMPL's declared ones, e.g. CDRRRT mapf=PBS,explore=0.1)");
     cli.addFlag("simplify", "shortcut the solution path (OMPL's PathSimplifier) before timing it");
+    cli.addFlag("retime",
+                "retime the solution along its temporal plan graph (robots move asynchronously; the plan "
+                "file gets the precedences); CDRRRT does it itself unless --param retime=0");
+    cli.addOption("lb-time", "SECONDS", "time limit of the makespan lower bound (then straight lines)",
+                  "0.5");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     cli.addFlag("verbose", "show OMPL's informational messages");
     cli.addFlag("debug", "show OMPL's debug messages too (the planners' MAPF calls and failed regions)");
 
     ProblemOptions options;
     std::string scenarioFile, plannerName;
-    double timeLimit = 0.0;
+    double timeLimit = 0.0, lowerBoundTime = 0.5;
     long long seed = 1;
     try
     {
@@ -78,6 +86,7 @@ int main(int argc, char** argv)
             throw UsageError("option --planner: unknown planner '" + plannerName +
                              "' (known: " + tools::plannerList() + ")");
         timeLimit = cli.getDouble("time", 0.0, 1e7);
+        lowerBoundTime = cli.getDouble("lb-time", 0.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
     }
@@ -122,7 +131,8 @@ int main(int argc, char** argv)
         .add("robots", problem->robotCount());
     out.add("planner", plannerName).add("seed", seed).add("time_limit_s", timeLimit);
     bool solved = false, valid = false;
-    std::optional<double> makespan;
+    std::optional<double> makespan, rawMakespan, retimeTime;
+    std::size_t precedences = 0;
     std::optional<std::string> violation;
     std::optional<std::string> error;
     unsigned int graphStates = 0, pathStates = 0;
@@ -160,6 +170,18 @@ int main(int argc, char** argv)
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
             plan = problem->makePlan(path);
+            rawMakespan = plan.makespan;
+            std::string plannerRetimes;
+            if (cli.flag("retime") ||
+                (planner->params().getParam("retime", plannerRetimes) && plannerRetimes == "1"))
+            {
+                const auto begin = std::chrono::steady_clock::now();
+                if (auto retimed = Retimer::forProblem(*problem).retime(plan))
+                    plan = std::move(*retimed);
+                retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                for (const RobotPlan& r : plan.robots)
+                    precedences += r.precedences.size();
+            }
             makespan = plan.makespan;
             const auto v = problem->validator().firstViolation(plan);
             valid = !v;
@@ -219,6 +241,17 @@ int main(int argc, char** argv)
 
     out.add("solved", solved).add("valid", solved && valid).add("planning_time_s", planningTime);
     out.addOptional("makespan_s", makespan).add("states", graphStates).add("path_states", pathStates);
+    out.addOptional("lockstep_makespan_s", rawMakespan).addOptional("retime_time_s", retimeTime);
+    out.add("precedences", static_cast<unsigned long>(precedences));
+    LowerBound::Options boundOptions;
+    boundOptions.timeLimit = lowerBoundTime;
+    const LowerBound bound = LowerBound::compute(scenario, boundOptions);
+    out.add("makespan_lower_bound_s", bound.makespan).add("soc_lower_bound_s", bound.sumOfCosts);
+    if (solved)
+        out.add("soc_s", plan.sumOfCosts());
+    else
+        out.addNull("soc_s");
+    out.add("lower_bound_time_s", bound.seconds);
     out.addOptional("violation", violation)
         .addOptional("plan_file", planFile)
         .addOptional("svg_file", svgFile)

@@ -1,5 +1,7 @@
 #include "ompl_cdr/Plan.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace ompl_cdr
@@ -28,5 +30,55 @@ Plan Plan::fromPath(const Scenario& scenario, const MultiRobotSpace& space, cons
     }
     plan.makespan = t;
     return plan;
+}
+
+Pose RobotPlan::interpolate(const Pose& a, const Pose& b, double s, int dimension)
+{
+    Pose p;
+    p.position = a.position + s * (b.position - a.position);
+    if (dimension == 2)
+    {
+        p.yaw = std::remainder(a.yaw + s * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI);
+        p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
+    }
+    else
+        p.orientation = a.orientation.normalized().slerp(s, b.orientation.normalized());
+    return p;
+}
+
+Pose RobotPlan::poseAt(double t, int dimension) const
+{
+    const auto& w = waypoints;
+    const auto up =
+        std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.time; });
+    if (up == w.begin())
+        return w.front().pose;
+    if (up == w.end())
+        return w.back().pose;
+    const Waypoint& a = *(up - 1);
+    const Waypoint& b = *up;
+    const double span = b.time - a.time;
+    return interpolate(a.pose, b.pose, span > 0.0 ? (t - a.time) / span : 1.0, dimension);
+}
+
+double Plan::arrivalTime(std::size_t robot) const
+{
+    const auto& w = robots.at(robot).waypoints;
+    if (w.empty())
+        return 0.0;
+    const Pose& last = w.back().pose;
+    std::size_t k = w.size() - 1;
+    while (k > 0 && w[k - 1].pose.position == last.position && w[k - 1].pose.yaw == last.yaw &&
+           w[k - 1].pose.orientation.coeffs() == last.orientation.coeffs())
+        --k;
+    return w[k].time;
+}
+
+double Plan::sumOfCosts() const
+{
+    double total = 0.0;
+    for (std::size_t i = 0; i < robots.size(); ++i)
+        total += arrivalTime(i);
+    return total;
 }
 }  // namespace ompl_cdr

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -76,6 +77,47 @@ std::string quoted(const std::string& text)
     }
     return out + "\"";
 }
+
+std::size_t index(const std::string& source, const YAML::Node& node, const std::string& key,
+                  std::size_t limit)
+{
+    const double v = number(source, node, key);
+    if (v < 0.0 || v != std::floor(v) || v >= static_cast<double>(limit))
+        fail(source, node, key, "expected a waypoint index below " + std::to_string(limit));
+    return static_cast<std::size_t>(v);
+}
+
+/// The optional `after` lists, once every robot's waypoints are known.
+void readPrecedences(const std::string& source, const YAML::Node& robots, Plan& plan)
+{
+    std::map<std::string, std::size_t> byName;
+    for (std::size_t i = 0; i < plan.robots.size(); ++i)
+        byName[plan.robots[i].name] = i;
+    for (std::size_t i = 0; i < plan.robots.size(); ++i)
+    {
+        const YAML::Node after = robots[i]["after"];
+        if (!after)
+            continue;
+        const std::string ctx = "robots[" + std::to_string(i) + "].after";
+        if (!after.IsSequence())
+            fail(source, after, ctx, "expected a list of [waypoint, robot, reached]");
+        for (std::size_t k = 0; k < after.size(); ++k)
+        {
+            const YAML::Node e = after[k];
+            const std::string key = ctx + "[" + std::to_string(k) + "]";
+            if (!e.IsSequence() || e.size() != 3 || !e[1].IsScalar())
+                fail(source, e, key, "expected [waypoint, robot, reached]");
+            Precedence p;
+            p.waypoint = index(source, e[0], key, plan.robots[i].waypoints.size());
+            const auto other = byName.find(e[1].Scalar());
+            if (other == byName.end() || other->second == i)
+                fail(source, e[1], key, "'" + e[1].Scalar() + "' is not another robot of the plan");
+            p.robot = other->second;
+            p.reached = index(source, e[2], key, plan.robots[p.robot].waypoints.size());
+            plan.robots[i].precedences.push_back(p);
+        }
+    }
+}
 }  // namespace
 
 void writePlan(const Plan& plan, std::ostream& out)
@@ -106,6 +148,13 @@ void writePlan(const Plan& plan, std::ostream& out)
             }
             out << "]\n";
         }
+        if (r.precedences.empty())
+            continue;
+        out << "    after:  # [waypoint, robot, reached]: leaves waypoint once robot has reached its "
+               "waypoint reached\n";
+        for (const Precedence& p : r.precedences)
+            out << "      - [" << p.waypoint << ", " << quoted(plan.robots.at(p.robot).name) << ", "
+                << p.reached << "]\n";
     }
 }
 
@@ -168,7 +217,7 @@ Plan parsePlan(const std::string& text, const std::string& source)
         const std::string ctx = "robots[" + std::to_string(i) + "].";
         if (!r.IsMap())
             fail(source, r, "robots[" + std::to_string(i) + "]", "expected a map");
-        rejectUnknown(source, r, {"name", "waypoints"}, ctx);
+        rejectUnknown(source, r, {"name", "waypoints", "after"}, ctx);
         RobotPlan robot;
         const YAML::Node name = required(source, r, "name");
         if (!name.IsScalar() || name.Scalar().empty())
@@ -210,6 +259,7 @@ Plan parsePlan(const std::string& text, const std::string& source)
         }
         plan.robots.push_back(std::move(robot));
     }
+    readPrecedences(source, robots, plan);
     return plan;
 }
 

@@ -17,12 +17,33 @@ struct Waypoint
     Pose pose;
 };
 
+/// \brief An execution constraint: the robot leaves its waypoint \a waypoint only once robot \a robot (index
+/// in Plan::robots) has reached its waypoint \a reached.
+struct Precedence
+{
+    std::size_t waypoint{0};
+    std::size_t robot{0};
+    std::size_t reached{0};
+    bool operator==(const Precedence& o) const
+    {
+        return waypoint == o.waypoint && robot == o.robot && reached == o.reached;
+    }
+};
+
 /// \brief One robot's timed trajectory: between consecutive waypoints the robot moves linearly in position
 /// and along the shortest rotation; after its last waypoint it stays put.
 struct RobotPlan
 {
     std::string name;
     std::vector<Waypoint> waypoints;
+    /// Empty for a plan without a temporal plan graph; else every execution that honours these (with any
+    /// delays) is as collision-free as the plan (TemporalPlanGraph).
+    std::vector<Precedence> precedences{};
+
+    /// \brief The pose at time \a t (the first pose before 0, the last after the last waypoint).
+    Pose poseAt(double t, int dimension) const;
+    /// \brief The pose a fraction \a s of the way from \a a to \a b: linear in position, shortest rotation.
+    static Pose interpolate(const Pose& a, const Pose& b, double s, int dimension);
 };
 
 /// \brief A timed multi-robot plan: one trajectory per robot, in the scenario's robot order.
@@ -32,6 +53,11 @@ struct Plan
     int dimension{2};
     std::vector<RobotPlan> robots;
     double makespan{0.0};  ///< time at which the last robot arrives
+
+    /// \brief Time from which robot \a robot stays at its final pose (the last time it arrives there).
+    double arrivalTime(std::size_t robot) const;
+    /// \brief Sum over robots of arrivalTime(): the plan's sum of costs.
+    double sumOfCosts() const;
 
     /// \brief Times a composite path: robots move in lockstep, each segment lasting as long as its slowest
     /// robot needs (MakespanMetric). Every robot gets one waypoint per path state.

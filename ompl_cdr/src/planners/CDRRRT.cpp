@@ -14,6 +14,7 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
 
 namespace ob = ompl::base;
@@ -140,6 +141,7 @@ void CDRRRT::declareParameters()
     declareParam<bool>("share_width", this, &CDRRRT::setShareWidth, &CDRRRT::getShareWidth, "0,1");
     declareParam<bool>("detour", this, &CDRRRT::setDetour, &CDRRRT::getDetour, "0,1");
     declareParam<bool>("shortcut", this, &CDRRRT::setShortcut, &CDRRRT::getShortcut, "0,1");
+    declareParam<bool>("retime", this, &CDRRRT::setRetime, &CDRRRT::getRetime, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("composite edges INTEGER",
@@ -998,6 +1000,8 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide)
             solutionPath_->append(m->state);
         if (shortcut_)
             shortenPath(*solutionPath_);
+        if (retime_)
+            retimePath(*solutionPath_);
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
@@ -1056,6 +1060,18 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     }
     si_->freeState(a);
     si_->freeState(b);
+}
+
+void CDRRRT::retimePath(og::PathGeometric& path) const
+{
+    // The speeds come from the makespan objective; without it there is no timing to improve.
+    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
+    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
+    if (!space || !objective)
+        return;
+    const Retimer retimer(space, objective->metric(), radii_);
+    if (const auto plan = retimer.retime(path))
+        path = retimer.toPath(*plan, si_);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const

@@ -158,6 +158,10 @@ public:
     /// PathSimplifier seeds its own generator), each checked with the motion validator.
     void setShortcut(bool shortcut) { shortcut_ = shortcut; }
     bool getShortcut() const { return shortcut_; }
+    /// \brief Whether the solution is retimed along its temporal plan graph (Retimer: robots move
+    /// asynchronously, each as early as its precedences allow) before it is returned.
+    void setRetime(bool retime) { retime_ = retime; }
+    bool getRetime() const { return retime_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -266,6 +270,8 @@ private:
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
     /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
     void shortenPath(ompl::geometric::PathGeometric& path);
+    /// Retimes \a path (a state at every event time of the retimed plan) if that shortens its makespan.
+    void retimePath(ompl::geometric::PathGeometric& path) const;
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
@@ -303,6 +309,7 @@ private:
     double centreBias_{0.0};
     bool detour_{true};
     bool shortcut_{true};
+    bool retime_{true};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).

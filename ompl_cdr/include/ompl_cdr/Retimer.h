@@ -1,0 +1,49 @@
+#pragma once
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <optional>
+#include <vector>
+
+#include "ompl_cdr/Makespan.h"
+#include "ompl_cdr/MultiRobotSpace.h"
+#include "ompl_cdr/Plan.h"
+#include "ompl_cdr/TemporalPlanGraph.h"
+
+namespace ompl_cdr
+{
+class MultiRobotProblem;
+
+/// \brief Asynchronous retiming of composite solution paths along a temporal plan graph.
+///
+/// A composite path moves the team in lockstep (MakespanMetric). The retimer builds the path's
+/// TemporalPlanGraph and schedules every robot as early as its precedences allow, at its top speed; the
+/// result is a timed plan with precedences, and a composite path with a state at every event time on
+/// which the lockstep timing reproduces that schedule (in each interval every robot either waits or moves
+/// at its top speed), so Benchmark and SimpleSetup keep working with it.
+class Retimer
+{
+public:
+    /// \brief For robots of bounding radii \a radii in \a space, timed by \a metric.
+    Retimer(MultiRobotSpacePtr space, MakespanMetric metric, std::vector<double> radii,
+            TemporalPlanGraph::Options options = {});
+    /// \brief The retimer of \a problem's robots (bounding radii of its collision checker).
+    static Retimer forProblem(const MultiRobotProblem& problem);
+
+    /// \brief The lockstep plan of \a path (as Plan::fromPath, robots named after the subspaces).
+    Plan lockstepPlan(const ompl::geometric::PathGeometric& path) const;
+    /// \brief The retimed plan of \a plan, with precedences; nothing if no graph could be built or the
+    /// schedule would be longer than \a plan.
+    std::optional<Plan> retime(const Plan& plan) const;
+    /// \brief retime(lockstepPlan(path)).
+    std::optional<Plan> retime(const ompl::geometric::PathGeometric& path) const;
+    /// \brief The composite path through every event time of \a plan.
+    ompl::geometric::PathGeometric toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const;
+
+private:
+    MultiRobotSpacePtr space_;
+    MakespanMetric metric_;
+    std::vector<double> radii_;
+    TemporalPlanGraph::Options options_;
+};
+}  // namespace ompl_cdr

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "ompl_cdr/Makespan.h"
+#include "ompl_cdr/Plan.h"
+
+namespace ompl_cdr
+{
+/// \brief A temporal plan graph (after MAPF-POST and the Action Dependency Graph) for a timed plan.
+///
+/// Every robot's motion is cut into pieces: the plan's time axis is cut at every waypoint time of every
+/// robot, each interval into equal slots short enough that simultaneous pieces can be ordered. The pieces
+/// of one robot follow each other; two pieces of different robots whose swept bodies (bounding discs or
+/// balls around their straight moves) come within collision distance get a precedence edge oriented as
+/// in the plan's timing: the earlier one ends before the later one starts. Two such pieces in the same
+/// slot are ordered so that the one waiting stands clear of the other's sweep; an interval where that is
+/// impossible is cut into more slots. Any execution that respects the edges is collision-free, whatever
+/// the delays: at any instant two robots are either on pieces that never come close, or in a pair of poses
+/// that the original plan already had at one time.
+class TemporalPlanGraph
+{
+public:
+    struct Options
+    {
+        double maxStep{0.0};     ///< metres a robot moves per slot at most (<= 0: twice the smallest radius)
+        int refinements{6};      ///< times an interval with an unorderable pair may be cut in two
+        double clearance{1e-4};  ///< metres added to the collision distance (covers the planner's margin)
+    };
+
+    /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
+    /// Nothing if some simultaneous pair stays unorderable after all refinements.
+    static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
+                                                  const MakespanMetric& metric, const Options& options);
+    static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
+                                                  const MakespanMetric& metric)
+    {
+        return build(plan, radii, metric, Options{});
+    }
+
+    /// \brief Every piece as early as the edges allow, each robot at its top speed: a timed plan whose
+    /// robots carry the precedences (RobotPlan::precedences), so it can be executed with delays.
+    Plan schedule() const;
+
+    std::size_t pieceCount() const { return pieces_.size(); }
+    std::size_t edgeCount() const;
+
+private:
+    struct Piece
+    {
+        std::size_t robot{0};
+        std::size_t slot{0};
+        Pose from, to;
+        double duration{0.0};
+        std::size_t interval{0};         ///< the plan interval it came from (pieces of one are collinear)
+        std::vector<std::size_t> after;  ///< pieces of other robots that must end before this starts
+        bool released{false};            ///< some piece of another robot waits for this one's end
+    };
+
+    Plan source_;
+    std::vector<Piece> pieces_;
+    std::vector<std::vector<std::size_t>> byRobot_;  ///< piece indices in order, per robot
+};
+}  // namespace ompl_cdr
