@@ -128,7 +128,7 @@ class Browser:
 
 # ---- the plan file, read here without the library: format in docs/foundation.md ---------------------------
 def read_plan(path):
-    robots, makespan, current = [], None, None
+    robots, makespan, current, in_waypoints = [], None, None, False
     with open(path) as f:
         for line in f:
             m = re.match(r"\s*-\s*name:\s*(.+?)\s*$", line)
@@ -136,8 +136,11 @@ def read_plan(path):
                 current = {"name": m.group(1).strip("'\""), "waypoints": []}
                 robots.append(current)
                 continue
+            key = re.match(r"\s*(\w+):", line)
+            if key:
+                in_waypoints = key.group(1) == "waypoints"  # 'after' lists precedences, not poses
             m = re.match(r"\s*-\s*\[(.*)\]\s*$", line)
-            if m and current is not None:
+            if m and current is not None and in_waypoints:
                 current["waypoints"].append([float(v) for v in m.group(1).split(",")])
                 continue
             m = re.match(r"makespan:\s*(\S+)", line)
