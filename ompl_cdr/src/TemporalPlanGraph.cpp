@@ -13,6 +13,8 @@ using Vec3 = Eigen::Vector3d;
 
 /// Pieces shorter than this (seconds) are no motion.
 constexpr double kMinDuration = 1e-9;
+/// Seconds by which a piece may overlap the next in the plan's timing and still count as before it.
+constexpr double kTimeSlack = 1e-9;
 
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b)
 {
@@ -49,18 +51,6 @@ double segmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec
     return (p0 + s * d1 - (q0 + t * d2)).norm();
 }
 
-/// The plan's time axis: every waypoint time of every robot.
-std::vector<double> eventTimes(const Plan& plan)
-{
-    std::vector<double> times{0.0};
-    for (const RobotPlan& r : plan.robots)
-        for (const Waypoint& w : r.waypoints)
-            times.push_back(w.time);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end()), times.end());
-    return times;
-}
-
 struct CellKey
 {
     long long x, y, z;
@@ -88,13 +78,8 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
     if (!(maxStep > 0.0))
         maxStep = n ? std::max(1e-3, 2.0 * *std::min_element(radii.begin(), radii.end())) : 1.0;
 
-    // Poses of every robot at every event time; between two event times every robot moves straight.
-    const std::vector<double> times = eventTimes(plan);
-    const std::size_t intervals = times.size() - 1;
-    std::vector<std::vector<Pose>> at(n);
-    for (std::size_t i = 0; i < n; ++i)
-        for (double t : times)
-            at[i].push_back(plan.robots[i].poseAt(t, dim));
+    // 1. Each robot's moves: its own segments, collinear runs at one velocity merged, waits left out, cut
+    // into pieces of at most maxStep. A piece keeps the time span it had in the plan.
     auto travel = [&](std::size_t i, const Pose& a, const Pose& b)
     {
         double d = (b.position - a.position).norm();
@@ -102,46 +87,74 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
             d += rotationAngle(a, b, dim) * radii[i];
         return d;
     };
-    std::vector<std::size_t> slots(intervals, 1);
-    std::vector<double> longest(intervals, 0.0);  // the farthest any robot travels in the interval
-    for (std::size_t m = 0; m < intervals; ++m)
+    struct Move
     {
-        for (std::size_t i = 0; i < n; ++i)
-            longest[m] = std::max(longest[m], travel(i, at[i][m], at[i][m + 1]));
-        slots[m] = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(longest[m] / maxStep)));
+        Pose from, to;
+        double t0, t1;
+    };
+    std::vector<std::vector<Move>> moves(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& w = plan.robots[i].waypoints;
+        for (std::size_t k = 0; k + 1 < w.size(); ++k)
+        {
+            if (metric.robotDuration(i, w[k].pose, w[k + 1].pose) <= kMinDuration)
+                continue;
+            auto& list = moves[i];
+            if (!list.empty() && list.back().t1 == w[k].time && !metric.countsRotation(i))
+            {
+                Move& last = list.back();
+                const Vec3 v0 = (last.to.position - last.from.position) / (last.t1 - last.t0);
+                const Vec3 v1 = (w[k + 1].pose.position - w[k].pose.position) / (w[k + 1].time - w[k].time);
+                if ((v1 - v0).norm() <= 1e-9 * std::max(1.0, v0.norm()))
+                {
+                    last.to = w[k + 1].pose;
+                    last.t1 = w[k + 1].time;
+                    continue;
+                }
+            }
+            list.push_back({w[k].pose, w[k + 1].pose, w[k].time, w[k + 1].time});
+        }
     }
-    // A robot that waits for another in the same slot trails it by a slot: where that happens, slots are
-    // cut down to this.
+    // Pieces per move; a move's pieces are cut finer where a pair cannot be ordered or one trails another.
+    std::vector<std::vector<std::size_t>> cuts(n);
+    for (std::size_t i = 0; i < n; ++i)
+        for (const Move& m : moves[i])
+            cuts[i].push_back(std::max<std::size_t>(
+                1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep))));
     const double finest = maxStep / 8.0;
 
     for (int round = 0; round <= options.refinements; ++round)
     {
-        // 1. Pieces, slot by slot (so a robot's pieces come in time order).
         TemporalPlanGraph g;
         g.source_ = plan;
         g.byRobot_.assign(n, {});
-        std::size_t slot = 0;
+        std::vector<std::pair<std::size_t, std::size_t>> origin;  // (robot, move) of every piece
         double step = 0.0;
-        for (std::size_t m = 0; m < intervals; ++m)
-            for (std::size_t k = 0; k < slots[m]; ++k, ++slot)
-                for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < n; ++i)
+            for (std::size_t m = 0; m < moves[i].size(); ++m)
+            {
+                const Move& mv = moves[i][m];
+                const std::size_t parts = cuts[i][m];
+                for (std::size_t k = 0; k < parts; ++k)
                 {
-                    const double s0 = static_cast<double>(k) / slots[m],
-                                 s1 = static_cast<double>(k + 1) / slots[m];
+                    const double s0 = static_cast<double>(k) / parts, s1 = static_cast<double>(k + 1) / parts;
                     Piece p;
                     p.robot = i;
-                    p.slot = slot;
                     p.interval = m;
-                    p.from = RobotPlan::interpolate(at[i][m], at[i][m + 1], s0, dim);
-                    p.to = k + 1 == slots[m] ? at[i][m + 1]
-                                             : RobotPlan::interpolate(at[i][m], at[i][m + 1], s1, dim);
+                    p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
+                    p.t1 = k + 1 == parts ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
+                    p.from = k == 0 ? mv.from : RobotPlan::interpolate(mv.from, mv.to, s0, dim);
+                    p.to = k + 1 == parts ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim);
                     p.duration = metric.robotDuration(i, p.from, p.to);
                     if (p.duration <= kMinDuration)
                         continue;
                     step = std::max(step, (p.to.position - p.from.position).norm());
                     g.byRobot_[i].push_back(g.pieces_.size());
                     g.pieces_.push_back(std::move(p));
+                    origin.push_back({i, m});
                 }
+            }
 
         // 2. Conflicting pairs from a spatial hash of the pieces' midpoints: two sweeps within collision
         // distance have midpoints within one cell of each other.
@@ -156,7 +169,7 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
         };
         for (std::size_t p = 0; p < g.pieces_.size(); ++p)
             grid[keyOf(g.pieces_[p])].push_back(p);
-        std::vector<char> refine(intervals, 0);
+        std::vector<char> refine(g.pieces_.size(), 0);
         bool unorderable = false, refinable = false;
         const int zr = dim == 3 ? 1 : 0;
         for (std::size_t p = 0; p < g.pieces_.size(); ++p)
@@ -179,18 +192,23 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                             if (segmentDistance(a.from.position, a.to.position, b.from.position,
                                                 b.to.position) >= reach)
                                 continue;
-                            if (a.slot != b.slot)
+                            if (a.t1 <= b.t0 + kTimeSlack)
                             {
-                                // q was made later, so its slot is later: it waits for p.
                                 b.after.push_back(p);
                                 continue;
                             }
-                            // Same slot: one waits where it stands while the other moves.
+                            if (b.t1 <= a.t0 + kTimeSlack)
+                            {
+                                a.after.push_back(q);
+                                continue;
+                            }
+                            // They overlapped in time: one waits where it stands while the other moves.
                             auto clear = [&](const Piece& mover, const Pose& stand) {
                                 return pointSegmentDistance(stand.position, mover.from.position,
                                                             mover.to.position) >= reach;
                             };
-                            const bool coarse = longest[a.interval] / slots[a.interval] > finest;
+                            const bool coarse = std::max(travel(a.robot, a.from, a.to),
+                                                         travel(b.robot, b.from, b.to)) > finest;
                             bool ordered = true;
                             if (clear(a, b.from) && clear(b, a.to))
                                 b.after.push_back(p);
@@ -201,7 +219,7 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                             unorderable = unorderable || !ordered;
                             if (coarse || !ordered)
                             {
-                                refine[a.interval] = 1;
+                                refine[p] = refine[q] = 1;
                                 refinable = true;
                             }
                         }
@@ -211,9 +229,17 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
         {
             if (round == options.refinements)
                 return std::nullopt;
-            for (std::size_t m = 0; m < intervals; ++m)
-                if (refine[m])
-                    slots[m] *= 2;
+            // A move with a piece to refine is cut twice as fine.
+            std::vector<std::vector<char>> finer(n);
+            for (std::size_t i = 0; i < n; ++i)
+                finer[i].assign(moves[i].size(), 0);
+            for (std::size_t p = 0; p < g.pieces_.size(); ++p)
+                if (refine[p])
+                    finer[origin[p].first][origin[p].second] = 1;
+            for (std::size_t i = 0; i < n; ++i)
+                for (std::size_t m = 0; m < moves[i].size(); ++m)
+                    if (finer[i][m])
+                        cuts[i][m] *= 2;
             continue;
         }
 
@@ -289,7 +315,7 @@ Plan TemporalPlanGraph::schedule() const
     if (done != count)
         throw std::logic_error("TemporalPlanGraph: the precedence edges form a cycle");
 
-    // Waypoints: pieces of one plan interval run back to back merge, unless a precedence starts or ends
+    // Waypoints: pieces of one move run back to back merge, unless a precedence starts or ends
     // between them.
     Plan out;
     out.scenario = source_.scenario;

@@ -10,22 +10,22 @@ namespace ompl_cdr
 {
 /// \brief A temporal plan graph (after MAPF-POST and the Action Dependency Graph) for a timed plan.
 ///
-/// Every robot's motion is cut into pieces: the plan's time axis is cut at every waypoint time of every
-/// robot, each interval into equal slots short enough that simultaneous pieces can be ordered. The pieces
-/// of one robot follow each other; two pieces of different robots whose swept bodies (bounding discs or
-/// balls around their straight moves) come within collision distance get a precedence edge oriented as
-/// in the plan's timing: the earlier one ends before the later one starts. Two such pieces in the same
-/// slot are ordered so that the one waiting stands clear of the other's sweep; an interval where that is
-/// impossible is cut into more slots. Any execution that respects the edges is collision-free, whatever
-/// the delays: at any instant two robots are either on pieces that never come close, or in a pair of poses
-/// that the original plan already had at one time.
+/// Every robot's own straight moves (waits left out, collinear runs at one velocity merged) are cut into
+/// pieces of at most maxStep, each keeping the time span it had in the plan. The pieces of one robot follow
+/// each other; two pieces of different robots whose swept bodies (bounding discs or balls around their
+/// straight moves) come within collision distance get a precedence edge oriented as in the plan's timing:
+/// the earlier one ends before the later one starts. Two such pieces that overlapped in time are ordered so
+/// that the one waiting stands clear of the other's sweep; where that is impossible, or where one would
+/// trail the other by a long piece, both moves are cut finer. Any execution that respects the edges is
+/// collision-free, whatever the delays: at any instant two robots are either on pieces that never come close,
+/// or in a pair of poses that the original plan already had at one time.
 class TemporalPlanGraph
 {
 public:
     struct Options
     {
-        double maxStep{0.0};     ///< metres a robot moves per slot at most (<= 0: twice the smallest radius)
-        int refinements{6};      ///< times an interval with an unorderable pair may be cut in two
+        double maxStep{0.0};     ///< metres a robot moves per piece at most (<= 0: twice the smallest radius)
+        int refinements{6};      ///< times a move with an unorderable pair may be cut in two
         double clearance{1e-4};  ///< metres added to the collision distance (covers the planner's margin)
     };
 
@@ -50,7 +50,7 @@ private:
     struct Piece
     {
         std::size_t robot{0};
-        std::size_t slot{0};
+        double t0{0.0}, t1{0.0};  ///< when the plan had it move
         Pose from, to;
         double duration{0.0};
         std::size_t interval{0};         ///< the plan interval it came from (pieces of one are collinear)
