@@ -11,6 +11,7 @@ endif()
 
 option(OMPL_CDR_WITH_CGAL "Build the 3D mean-curvature skeleton (links CGAL, GPL-3)" ON)
 option(BUILD_TESTING "Build the GoogleTest suite" ON)
+option(OMPL_CDR_FUZZ "Build the libFuzzer targets of test/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -39,6 +40,9 @@ add_subdirectory(demos)
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(OMPL_CDR_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 
 # ---- install and package export --------------------------------------------------------------------

@@ -1,6 +1,8 @@
 // Pieces the planning executables share: planner names and the bad-input report for problem building.
 #pragma once
 
+#include <chrono>
+#include <functional>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
@@ -15,6 +17,7 @@
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Scenario.h"
 #include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/skeleton/Termination.h"
 
 namespace ompl_cdr::tools
 {
@@ -109,6 +112,19 @@ inline void addProblemOptions(CommandLine& cli)
     cli.addOption("range", "R", "RRT-family extension range in the composite metric (<= 0: OMPL default)",
                   "4");
     cli.addOption("angular-speed", "RAD/S", "turn rate for robots whose rotation matters", "1");
+}
+
+/// \brief Seconds since \a start.
+inline double secondsSince(std::chrono::steady_clock::time_point start)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// \brief True once \a seconds have passed since \a start: the tools' time limit for the stages before
+/// planning (the skeleton), so that a tool returns within --time + 1 s whatever the input.
+inline std::function<bool()> deadline(std::chrono::steady_clock::time_point start, double seconds)
+{
+    return [start, seconds] { return secondsSince(start) > seconds; };
 }
 
 /// \brief Reads the options of addProblemOptions() (throws UsageError on bad values).

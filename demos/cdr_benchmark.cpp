@@ -87,6 +87,8 @@ int main(int argc, char** argv)
         memory = cli.getDouble("memory", 1.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
+        // Building the planners (the skeleton) gets one run's time limit.
+        options.stopPreparation = tools::deadline(std::chrono::steady_clock::now(), timeLimit);
     }
     catch (const UsageError& e)
     {
@@ -124,8 +126,20 @@ int main(int argc, char** argv)
     benchmark.addExperimentParameter("resolution", "REAL", JsonObject::number(options.resolution));
     benchmark.addExperimentParameter("range", "REAL", JsonObject::number(options.range));
     std::vector<ompl::base::PlannerPtr> made;
-    for (const auto& p : planners)
-        made.push_back(PlannerFactory::instance().create(p, *problem));
+    try
+    {
+        for (const auto& p : planners)
+            made.push_back(PlannerFactory::instance().create(p, *problem));
+    }
+    catch (const skeleton::SkeletonTerminated& e)
+    {
+        std::cerr << "cdr_benchmark: " << e.what() << " (--time " << timeLimit << ")\n";
+        return 1;
+    }
+    catch (const std::exception&)
+    {
+        return tools::reportBadProblem("cdr_benchmark", scenarioFile);
+    }
     if (cli.has("param"))
     {
         try

@@ -67,6 +67,7 @@ int main(int argc, char** argv)
     cli.addFlag("verbose", "show OMPL's informational messages");
     cli.addFlag("debug", "show OMPL's debug messages too (the planners' MAPF calls and failed regions)");
 
+    const auto toolStart = std::chrono::steady_clock::now();
     ProblemOptions options;
     std::string scenarioFile, plannerName;
     double timeLimit = 0.0, lowerBoundTime = 0.5;
@@ -89,6 +90,7 @@ int main(int argc, char** argv)
         lowerBoundTime = cli.getDouble("lb-time", 0.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
+        options.stopPreparation = tools::deadline(toolStart, timeLimit);
     }
     catch (const UsageError& e)
     {
@@ -157,7 +159,8 @@ int main(int argc, char** argv)
             }
         }
         ss.setPlanner(planner);
-        ss.solve(timeLimit);
+        // The skeleton was built within the limit too: planning gets what is left of it.
+        ss.solve(std::max(0.0, timeLimit - tools::secondsSince(toolStart)));
         planningTime = ss.getLastPlanComputationTime();
         solved = ss.haveExactSolutionPath();
         ompl::base::PlannerData data(problem->spaceInformation());

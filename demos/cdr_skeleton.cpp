@@ -48,7 +48,7 @@ int main(int argc, char** argv)
     CommandLine cli("cdr_skeleton",
                     "Computes the workspace skeleton of a scenario (2D medial axis, or 3D mean-curvature "
                     "skeleton in a build with CGAL), or loads the scenario's precomputed skeleton file.\n"
-                    "Exit code: 0 ok, 2 bad input.");
+                    "Exit code: 0 ok, 1 stopped at the time limit, 2 bad input.");
     tools::addScenarioOptions(cli);
     cli.addOption("svg", "FILE", "draw the workspace, the robots and the skeleton coloured by width");
     cli.addOption("out", "FILE", "save the skeleton in the text format of docs/skeleton.md");
@@ -57,6 +57,7 @@ int main(int argc, char** argv)
     cli.addFlag("roadmap",
                 "report, draw and save CDR-RRT's MAPF roadmap for the scenario's robots instead (skeleton "
                 "pruned to the smallest robot diameter, split at starts and goals, waiting vertices)");
+    cli.addOption("time", "SECONDS", "time limit for loading and computing", "60");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
 
     WorkspaceSkeletonOptions options;
@@ -71,6 +72,8 @@ int main(int argc, char** argv)
         tools::checkScenarioOptions(cli);
         options.minWidth = cli.getDouble("min-width", 0.0, 1e6);
         options.usePrecomputed = !cli.flag("compute");
+        options.terminate =
+            tools::deadline(std::chrono::steady_clock::now(), cli.getDouble("time", 0.0, 1e7));
     }
     catch (const UsageError& e)
     {
@@ -96,6 +99,11 @@ int main(int argc, char** argv)
     {
         std::cerr << "cdr_skeleton: " << e.what() << "\n";
         return 2;
+    }
+    catch (const skeleton::SkeletonTerminated& e)
+    {
+        std::cerr << "cdr_skeleton: " << scenarioFile << ": " << e.what() << "\n";
+        return 1;
     }
     catch (const std::exception& e)
     {

@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages ompl_cdr needs. Idempotent and quiet when all is present.
+#   scripts/install-deps.sh           what the build and the tests need (CI)
+#   scripts/install-deps.sh --fuzz    also clang and its libFuzzer runtime, for scripts/fuzz.sh only
 set -euo pipefail
 packages=(
   build-essential cmake ccache pkg-config
@@ -10,6 +12,12 @@ packages=(
   python3 python3-matplotlib sqlite3
   chromium
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+elif [ -n "${1:-}" ]; then
+  echo "install-deps: unknown option '$1' (--fuzz adds clang for scripts/fuzz.sh)" >&2
+  exit 2
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -55,3 +55,5 @@ add_test(NAME cli_dump_scenario_roundtrip
                  -DROBOTS=6 -DWORK=${PROJECT_BINARY_DIR}/dump-roundtrip
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_scenario_roundtrip.cmake)
 set_tests_properties(cli_dump_scenario_roundtrip PROPERTIES TIMEOUT 120)
+
+add_subdirectory(tools)

@@ -7,6 +7,19 @@
 
 namespace ompl_cdr::mapf
 {
+namespace
+{
+/// Why cell (x, y) has no vertex: outside the map, or a blocked cell.
+std::string cellProblem(const GridMap& map, int x, int y)
+{
+    const std::string cell = "cell (" + std::to_string(x) + ", " + std::to_string(y) + ")";
+    if (x < 0 || y < 0 || x >= map.width() || y >= map.height())
+        return cell + " is outside the " + std::to_string(map.width()) + "x" + std::to_string(map.height()) +
+               " map";
+    return cell + " is blocked (an obstacle cell of the map)";
+}
+}  // namespace
+
 MovingAiScenario MovingAiScenario::read(const std::string& path)
 {
     std::ifstream in(path);
@@ -104,13 +117,9 @@ Problem MovingAiScenario::toProblem(const GridMap& map, std::shared_ptr<const Gr
         const VertexId s = map.vertexAt(e.startX, e.startY);
         const VertexId g = map.vertexAt(e.goalX, e.goalY);
         if (s == kNoVertex)
-            throw ParseError(path_, e.line, "start",
-                             "cell (" + std::to_string(e.startX) + ", " + std::to_string(e.startY) +
-                                 ") is blocked or outside");
+            throw ParseError(path_, e.line, "start", cellProblem(map, e.startX, e.startY));
         if (g == kNoVertex)
-            throw ParseError(path_, e.line, "goal",
-                             "cell (" + std::to_string(e.goalX) + ", " + std::to_string(e.goalY) +
-                                 ") is blocked or outside");
+            throw ParseError(path_, e.line, "goal", cellProblem(map, e.goalX, e.goalY));
         problem.agents.push_back({s, g, 1.0});
     }
     return problem;

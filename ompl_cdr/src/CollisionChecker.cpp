@@ -96,6 +96,34 @@ std::shared_ptr<fcl::Convexd> prism(const std::array<Vec2, 3>& t, double zLow, d
     return std::make_shared<fcl::Convexd>(vertices, 5, faces);
 }
 
+/// \a polygon (convex) clipped to the box [lo, hi] (Sutherland-Hodgman, one side at a time).
+std::vector<Vec2> clipConvex(std::vector<Vec2> polygon, const Vec2& lo, const Vec2& hi)
+{
+    for (int axis = 0; axis < 2; ++axis)
+        for (const double sign : {1.0, -1.0})
+        {
+            const double limit = sign > 0.0 ? hi[axis] : lo[axis];
+            const auto inside = [&](const Vec2& p) { return sign * (p[axis] - limit) <= 0.0; };
+            std::vector<Vec2> kept;
+            for (std::size_t i = 0; i < polygon.size(); ++i)
+            {
+                const Vec2& a = polygon[i];
+                const Vec2& b = polygon[(i + 1) % polygon.size()];
+                if (inside(a))
+                    kept.push_back(a);
+                if (inside(a) != inside(b))
+                {
+                    const double t = (limit - a[axis]) / (b[axis] - a[axis]);
+                    Vec2 cut = a + t * (b - a);
+                    cut[axis] = limit;
+                    kept.push_back(cut);
+                }
+            }
+            polygon = std::move(kept);
+        }
+    return polygon;
+}
+
 std::shared_ptr<fcl::CollisionGeometryd> makeGeometry(const CollisionChecker::RobotShape& s)
 {
     if (s.sphere)
@@ -220,14 +248,21 @@ CollisionChecker::CollisionChecker(const skeleton::Workspace& workspace, std::ve
     auto obstacles = std::make_shared<Obstacles>();
     // 2D prisms reach well beyond any robot's z extent, so the check is the planar one.
     const double zHalf = 2.0 * maxRobot + 1.0;
+    // Robots never leave the bounds (inBounds), so obstacles are clipped to the bounds grown by more than
+    // any robot: same answers, and FCL never sees the huge boxes (half extents and centres far from the
+    // robots) whose round-off loses contacts and whose overflow breaks its AABB tree.
+    const Eigen::Vector3d clipLo = boundsMin_.array() - zHalf;
+    const Eigen::Vector3d clipHi = boundsMax_.array() + zHalf;
     for (const skeleton::Box& b : workspace.boxes)
     {
-        Eigen::Vector3d lo = b.min, hi = b.max;
+        Eigen::Vector3d lo = b.min.cwiseMax(clipLo), hi = b.max.cwiseMin(clipHi);
         if (dimension_ == 2)
         {
             lo.z() = -zHalf;
             hi.z() = zHalf;
         }
+        if (!((hi - lo).minCoeff() > 0.0))
+            continue;  // entirely outside the grown bounds
         auto box = std::make_shared<fcl::Boxd>(hi - lo);
         fcl::Transform3d tf = fcl::Transform3d::Identity();
         tf.translation() = 0.5 * (lo + hi);
@@ -236,8 +271,14 @@ CollisionChecker::CollisionChecker(const skeleton::Workspace& workspace, std::ve
     if (dimension_ == 2)
         for (const skeleton::Polygon& poly : workspace.polygons)
             for (const auto& tri : triangulate(poly.vertices))
-                obstacles->objects.push_back(
-                    std::make_unique<fcl::CollisionObjectd>(prism(tri, -zHalf, zHalf)));
+            {
+                const std::vector<Vec2> piece =
+                    clipConvex({tri[0], tri[1], tri[2]}, clipLo.head<2>(), clipHi.head<2>());
+                for (std::size_t k = 1; k + 1 < piece.size(); ++k)
+                    if (std::abs(cross(piece[0], piece[k], piece[k + 1])) > 0.0)
+                        obstacles->objects.push_back(std::make_unique<fcl::CollisionObjectd>(
+                            prism({piece[0], piece[k], piece[k + 1]}, -zHalf, zHalf)));
+            }
     std::vector<fcl::CollisionObjectd*> raw;
     for (auto& o : obstacles->objects)
         raw.push_back(o.get());

@@ -1,7 +1,11 @@
 #include "ompl_cdr/PlanIO.h"
 
+#include "detail/YamlLimits.h"
+#include "ompl_cdr/ScenarioLimits.h"
+
 #include <yaml-cpp/yaml.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -14,19 +18,22 @@ namespace
 {
 constexpr int formatVersion = 1;
 
-std::string where(const std::string& source, const YAML::Node& node, const std::string& key)
+/// "file:line:column: key", the scenario loader's error style.
+std::string where(const std::string& source, const YAML::Mark& mark, const std::string& key)
 {
     std::ostringstream s;
-    s << source << ": '" << key << "'";
-    if (node.Mark().line >= 0)
-        s << " (line " << node.Mark().line + 1 << ")";
+    s << source;
+    if (mark.line >= 0)
+        s << ":" << mark.line + 1 << ":" << mark.column + 1;
+    if (!key.empty())
+        s << ": " << key;
     return s.str();
 }
 
 [[noreturn]] void fail(const std::string& source, const YAML::Node& node, const std::string& key,
                        const std::string& what)
 {
-    throw PlanError(where(source, node, key) + ": " + what);
+    throw PlanError(where(source, node.Mark(), key) + ": " + what);
 }
 
 double number(const std::string& source, const YAML::Node& node, const std::string& key)
@@ -60,7 +67,9 @@ void rejectUnknown(const std::string& source, const YAML::Node& map, const std::
 {
     for (const auto& item : map)
     {
-        const std::string key = item.first.as<std::string>();
+        if (!item.first.IsScalar())
+            fail(source, item.first, context, "keys must be plain names");
+        const std::string key = item.first.Scalar();
         if (!known.count(key))
             fail(source, item.first, context + key, "unknown key");
     }
@@ -173,15 +182,22 @@ Plan parsePlan(const std::string& text, const std::string& source)
     YAML::Node root;
     try
     {
+        detail::checkYamlLimits(text, limits::maxYamlDepth, limits::maxPlanNodes);
         root = YAML::Load(text);
+    }
+    catch (const detail::YamlLimitError& e)
+    {
+        YAML::Mark mark = YAML::Mark::null_mark();
+        mark.line = e.line();
+        mark.column = e.column();
+        throw PlanError(where(source, mark, e.key()) + ": " + e.what());
     }
     catch (const YAML::Exception& e)
     {
-        throw PlanError(source + ": YAML syntax error (line " + std::to_string(e.mark.line + 1) +
-                        "): " + e.msg);
+        throw PlanError(where(source, e.mark, "") + ": malformed YAML: " + e.msg);
     }
     if (!root.IsMap())
-        throw PlanError(source + ": a plan must be a YAML map");
+        throw PlanError(where(source, root.Mark(), "") + ": a plan must be a YAML mapping");
     rejectUnknown(source, root, {"format", "version", "scenario", "dimension", "makespan", "robots"}, "");
     const YAML::Node format = required(source, root, "format");
     if (!format.IsScalar() || format.Scalar() != "ompl_cdr_plan")
@@ -265,11 +281,17 @@ Plan parsePlan(const std::string& text, const std::string& source)
 
 Plan readPlan(const std::string& path)
 {
-    std::ifstream in(path);
-    if (!in)
-        throw PlanError(path + ": cannot open plan file");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    return parsePlan(buffer.str(), path);
+    if (!std::filesystem::is_regular_file(path))
+        throw PlanError(path + ": plan file not found");
+    std::string text;
+    try
+    {
+        text = detail::readLimitedFile(path, limits::maxFileBytes);
+    }
+    catch (const std::runtime_error& e)
+    {
+        throw PlanError(path + ": " + e.what());
+    }
+    return parsePlan(text, path);
 }
 }  // namespace ompl_cdr

@@ -368,19 +368,32 @@ PlanValidator::PlanValidator(Scenario scenario, Options options)
     m.dim = scenario_.dimension;
     m.bmin = scenario_.workspace.bounds.min;
     m.bmax = scenario_.workspace.bounds.max;
-    if (m.dim == 2)
+    // Obstacles are clipped to the bounds grown by more than any robot's reach: a robot touching what is cut
+    // off is out of bounds anyway, and the exact predicates keep their precision on huge obstacles (a box to
+    // x = 1e30 would swamp the robots' coordinates in every cross product).
+    double reach = 0.0;
+    for (const Robot& r : scenario_.robots)
+        reach = std::max(reach, r.geometry.boundingRadius(m.dim));
+    const Eigen::Vector3d lo = m.bmin.array() - (2.0 * reach + 1.0);
+    const Eigen::Vector3d hi = m.bmax.array() + (2.0 * reach + 1.0);
+    for (const skeleton::Box& b : scenario_.workspace.boxes)
     {
-        for (const skeleton::Box& b : scenario_.workspace.boxes)
-            m.polygons.push_back(exact::Polygon2::make({{b.min.x(), b.min.y()},
-                                                        {b.max.x(), b.min.y()},
-                                                        {b.max.x(), b.max.y()},
-                                                        {b.min.x(), b.max.y()}}));
-        for (const skeleton::Polygon& p : scenario_.workspace.polygons)
-            m.polygons.push_back(exact::Polygon2::make(p.vertices));
+        const Eigen::Vector3d bmin = b.min.cwiseMax(lo), bmax = b.max.cwiseMin(hi);
+        if (!((bmax - bmin).head(m.dim).array() >= 0.0).all())
+            continue;
+        if (m.dim == 2)
+            m.polygons.push_back(exact::Polygon2::make(
+                {{bmin.x(), bmin.y()}, {bmax.x(), bmin.y()}, {bmax.x(), bmax.y()}, {bmin.x(), bmax.y()}}));
+        else
+            m.boxes.push_back({bmin, bmax});
     }
-    else
-        for (const skeleton::Box& b : scenario_.workspace.boxes)
-            m.boxes.push_back({b.min, b.max});
+    if (m.dim == 2)
+        for (const skeleton::Polygon& p : scenario_.workspace.polygons)
+        {
+            std::vector<exact::Vec2> clipped = exact::clipToBox(p.vertices, lo.head<2>(), hi.head<2>());
+            if (clipped.size() >= 3)
+                m.polygons.push_back(exact::Polygon2::make(std::move(clipped)));
+        }
     for (const Robot& r : scenario_.robots)
     {
         Body b;

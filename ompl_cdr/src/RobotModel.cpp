@@ -1,9 +1,13 @@
 #include "ompl_cdr/RobotModel.h"
 
+#include "ompl_cdr/ScenarioLimits.h"
+
+#include <console_bridge/console.h>
 #include <urdf_model/link.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -16,6 +20,27 @@ namespace
     throw ScenarioError(path + ": " + message);
 }
 
+/// While alive, collects urdfdom's console_bridge messages instead of letting them go to stderr, so that
+/// a bad URDF produces one message in the project's style (which quotes them).
+class UrdfMessages : public console_bridge::OutputHandler
+{
+public:
+    UrdfMessages() { console_bridge::useOutputHandler(this); }
+    ~UrdfMessages() override { console_bridge::restorePreviousOutputHandler(); }
+    UrdfMessages(const UrdfMessages&) = delete;
+    UrdfMessages& operator=(const UrdfMessages&) = delete;
+
+    void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
+    {
+        if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN)
+            text_ += (text_.empty() ? "" : "; ") + text;
+    }
+    const std::string& text() const { return text_; }
+
+private:
+    std::string text_;
+};
+
 bool positiveFinite(double v)
 {
     return std::isfinite(v) && v > 0.0;
@@ -24,15 +49,29 @@ bool positiveFinite(double v)
 
 RobotGeometry loadUrdfGeometry(const std::string& path, int dimension)
 {
+    if (!std::filesystem::is_regular_file(path))
+        fail(path, "URDF file not found (or not a regular file)");
     std::ifstream in(path);
     if (!in)
-        fail(path, "URDF file not found or not readable");
+        fail(path, "URDF file not readable");
+    std::error_code sizeError;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, sizeError);
+    if (!sizeError && bytes > limits::maxFileBytes)
+        fail(path, "the URDF file has " + std::to_string(bytes) + " bytes; the limit is " +
+                       std::to_string(limits::maxFileBytes >> 20) + " MiB");
     std::stringstream xml;
     xml << in.rdbuf();
 
-    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml.str());
+    urdf::ModelInterfaceSharedPtr model;
+    std::string messages;
+    {
+        const UrdfMessages captured;
+        model = urdf::parseURDF(xml.str());
+        messages = captured.text();
+    }
     if (!model)
-        fail(path, "not a valid URDF robot description (urdfdom could not parse it)");
+        fail(path, "not a valid URDF robot description (urdfdom: " +
+                       (messages.empty() ? std::string("could not parse it") : messages) + ")");
     const urdf::LinkConstSharedPtr root = model->getRoot();
     if (!root)
         fail(path, "URDF has no root link");

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "ompl_cdr/ScenarioLimits.h"
+
 namespace ompl_cdr
 {
 namespace
@@ -40,6 +42,10 @@ public:
                 throw FamilyError(name, "must be a positive finite number, got " + number(value));
             if (known->integer && value != std::floor(value))
                 throw FamilyError(name, "must be a whole number, got " + number(value));
+            const std::string problem =
+                limitProblem(value, known->integer ? limits::familyCount : limits::familyLength);
+            if (!problem.empty())
+                throw FamilyError(name, problem);
         }
         for (const FamilyParameter& p : type.parameters)
         {
@@ -78,6 +84,27 @@ skeleton::Box planarBox(double x0, double y0, double x1, double y1)
     return skeleton::Box{Eigen::Vector3d(x0, y0, 0.0), Eigen::Vector3d(x1, y1, 0.0)};
 }
 
+/// Sets the bounds, first checking them against the world limits, so that no obstacle or robot of an
+/// oversized instance is ever generated.
+void setBounds(Scenario& s, const skeleton::Box& bounds)
+{
+    std::string size;
+    bool within = true;
+    for (int a = 0; a < s.dimension; ++a)
+    {
+        const double side = bounds.max[a] - bounds.min[a];
+        size += (a == 0 ? "" : " x ") + number(side);
+        within = within && limitProblem(side, limits::worldSide).empty() &&
+                 limitProblem(bounds.min[a], limits::coordinate).empty() &&
+                 limitProblem(bounds.max[a], limits::coordinate).empty();
+    }
+    if (!within)
+        throw FamilyError("", "the generated workspace would be " + size + " m, beyond the world limits (" +
+                                  limits::worldSide.what + ", " + limits::coordinate.what +
+                                  "); check the parameters");
+    s.workspace.bounds = bounds;
+}
+
 /// Offset of member i of a row of m robots spaced \a spacing, centred on 0.
 double centred(int i, int m, double spacing)
 {
@@ -99,8 +126,7 @@ void hallway(const Parameters& p, const RobotTemplate& robot, int n, bool cross,
             "hallway_width",
             "must be less than the bay height (bay_rows + 1) * robot_spacing = " + number(bayHeight));
     const double halfLength = 0.5 * length;
-    s.workspace.bounds =
-        planarBox(-halfLength - bayDepth, -0.5 * bayHeight, halfLength + bayDepth, 0.5 * bayHeight);
+    setBounds(s, planarBox(-halfLength - bayDepth, -0.5 * bayHeight, halfLength + bayDepth, 0.5 * bayHeight));
     s.workspace.boxes = {planarBox(-halfLength, 0.5 * width, halfLength, 0.5 * bayHeight),
                          planarBox(-halfLength, -0.5 * bayHeight, halfLength, -0.5 * width)};
 
@@ -128,8 +154,8 @@ void track(const Parameters& p, const RobotTemplate& robot, int n, Scenario& s)
     const int group = n / 2;
     const double halfLength = 0.5 * (group + 1) * spacing;
     const double halfHeight = 0.5 * centreHeight;
-    s.workspace.bounds = planarBox(-halfLength - corridor, -halfHeight - corridor, halfLength + corridor,
-                                   halfHeight + corridor);
+    setBounds(s, planarBox(-halfLength - corridor, -halfHeight - corridor, halfLength + corridor,
+                           halfHeight + corridor));
     s.workspace.boxes = {planarBox(-halfLength, -halfHeight, halfLength, halfHeight)};
     const double lane = halfHeight + 0.5 * corridor;
     // Goals are the starts reflected through the ring's centre: a half-turn of the whole team, which
@@ -159,7 +185,7 @@ void warehouse(const Parameters& p, const RobotTemplate& robot, int n, Scenario&
     const double width = (aisles + 1) * shelf + aisles * aisle;
     const double x0 = -0.5 * width;
     const double halfHeight = endCorridor + shelfLength + 0.5 * crossAisle;
-    s.workspace.bounds = planarBox(x0, -halfHeight, -x0, halfHeight);
+    setBounds(s, planarBox(x0, -halfHeight, -x0, halfHeight));
     for (int j = 0; j <= aisles; ++j)
     {
         const double xs = x0 + j * (shelf + aisle);
@@ -189,7 +215,7 @@ void openCross(const Parameters& p, const RobotTemplate& robot, int n, Scenario&
     const int horizontal = (n + 1) / 2;
     const int vertical = n / 2;
     const double half = 0.5 * ((horizontal - 1) * spacing + 2.0 * border);
-    s.workspace.bounds = planarBox(-half, -half, half, half);
+    setBounds(s, planarBox(-half, -half, half, half));
     for (int i = 0; i < horizontal; ++i)
     {
         const double y = centred(i, horizontal, spacing);
@@ -298,6 +324,11 @@ void mazeCross3d(const Parameters& p, const RobotTemplate& robot, int n, Scenari
     // left bay and leaves at (13, 3, 3) into the right bay, turning 8 times through all three axes.
     // Parallel runs are at least two cells apart, so the tunnel never touches itself.
     constexpr int nx = 14, ny = 7, nz = 7;
+    const double x0 = -0.5 * nx * cell;
+    const double sizeY = ny * cell;
+    const double sizeZ = nz * cell;
+    setBounds(s, skeleton::Box{Eigen::Vector3d(x0 - bayDepth, 0.0, 0.0),
+                               Eigen::Vector3d(-x0 + bayDepth, sizeY, sizeZ)});
     SolidGrid grid(nx, ny, nz);
     grid.carvePath({{0, 1, 1},
                     {3, 1, 1},
@@ -309,11 +340,6 @@ void mazeCross3d(const Parameters& p, const RobotTemplate& robot, int n, Scenari
                     {10, 1, 3},
                     {10, 3, 3},
                     {13, 3, 3}});
-    const double x0 = -0.5 * nx * cell;
-    const double sizeY = ny * cell;
-    const double sizeZ = nz * cell;
-    s.workspace.bounds = skeleton::Box{Eigen::Vector3d(x0 - bayDepth, 0.0, 0.0),
-                                       Eigen::Vector3d(-x0 + bayDepth, sizeY, sizeZ)};
     for (const auto& b : grid.boxes())
         s.workspace.boxes.push_back(
             skeleton::Box{Eigen::Vector3d(x0 + b[0] * cell, b[1] * cell, b[2] * cell),

@@ -11,8 +11,10 @@
 #include <vector>
 
 #include "ompl_cdr/MapImport.h"
+#include "detail/YamlLimits.h"
 #include "ompl_cdr/RobotModel.h"
 #include "ompl_cdr/ScenarioFamilies.h"
+#include "ompl_cdr/ScenarioLimits.h"
 #include "ompl_cdr/ScenarioValidation.h"
 
 namespace ompl_cdr
@@ -198,14 +200,20 @@ double finiteNumber(const Source& source, const Value& v)
     }
     if (!std::isfinite(x))
         source.fail(v.key, v.node.Mark(), "must be finite, got " + describe(v.node));
+    if (std::fpclassify(x) == FP_SUBNORMAL)
+        source.fail(v.key, v.node.Mark(), limitProblem(x, limits::coordinate));
     return x;
 }
 
-double positiveNumber(const Source& source, const Value& v)
+/// A number within \a limit; for a limit above zero, zero and negative numbers are "not positive".
+double limitedNumber(const Source& source, const Value& v, const Limit& limit)
 {
     const double x = finiteNumber(source, v);
-    if (x <= 0.0)
+    if (limit.min > 0.0 && x <= 0.0)
         source.fail(v.key, v.node.Mark(), "must be positive, got " + number(x));
+    const std::string problem = limitProblem(x, limit);
+    if (!problem.empty())
+        source.fail(v.key, v.node.Mark(), problem);
     return x;
 }
 
@@ -224,8 +232,11 @@ std::string text(const Source& source, const Value& v)
     return v.node.Scalar();
 }
 
+/// The numbers of a sequence of one of \a sizes: the first \a leading within \a lead, the others within
+/// \a rest.
 std::vector<double> numbers(const Source& source, const Value& v, const std::string& expected,
-                            std::initializer_list<std::size_t> sizes)
+                            std::initializer_list<std::size_t> sizes, const Limit& lead, std::size_t leading,
+                            const Limit& rest)
 {
     const std::vector<Value> items = sequence(source, v);
     bool sizeOk = false;
@@ -236,14 +247,15 @@ std::vector<double> numbers(const Source& source, const Value& v, const std::str
                     "expected " + expected + ", got " + std::to_string(items.size()) + " number(s)");
     std::vector<double> result;
     for (const Value& item : items)
-        result.push_back(finiteNumber(source, item));
+        result.push_back(limitedNumber(source, item, result.size() < leading ? lead : rest));
     return result;
 }
 
 Eigen::Vector3d point(const Source& source, const Value& v, int dimension)
 {
-    const std::vector<double> xs = numbers(
-        source, v, dimension == 2 ? "a 2D point [x, y]" : "a 3D point [x, y, z]", {std::size_t(dimension)});
+    const std::vector<double> xs =
+        numbers(source, v, dimension == 2 ? "a 2D point [x, y]" : "a 3D point [x, y, z]",
+                {std::size_t(dimension)}, limits::coordinate, 3, limits::coordinate);
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
     for (int i = 0; i < dimension; ++i)
         p[i] = xs[i];
@@ -255,8 +267,8 @@ const char* axisName(int a)
     return a == 0 ? "x" : a == 1 ? "y" : "z";
 }
 
-/// A {min, max} box with max > min on every axis.
-skeleton::Box box(const Source& source, const Value& v, int dimension)
+/// A {min, max} box with max > min on every axis and sides within \a side.
+skeleton::Box box(const Source& source, const Value& v, int dimension, const Limit& side)
 {
     const Mapping m(source, v, {"min", "max"});
     const Value maxValue = m.require("max");
@@ -266,6 +278,13 @@ skeleton::Box box(const Source& source, const Value& v, int dimension)
             source.fail(maxValue.key, maxValue.node.Mark(),
                         std::string("the size along ") + axisName(a) + " must be positive (max " +
                             number(b.max[a]) + " <= min " + number(b.min[a]) + ")");
+    for (int a = 0; a < dimension; ++a)
+    {
+        const std::string problem = limitProblem(b.max[a] - b.min[a], side);
+        if (!problem.empty())
+            source.fail(maxValue.key, maxValue.node.Mark(),
+                        std::string("the size along ") + axisName(a) + " " + problem);
+    }
     return b;
 }
 
@@ -296,6 +315,11 @@ skeleton::Polygon polygon(const Source& source, const Value& v)
     if (items.size() < 3)
         source.fail(v.key, v.node.Mark(),
                     "a polygon needs at least 3 vertices, got " + std::to_string(items.size()));
+    if (items.size() > limits::maxPolygonVertices)
+        source.fail(v.key, v.node.Mark(),
+                    "a polygon has at most " + std::to_string(limits::maxPolygonVertices) +
+                        " vertices, got " + std::to_string(items.size()) +
+                        " (split it into several polygons)");
     skeleton::Polygon poly;
     for (const Value& item : items)
         poly.vertices.push_back(point(source, item, 2).head<2>());
@@ -309,6 +333,10 @@ skeleton::Polygon polygon(const Source& source, const Value& v)
             source.fail(
                 items[(i + 1) % n].key, items[(i + 1) % n].node.Mark(),
                 "repeats the previous vertex (do not close the polygon by repeating the first vertex)");
+        const std::string shortEdge = limitProblem((b - a).norm(), limits::obstacleSide);
+        if (!shortEdge.empty())
+            source.fail(items[(i + 1) % n].key, items[(i + 1) % n].node.Mark(),
+                        "the edge from the previous vertex " + shortEdge);
         area += a.x() * b.y() - a.y() * b.x();
     }
     for (std::size_t i = 0; i < n; ++i)
@@ -329,13 +357,18 @@ skeleton::Polygon polygon(const Source& source, const Value& v)
 
 void obstacles(const Source& source, const Value& v, skeleton::Workspace& ws)
 {
-    for (const Value& item : sequence(source, v))
+    const std::vector<Value> items = sequence(source, v);
+    if (items.size() > limits::maxObstacles)
+        source.fail(v.key, v.node.Mark(),
+                    "at most " + std::to_string(limits::maxObstacles) + " obstacles, got " +
+                        std::to_string(items.size()));
+    for (const Value& item : items)
     {
         const Mapping m(source, item, {"box", "polygon"});
         if (m.keys().size() != 1)
             source.fail(item.key, item.node.Mark(), "an obstacle is exactly one of 'box' or 'polygon'");
         if (auto b = m.get("box"))
-            ws.boxes.push_back(box(source, *b, ws.dimension));
+            ws.boxes.push_back(box(source, *b, ws.dimension, limits::obstacleSide));
         else
         {
             const Value p = *m.get("polygon");
@@ -344,6 +377,27 @@ void obstacles(const Source& source, const Value& v, skeleton::Workspace& ws)
             ws.polygons.push_back(polygon(source, p));
         }
     }
+}
+
+/// "" if the sizes of a URDF robot's shape are within limits::robotSize, else what is wrong.
+std::string urdfSizeProblem(const RobotGeometry& g, int dimension)
+{
+    std::vector<std::pair<std::string, double>> sizes;
+    if (g.shape == RobotGeometry::Shape::Box)
+        for (int a = 0; a < dimension; ++a)
+            sizes.emplace_back(std::string("the collision box size along ") + axisName(a),
+                               2.0 * g.halfExtents[a]);
+    else
+        sizes.emplace_back("the collision radius", g.radius);
+    if (g.shape == RobotGeometry::Shape::Cylinder)
+        sizes.emplace_back("the collision cylinder length", g.length);
+    for (const auto& [what, size] : sizes)
+    {
+        const std::string problem = limitProblem(size, limits::robotSize);
+        if (!problem.empty())
+            return what + " " + problem;
+    }
+    return "";
 }
 
 RobotGeometry geometry(const Source& source, const Value& v, int dimension)
@@ -379,26 +433,23 @@ RobotGeometry geometry(const Source& source, const Value& v, int dimension)
     if (type == "disc" || type == "sphere")
     {
         g.shape = type == "disc" ? RobotGeometry::Shape::Disc : RobotGeometry::Shape::Sphere;
-        g.radius = positiveNumber(source, m.require("radius"));
+        g.radius = limitedNumber(source, m.require("radius"), limits::robotSize);
     }
     else if (type == "cylinder")
     {
         g.shape = RobotGeometry::Shape::Cylinder;
-        g.radius = positiveNumber(source, m.require("radius"));
-        g.length = positiveNumber(source, m.require("length"));
+        g.radius = limitedNumber(source, m.require("radius"), limits::robotSize);
+        g.length = limitedNumber(source, m.require("length"), limits::robotSize);
     }
     else if (type == "box")
     {
         const Value sizeValue = m.require("size");
-        const std::vector<double> size = numbers(
-            source, sizeValue, dimension == 2 ? "[sx, sy]" : "[sx, sy, sz]", {std::size_t(dimension)});
+        const std::vector<double> size =
+            numbers(source, sizeValue, dimension == 2 ? "[sx, sy]" : "[sx, sy, sz]", {std::size_t(dimension)},
+                    limits::robotSize, 3, limits::robotSize);
         g.shape = RobotGeometry::Shape::Box;
         for (int a = 0; a < dimension; ++a)
-        {
-            if (size[a] <= 0.0)
-                source.fail(sizeValue.key, sizeValue.node.Mark(), "box sizes must be positive");
             g.halfExtents[a] = 0.5 * size[a];
-        }
     }
     else
     {
@@ -412,6 +463,9 @@ RobotGeometry geometry(const Source& source, const Value& v, int dimension)
         {
             source.fail(fileValue.key, fileValue.node.Mark(), e.what());
         }
+        const std::string problem = urdfSizeProblem(g, dimension);
+        if (!problem.empty())
+            source.fail(fileValue.key, fileValue.node.Mark(), file + ": " + problem);
     }
     return g;
 }
@@ -421,7 +475,8 @@ Pose pose(const Source& source, const Value& v, int dimension)
     Pose p;
     if (dimension == 2)
     {
-        const std::vector<double> xs = numbers(source, v, "a 2D pose [x, y, yaw]", {3});
+        const std::vector<double> xs =
+            numbers(source, v, "a 2D pose [x, y, yaw]", {3}, limits::coordinate, 2, limits::angle);
         p.position = Eigen::Vector3d(xs[0], xs[1], 0.0);
         // OMPL's SE2 keeps yaw in [-pi, pi).
         p.yaw = std::remainder(xs[2], 2.0 * M_PI);
@@ -432,7 +487,8 @@ Pose pose(const Source& source, const Value& v, int dimension)
     else
     {
         const std::vector<double> xs =
-            numbers(source, v, "a 3D pose [x, y, z] or [x, y, z, roll, pitch, yaw]", {3, 6});
+            numbers(source, v, "a 3D pose [x, y, z] or [x, y, z, roll, pitch, yaw]", {3, 6},
+                    limits::coordinate, 3, limits::angle);
         p.position = Eigen::Vector3d(xs[0], xs[1], xs[2]);
         if (xs.size() == 6)
             p.orientation = Eigen::AngleAxisd(xs[5], Eigen::Vector3d::UnitZ()) *
@@ -453,6 +509,7 @@ struct ParsedFile
     YAML::Mark parametersMark;
     std::map<std::string, YAML::Mark> parameterMarks;
     YAML::Mark robotsMark;
+    YAML::Mark boundsMark;
     std::vector<YAML::Mark> startMarks;
     std::vector<YAML::Mark> goalMarks;
     std::optional<OccupancyGrid> grid;      ///< the imported map of a `map:` section
@@ -491,7 +548,7 @@ void mapSection(const Source& source, const Mapping& top, const Value& v, Parsed
         if (resolvedMapFormat(options) == MapFormat::Ros)
             source.fail(c->key, c->node.Mark(),
                         "applies to MovingAI maps only (a ROS map has its resolution)");
-        options.cellSize = positiveNumber(source, *c);
+        options.cellSize = limitedNumber(source, *c, limits::cellSize);
     }
     try
     {
@@ -530,11 +587,14 @@ void scenSection(const Source& source, const Mapping& top, const Value& v, Parse
         source.fail(agentsValue.key, agentsValue.node.Mark(),
                     "must be 1.." + std::to_string(parsed.scenEntries) + " (the agents " + scen.file +
                         " lists), got " + std::to_string(agents));
+    if (static_cast<std::size_t>(agents) > limits::maxRobots)
+        source.fail(agentsValue.key, agentsValue.node.Mark(),
+                    "at most " + std::to_string(limits::maxRobots) + " robots, got " + std::to_string(agents));
     scen.agents = static_cast<std::size_t>(agents);
     if (auto g = m.get("geometry"))
         scen.geometry = geometry(source, *g, 2);
     if (auto speed = m.get("max_speed"))
-        scen.maxSpeed = positiveNumber(source, *speed);
+        scen.maxSpeed = limitedNumber(source, *speed, limits::speed);
     parsed.scen = scen;
     parsed.robotsMark = top.keyMark("scen");
 }
@@ -598,7 +658,7 @@ void family(const Source& source, const Value& v, ParsedFile& parsed)
     const Mapping robot(source, m.require("robot"), {"geometry", "max_speed"});
     spec.robot.geometry = geometry(source, robot.require("geometry"), type->dimension);
     if (auto speed = robot.get("max_speed"))
-        spec.robot.maxSpeed = positiveNumber(source, *speed);
+        spec.robot.maxSpeed = limitedNumber(source, *speed, limits::speed);
 
     // Numeric parameters; names are checked here so the error points at the line.
     if (auto parametersValue = m.get("parameters"))
@@ -611,7 +671,11 @@ void family(const Source& source, const Value& v, ParsedFile& parsed)
         for (const std::string& name : params.keys())
         {
             const Value pv = *params.get(name);
-            spec.parameters[name] = positiveNumber(source, pv);
+            bool integer = false;
+            for (const FamilyParameter& p : type->parameters)
+                integer = integer || (p.name == name && p.integer);
+            spec.parameters[name] =
+                limitedNumber(source, pv, integer ? limits::familyCount : limits::familyLength);
             parsed.parameterMarks[name] = pv.node.Mark();
         }
     }
@@ -626,7 +690,16 @@ ParsedFile parseFile(const std::string& path)
         source.fail("", YAML::Mark::null_mark(), "scenario file not found");
     try
     {
-        root = YAML::LoadFile(path);
+        const std::string text = detail::readLimitedFile(path, limits::maxFileBytes);
+        detail::checkYamlLimits(text, limits::maxYamlDepth, limits::maxScenarioNodes);
+        root = YAML::Load(text);
+    }
+    catch (const detail::YamlLimitError& e)
+    {
+        YAML::Mark mark = YAML::Mark::null_mark();
+        mark.line = e.line();
+        mark.column = e.column();
+        source.fail(e.key(), mark, e.what());
     }
     catch (const YAML::ParserException& e)
     {
@@ -635,6 +708,10 @@ ParsedFile parseFile(const std::string& path)
     catch (const YAML::Exception& e)
     {
         source.fail("", e.mark, std::string("cannot read the file: ") + e.what());
+    }
+    catch (const std::runtime_error& e)
+    {
+        source.fail("", YAML::Mark::null_mark(), e.what());
     }
     if (!root.IsMap())
         source.fail("", root.Mark(), "expected a mapping at the top level, got " + describe(root));
@@ -649,7 +726,7 @@ ParsedFile parseFile(const std::string& path)
     if (auto d = top.get("description"))
         s.description = text(source, *d);
     if (auto t = top.get("goal_tolerance"))
-        s.goalTolerance = positiveNumber(source, *t);
+        s.goalTolerance = limitedNumber(source, *t, limits::goalTolerance);
     if (auto k = top.get("skeleton"))
     {
         const std::string file = source.resolve(text(source, *k));
@@ -687,7 +764,8 @@ ParsedFile parseFile(const std::string& path)
             source.fail(dimensionValue.key, dimensionValue.node.Mark(),
                         "must be 2 or 3, got " + describe(dimensionValue.node));
         s.workspace.dimension = s.dimension;
-        s.workspace.bounds = box(source, top.require("bounds"), s.dimension);
+        s.workspace.bounds = box(source, top.require("bounds"), s.dimension, limits::worldSide);
+        parsed.boundsMark = top.keyMark("bounds");
     }
     if (auto o = top.get("obstacles"))
         obstacles(source, *o, s.workspace);
@@ -702,6 +780,10 @@ ParsedFile parseFile(const std::string& path)
     const std::vector<Value> robots = sequence(source, robotsValue);
     if (robots.empty())
         source.fail(robotsValue.key, robotsValue.node.Mark(), "a scenario needs at least one robot");
+    if (robots.size() > limits::maxRobots)
+        source.fail(
+            robotsValue.key, robotsValue.node.Mark(),
+            "at most " + std::to_string(limits::maxRobots) + " robots, got " + std::to_string(robots.size()));
     std::map<std::string, std::size_t> names;
     for (std::size_t i = 0; i < robots.size(); ++i)
     {
@@ -718,7 +800,7 @@ ParsedFile parseFile(const std::string& path)
         names[robot.name] = i;
         robot.geometry = geometry(source, m.require("geometry"), s.dimension);
         if (auto speed = m.get("max_speed"))
-            robot.maxSpeed = positiveNumber(source, *speed);
+            robot.maxSpeed = limitedNumber(source, *speed, limits::speed);
         const Value start = m.require("start"), goal = m.require("goal");
         robot.start = pose(source, start, s.dimension);
         robot.goal = pose(source, goal, s.dimension);
@@ -770,6 +852,8 @@ Scenario loadScenario(const std::string& path, std::optional<int> robots)
                         "requested " + std::to_string(*robots) +
                             " robots, but this scenario has a fixed team of " +
                             std::to_string(s.robots.size()));
+        if (const std::string problem = scaleProblem(s); !problem.empty())
+            source.fail("bounds", parsed.boundsMark, problem);
         if (auto issue = findStartGoalIssue(s))
         {
             const std::size_t i = issue->robot;
@@ -805,6 +889,8 @@ Scenario loadScenario(const std::string& path, std::optional<int> robots)
     generated.description = s.description;
     generated.goalTolerance = s.goalTolerance;
     generated.skeletonFile = s.skeletonFile;
+    if (const std::string problem = scaleProblem(generated); !problem.empty())
+        source.fail("family", parsed.familyMark, problem);
     if (auto issue = findStartGoalIssue(generated))
     {
         const Robot& robot = generated.robots[issue->robot];

@@ -92,6 +92,8 @@ skeleton::Skeleton workspaceSkeleton(const Scenario& scenario, const WorkspaceSk
         out.source = SkeletonSource::MedialAxis2D;
         skeleton::MedialAxis2DOptions medialAxis = options.medialAxis;
         medialAxis.minWidth = 0.0;  // applied below, the same way as for a loaded skeleton
+        if (options.terminate)
+            medialAxis.terminate = options.terminate;
         try
         {
             result = skeleton::MedialAxis2D(medialAxis).compute(scenario.workspace);
@@ -107,7 +109,9 @@ skeleton::Skeleton workspaceSkeleton(const Scenario& scenario, const WorkspaceSk
 #ifdef OMPL_CDR_WITH_CGAL
         try
         {
-            result = skeleton::computeCurvatureSkeleton3D(scenario.workspace);
+            skeleton::CurvatureSkeletonOptions curvature;
+            curvature.terminate = options.terminate;
+            result = skeleton::computeCurvatureSkeleton3D(scenario.workspace, curvature);
         }
         catch (const skeleton::CurvatureSkeletonError& e)
         {

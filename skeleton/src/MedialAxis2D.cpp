@@ -467,12 +467,14 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
     }
     st.inputSegments = segments.size();
     st.unionSeconds = secondsSince(start);
+    checkTermination(options_.terminate, "the obstacle union");
 
     // ---- Voronoi diagram of the boundary segments ----
     const auto voronoiStart = Clock::now();
     Voronoi vd;
     bp::construct_voronoi(segments.begin(), segments.end(), &vd);
     st.voronoiSeconds = secondsSince(voronoiStart);
+    checkTermination(options_.terminate, "the Voronoi diagram");
 
     // ---- keep primary finite edges inside free space; sample them ----
     const auto graphStart = Clock::now();
@@ -493,7 +495,8 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
     {
         if (edge.twin() < &edge)
             continue;  // each twin pair once
-        ++st.voronoiEdges;
+        if (++st.voronoiEdges % 1024 == 0)
+            checkTermination(options_.terminate, "the sampling of the Voronoi edges");
         if (!edge.is_primary() || !edge.is_finite())
             continue;
         Sampled samples = sampleEdge(edge, segments, tolerance);
@@ -555,6 +558,7 @@ Skeleton MedialAxis2D::compute(const Workspace& workspace, MedialAxis2DStats* st
     // Where obstacles touch at a point, the medial axis runs through that point with clearance 0,
     // joining regions (or closing cycles) that the free space, an open set, does not join. Cutting it
     // there turns each side into what it is for its region: a spur into a corner, pruned next.
+    checkTermination(options_.terminate, "the skeleton graph");
     const double pinch = 0.01 * grid.resolution;
     Skeleton result = graph.pruned(2.0 * pinch).withoutSpurs(std::max(options_.spurClearance, pinch));
     if (options_.minWidth > 0.0)

@@ -85,7 +85,12 @@ TEST(MovingAi, BadFilesNameTheField)
     const GridMap map = GridMap::fromRows({".@", ".."});
     const MovingAiScenario scen = MovingAiScenario::read(blocked);
     EXPECT_EQ(errorOf([&] { scen.toProblem(map, map.toGraph(), 1); }),
-              blocked + ":2: start: cell (1, 0) is blocked or outside");
+              blocked + ":2: start: cell (1, 0) is blocked (an obstacle cell of the map)");
+    // The first bad entry is reported, and says whether the cell is outside or blocked.
+    const std::string outside =
+        writeTemp("f.scen", "version 1\n0\tx.map\t2\t2\t0\t0\t0\t5\t1.0\n0\tx.map\t2\t2\t1\t0\t0\t1\t1.0\n");
+    EXPECT_EQ(errorOf([&] { MovingAiScenario::read(outside).toProblem(map, map.toGraph(), 2); }),
+              outside + ":2: goal: cell (0, 5) is outside the 2x2 map");
     EXPECT_EQ(errorOf([&] { scen.toProblem(map, map.toGraph(), 2); }),
               blocked + ": agents: asked for 2 agents but the file lists 1");
 }

@@ -22,6 +22,7 @@ namespace
 {
 const fs::path kSource = OMPL_CDR_SOURCE_DIR;
 const fs::path kBadDir = kSource / "test" / "data" / "bad_scenarios";
+const fs::path kHardeningDir = kSource / "test" / "data" / "hardening";
 
 /// The message of the ScenarioError that loading \a path throws ("" if none is thrown).
 std::string loadError(const std::string& path, std::optional<int> robots = std::nullopt)
@@ -79,20 +80,29 @@ Expectation readExpectation(const fs::path& file)
 }
 }  // namespace
 
-TEST(ScenarioLoader, EveryBadScenarioIsRejectedNamingFileKeyAndLine)
+/// Checks every file of \a dir against its header; returns how many were checked.
+static int checkBadScenarios(const fs::path& dir)
 {
-    ASSERT_TRUE(fs::is_directory(kBadDir)) << kBadDir;
+    EXPECT_TRUE(fs::is_directory(dir)) << dir;
     int checked = 0;
-    for (const auto& entry : fs::directory_iterator(kBadDir))
+    for (const auto& entry : fs::directory_iterator(dir))
     {
         if (entry.path().extension() != ".yaml")
             continue;
         const std::string path = entry.path().string();
         const Expectation expect = readExpectation(entry.path());
-        ASSERT_FALSE(expect.text.empty()) << path << " lacks an '# expect-text:' header";
         SCOPED_TRACE(path);
+        if (expect.text.empty())
+        {
+            ADD_FAILURE() << path << " lacks an '# expect-text:' header";
+            continue;
+        }
         const std::string message = loadError(path);
-        ASSERT_FALSE(message.empty()) << "accepted a bad scenario";
+        if (message.empty())
+        {
+            ADD_FAILURE() << "accepted a bad scenario";
+            continue;
+        }
         EXPECT_EQ(message.rfind(path, 0), 0u) << "message does not start with the file: " << message;
         if (!expect.key.empty())
         {
@@ -108,7 +118,19 @@ TEST(ScenarioLoader, EveryBadScenarioIsRejectedNamingFileKeyAndLine)
         }
         ++checked;
     }
-    EXPECT_GE(checked, 40);
+    return checked;
+}
+
+TEST(ScenarioLoader, EveryBadScenarioIsRejectedNamingFileKeyAndLine)
+{
+    EXPECT_GE(checkBadScenarios(kBadDir), 40);
+}
+
+TEST(ScenarioLoader, EveryIssue11InputIsRejectedNamingFileKeyAndLine)
+{
+    // The fuzz finds of issue 11 (shipped scenarios with one number mutated), and the limits of
+    // docs/scenarios.md, "Limits".
+    EXPECT_GE(checkBadScenarios(kHardeningDir), 20);
 }
 
 TEST(ScenarioLoader, EveryBadInputClassHasAFile)

@@ -141,3 +141,39 @@ TEST(FoundationValidatorVsChecker, TwoDimensionalBoxesAndPolygons)
     EXPECT_GT(compared[0], 100);
     EXPECT_GT(compared[1], 100);
 }
+
+TEST(FoundationValidatorVsChecker, HugeObstaclesAgreeWithTheValidator)
+{
+    // Issue 11: a box reaching to x = 1e30 made FCL miss contacts the validator caught (its centre and half
+    // extents round off the robot's offset), one reaching to 1e308 crashed FCL's AABB tree. The checker
+    // clips obstacles to the bounds grown by more than any robot, so the magnitude no longer matters.
+    for (const double far : {5.0, 1e30, 1e308})
+    {
+        SCOPED_TRACE(far);
+        Scenario s = room2(6, 6);
+        s.workspace.boxes.push_back(aabb({2, 2, 0}, {far, 3, 0}));
+        skeleton::Polygon sliver;  // a thin triangle reaching far out of the bounds
+        sliver.vertices = {{3, 4}, {std::min(far, 1e9), 4.5}, {3, 5}};
+        s.workspace.polygons.push_back(sliver);
+        s.robots = {robot("d", disc(0.25), pose2(1, 1), pose2(1, 1)),
+                    robot("b", box(0.4, 0.1), pose2(1, 1), pose2(1, 1))};
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(0.5, 5.5), yaw(-M_PI, M_PI);
+        int compared[2] = {0, 0};
+        for (int trial = 0; trial < 600; ++trial)
+        {
+            const std::vector<Pose> poses{pose2(u(rng), u(rng), yaw(rng)), pose2(u(rng), u(rng), yaw(rng))};
+            const int fcl = fclVerdict(s, poses);
+            if (fcl == 0)
+                continue;
+            ASSERT_EQ(validatorSaysFree(s, poses), fcl > 0) << "trial " << trial;
+            ++compared[fcl > 0];
+        }
+        EXPECT_GT(compared[0], 50);
+        EXPECT_GT(compared[1], 50);
+        // A swept disc through the box, beyond its left end, is caught.
+        const CollisionChecker checker(s, 0.0);
+        EXPECT_FALSE(checker.sweptFree(0, {1.0, 1.0, 0.0}, {5.0, 2.5, 0.0}));
+        EXPECT_TRUE(checker.sweptFree(0, {0.5, 1.0, 0.0}, {5.5, 1.0, 0.0}));
+    }
+}

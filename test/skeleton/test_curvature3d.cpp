@@ -465,6 +465,17 @@ TEST(CurveGraphToSkeleton, PointInsideAnObstacleIsRecentredOrRejected)
     options.recenter = false;
     EXPECT_THROW(curveGraphToSkeleton(ws, graph, options), CurvatureSkeletonError);
 }
+TEST(CurvatureSkeleton3D, StopsWhenTheTerminationCheckSaysSo)
+{
+    const Workspace ws = workspace3(box3(0, 0, 0, 4, 3, 3), {box3(0, 0, 0, 4, 1, 3), box3(0, 2, 0, 4, 3, 3),
+                                                             box3(0, 1, 0, 4, 2, 1), box3(0, 1, 2, 4, 2, 3)});
+    CurvatureSkeletonOptions options = fastOptions();
+    int asked = 0;
+    options.terminate = [&asked] { return ++asked > 2; };  // after the boolean and the remeshing
+    EXPECT_THROW(computeCurvatureSkeleton3D(ws, options), SkeletonTerminated);
+    EXPECT_EQ(asked, 3);
+}
+
 }  // namespace
 }  // namespace ompl_cdr::skeleton
 

@@ -319,3 +319,16 @@ TEST(MedialAxis2D, PolygonsReachingFarBeyondTheBounds)
     EXPECT_EQ(s.cycleRank(), 0);
     expectClearancesMatch(s, ws);
 }
+
+TEST(MedialAxis2D, StopsWhenTheTerminationCheckSaysSo)
+{
+    // Issue 11: every stage honours the time limit; the skeleton library takes a plain callback.
+    const Workspace ws = workspace2(0, 0, 20, 20, {box2(2, 2, 8, 8), box2(12, 12, 18, 18)});
+    MedialAxis2DOptions options;
+    int asked = 0;
+    options.terminate = [&asked] { return ++asked > 1; };  // stops at the second check
+    EXPECT_THROW(MedialAxis2D(options).compute(ws), SkeletonTerminated);
+    EXPECT_EQ(asked, 2);
+    options.terminate = [] { return false; };
+    EXPECT_EQ(MedialAxis2D(options).compute(ws).cycleRank(), 2);
+}

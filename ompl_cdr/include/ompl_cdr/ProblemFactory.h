@@ -1,6 +1,7 @@
 #pragma once
 
 #include <ompl/geometric/SimpleSetup.h>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ struct ProblemOptions
     bool makespanObjective{true};
     /// Exact continuous motion checks when every robot is round; Discrete forces inflated discrete checks.
     MultiRobotMotionValidator::Mode motionCheck{MultiRobotMotionValidator::Mode::Auto};
+    /// Asked while a planner is built for the problem (PlannerFactory: the workspace skeleton); true stops
+    /// the build with skeleton::SkeletonTerminated. Tools set it to their time limit. Empty: never stops.
+    std::function<bool()> stopPreparation;
 };
 
 /// \brief A scenario turned into a ready OMPL problem: the composite space, the checkers, start, goal and

@@ -18,6 +18,9 @@ struct WorkspaceSkeletonOptions
     double minWidth{0.0};
     /// Parameters of the 2D medial axis (its own minWidth is ignored: \a minWidth above applies).
     skeleton::MedialAxis2DOptions medialAxis;
+    /// Asked during a computation (2D and 3D); true stops it with skeleton::SkeletonTerminated. Empty:
+    /// never stops.
+    skeleton::TerminationCheck terminate;
 };
 
 /// \brief Where a skeleton came from.

@@ -21,6 +21,32 @@ bool onSegment(const Vec2& a, const Vec2& b, const Vec2& p)
 }
 }  // namespace
 
+std::vector<Vec2> clipToBox(std::vector<Vec2> vertices, const Vec2& lo, const Vec2& hi)
+{
+    for (int axis = 0; axis < 2 && !vertices.empty(); ++axis)
+        for (const bool upper : {false, true})
+        {
+            const double bound = upper ? hi[axis] : lo[axis];
+            auto keep = [&](const Vec2& v) { return upper ? v[axis] <= bound : v[axis] >= bound; };
+            std::vector<Vec2> out;
+            for (std::size_t i = 0; i < vertices.size(); ++i)
+            {
+                const Vec2& from = vertices[i];
+                const Vec2& to = vertices[(i + 1) % vertices.size()];
+                if (keep(from))
+                    out.push_back(from);
+                if (keep(from) != keep(to))
+                {
+                    Vec2 crossing = from + (bound - from[axis]) / (to[axis] - from[axis]) * (to - from);
+                    crossing[axis] = bound;
+                    out.push_back(crossing);
+                }
+            }
+            vertices = std::move(out);
+        }
+    return vertices;
+}
+
 Polygon2 Polygon2::make(std::vector<Vec2> vertices)
 {
     Polygon2 p;

@@ -19,6 +19,11 @@ struct Polygon2
     static Polygon2 make(std::vector<Vec2> vertices);
 };
 
+/// The part of simple polygon \a vertices inside the box [lo, hi] (Sutherland-Hodgman). For a non-convex
+/// polygon the result may run along the box sides between its pieces: callers clip with a box larger than
+/// anything they test, so those edges are never touched.
+std::vector<Vec2> clipToBox(std::vector<Vec2> vertices, const Vec2& lo, const Vec2& hi);
+
 /// Distance from \a p to segment [a, b].
 double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b);
 /// True if segments [a0, a1] and [b0, b1] share a point (touching counts).

@@ -167,6 +167,7 @@ std::shared_ptr<CDRRRT> CDRRRT::forProblem(const MultiRobotProblem& problem)
     }
     WorkspaceSkeletonOptions options;
     options.minWidth = 2.0 * smallest;
+    options.terminate = problem.options().stopPreparation;
     auto skel = std::make_shared<skeleton::Skeleton>(workspaceSkeleton(problem.scenario(), options));
     auto planner = std::make_shared<CDRRRT>(problem.spaceInformation(), skel, radii);
     planner->setWorkspace(problem.scenario().workspace);
@@ -576,6 +577,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     options.spacing = roadmapSpacing_;  // <= 0: 1.5 x the largest robot diameter
     options.shareWidth = shareWidth_;
     double roadmapSeconds = 0.0;
+    options.terminate = [&ptc] { return ptc.eval(); };
     try
     {
         const auto t0 = std::chrono::steady_clock::now();
@@ -586,6 +588,12 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     catch (const std::invalid_argument& e)
     {
         OMPL_WARN("%s: no roadmap (%s); planning as composite RRT", getName().c_str(), e.what());
+        phase_ = Phase::None;
+        return false;
+    }
+    catch (const skeleton::SkeletonTerminated& e)
+    {
+        OMPL_INFORM("%s: %s", getName().c_str(), e.what());
         phase_ = Phase::None;
         return false;
     }

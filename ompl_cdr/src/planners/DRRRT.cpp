@@ -138,6 +138,7 @@ ob::PlannerPtr DRRRT::forProblem(const MultiRobotProblem& problem)
     const double radius = scenario.robots.front().geometry.boundingRadius(scenario.dimension);
     WorkspaceSkeletonOptions options;
     options.minWidth = 2.0 * radius;
+    options.terminate = problem.options().stopPreparation;
     auto skeleton =
         std::make_shared<const skeleton::Skeleton>(ompl_cdr::workspaceSkeleton(scenario, options));
     auto planner = std::make_shared<DRRRT>(problem.spaceInformation(), skeleton, radius);

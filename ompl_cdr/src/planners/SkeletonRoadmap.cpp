@@ -180,12 +180,18 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
         b.attachments[k] = Attachment{false, 0, k < n ? starts[k % n] : goals[k % n], radii[k % n]};
 
     graphMutable_ = std::make_shared<mapf::Graph>();
+    // Each step is bounded by the roadmap's size; the caller's time limit is asked between them.
+    const auto step = [&options](const char* name) { skeleton::checkTermination(options.terminate, name); };
     snapEndsToSkeleton(b);
+    step("the roadmap subdivision");
     subdivideEdges();
     contractShortPieces(b);
+    step("the roadmap graph");
     addSkeletonGraph(b);
     attachSpurs(b);
+    step("the roadmap's side pockets");
     addSidePockets(b);
+    step("the roadmap's waiting vertices");
     addWaitingVertices(b);
     startVertex_.assign(b.ends.begin(), b.ends.begin() + static_cast<std::ptrdiff_t>(n));
     goalVertex_.assign(b.ends.begin() + static_cast<std::ptrdiff_t>(n), b.ends.end());
@@ -219,6 +225,7 @@ void SkeletonRoadmap::snapEndsToSkeleton(Build& b)
 {
     for (Attachment& a : b.attachments)
     {
+        skeleton::checkTermination(b.options.terminate, "the roadmap's start and goal attachment");
         const double r = a.radius;
         skeleton::Skeleton::VisibilityFn visible;
         if (b.options.segmentFree)

@@ -365,6 +365,7 @@ std::size_t skeletonize(const Mesh& mesh, const CurvatureSkeletonOptions& option
     {
         mcf.contract();
         ++iterations;
+        checkTermination(options.terminate, "the mean-curvature flow");
         const double area = PMP::area(mcf.meso_skeleton());
         if (std::fabs(lastArea - area) / originalArea < options.areaVariationFactor)
             break;
@@ -399,6 +400,7 @@ Skeleton computeCurvatureSkeleton3D(const Workspace& workspace, const CurvatureS
     const std::vector<Mesh> freeSurfaces = freeSpaceSurfaces(workspace, options);
     s.freeComponents = freeSurfaces.size();
     s.booleanSeconds = secondsSince(start);
+    checkTermination(options.terminate, "the free-space boolean");
 
     double edgeLength =
         options.targetEdgeLength > 0.0 ? options.targetEdgeLength : budgetEdgeLength(freeSurfaces, options);
@@ -423,6 +425,7 @@ Skeleton computeCurvatureSkeleton3D(const Workspace& workspace, const CurvatureS
             s.surfaceFaces += surface.number_of_faces();
         }
         s.remeshSeconds += secondsSince(start);
+        checkTermination(options.terminate, "the surface remeshing");
 
         start = Clock::now();
         CurveGraph graph;

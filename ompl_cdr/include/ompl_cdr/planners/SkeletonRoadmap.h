@@ -8,6 +8,7 @@
 #include "ompl_cdr/mapf/Graph.h"
 #include "ompl_cdr/skeleton/Skeleton.h"
 #include "ompl_cdr/skeleton/Workspace.h"
+#include "ompl_cdr/skeleton/Termination.h"
 
 namespace ompl_cdr
 {
@@ -46,6 +47,9 @@ struct SkeletonRoadmapOptions
     /// \brief Defaults with \a workspace's segmentFree, clearance and bounds (\a workspace is kept by
     /// reference and must outlive the roadmap's construction); waiting vertices in 2D only.
     static SkeletonRoadmapOptions forWorkspace(const skeleton::Workspace& workspace);
+    /// Asked once per skeleton edge while building; true stops the constructor with
+    /// skeleton::SkeletonTerminated (CDR-RRT passes its planner termination condition).
+    skeleton::TerminationCheck terminate;
 };
 
 /// \brief The refined workspace skeleton CDR-RRT plans MAPF on: the skeleton split at the robots' starts

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "ompl_cdr/skeleton/Skeleton.h"
+#include "ompl_cdr/skeleton/Termination.h"
 #include "ompl_cdr/skeleton/Workspace.h"
 
 // The 3D workspace skeleton by CGAL's mean-curvature-flow skeletonization. Part of the target
@@ -67,6 +68,10 @@ struct CurvatureSkeletonOptions
     // ---- inputs MCF cannot take ----
     /// A free space in several components: false throws, true skeletonizes each one.
     bool allowDisconnected{false};
+
+    /// Asked between the steps and after every flow iteration; true stops the computation
+    /// (SkeletonTerminated).
+    TerminationCheck terminate;
 };
 
 /// \brief Numbers describing one run of computeCurvatureSkeleton3D().

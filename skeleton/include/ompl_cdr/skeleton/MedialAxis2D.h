@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "ompl_cdr/skeleton/Skeleton.h"
+#include "ompl_cdr/skeleton/Termination.h"
 #include "ompl_cdr/skeleton/Workspace.h"
 
 namespace ompl_cdr::skeleton
@@ -22,6 +23,8 @@ struct MedialAxis2DOptions
     /// Edges narrower than this (2 x minimum clearance) are removed after spur pruning, metres;
     /// e.g. a robot's diameter. 0 keeps all.
     double minWidth{0.0};
+    /// Asked between the steps and every 1024 Voronoi edges; true stops compute() (SkeletonTerminated).
+    TerminationCheck terminate;
 };
 
 /// \brief Numbers describing one MedialAxis2D::compute() run.

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Builds the whole project and test suite with AddressSanitizer + UndefinedBehaviorSanitizer in its own
+# build directory (default build-asan/, never build/) and runs every test with ctest. Any sanitizer report
+# aborts the test that triggered it, so "100% tests passed" means no report.
+#   scripts/sanitize.sh [CTEST_ARGS...]     e.g. scripts/sanitize.sh -R ScenarioLoader
+# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=${SANITIZE_BUILD_DIR:-build-asan}
+jobs=${JOBS:-2}
+sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS="$sanitizers" \
+  -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null
+cmake --build "$dir" -j"$jobs"
+# Leaks: third-party one-time allocations (OMPL's and urdfdom's singletons) are listed in sanitize.supp.
+export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+export LSAN_OPTIONS="suppressions=$PWD/scripts/sanitize.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
+ctest --test-dir "$dir" -j"$jobs" --output-on-failure "$@"

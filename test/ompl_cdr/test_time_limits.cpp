@@ -1,0 +1,74 @@
+// Issue 11: every stage before and inside planning honours the time limit. The skeleton, the roadmap and
+// planner construction take a termination callback; a stopped stage says so instead of running on.
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include <filesystem>
+#include <string>
+
+#include "ompl_cdr/PlannerFactory.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/WorkspaceSkeleton.h"
+#include "ompl_cdr/planners/SkeletonRoadmap.h"
+
+using namespace ompl_cdr;
+
+namespace
+{
+std::string shipped(const std::string& name)
+{
+    return (std::filesystem::path(OMPL_CDR_SOURCE_DIR) / "scenarios" / (name + ".yaml")).string();
+}
+}  // namespace
+
+TEST(TimeLimits, WorkspaceSkeletonStopsWhenAsked)
+{
+    const Scenario s = loadScenario(shipped("warehouse_1m"), 8);
+    WorkspaceSkeletonOptions options;
+    options.terminate = [] { return true; };
+    EXPECT_THROW(workspaceSkeleton(s, options), skeleton::SkeletonTerminated);
+    options.terminate = [] { return false; };
+    EXPECT_GT(workspaceSkeleton(s, options).numEdges(), 0u);
+}
+
+TEST(TimeLimits, SkeletonRoadmapStopsWhenAsked)
+{
+    const Scenario s = loadScenario(shipped("track"), 4);
+    const skeleton::Skeleton skel = workspaceSkeleton(s);
+    std::vector<Eigen::Vector3d> starts, goals;
+    for (const Robot& r : s.robots)
+    {
+        starts.push_back(r.start.position);
+        goals.push_back(r.goal.position);
+    }
+    SkeletonRoadmapOptions options;
+    options.terminate = [] { return true; };
+    EXPECT_THROW(SkeletonRoadmap(skel, starts, goals, std::vector<double>(4, 0.15), options),
+                 skeleton::SkeletonTerminated);
+}
+
+TEST(TimeLimits, PlannerConstructionStopsAtTheProblemsPreparationLimit)
+{
+    ProblemOptions options;
+    options.stopPreparation = [] { return true; };
+    const auto team = ProblemFactory::fromFile(shipped("hallway_cross"), 2, options);
+    EXPECT_THROW(PlannerFactory::instance().create("CDRRRT", *team), skeleton::SkeletonTerminated);
+    const auto single = ProblemFactory::fromFile(shipped("hallway_1robot"), std::nullopt, options);
+    EXPECT_THROW(PlannerFactory::instance().create("DRRRT", *single), skeleton::SkeletonTerminated);
+}
+
+TEST(TimeLimits, CdrRrtReturnsWhenTheTerminationConditionHoldsDuringTheRoadmap)
+{
+    // A condition that is already true: solve() returns at once (the roadmap stops at its first check)
+    // without a solution, rather than building the whole 256-robot roadmap first.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto problem = ProblemFactory::fromFile(shipped("warehouse_1m"), 256);
+    auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
+    planner->setProblemDefinition(problem->setup()->getProblemDefinition());
+    planner->setup();
+    const auto status = planner->solve(ompl::base::PlannerTerminationCondition([] { return true; }));
+    EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+}

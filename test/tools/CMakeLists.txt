@@ -1,0 +1,62 @@
+# The tools on bad input (issue 11): every case must end by itself, quickly, with exit code 2 (or 1 when the
+# time limit stopped it) and a message in the project's style; a signal or a timeout fails the case.
+set(tool_case_script ${CMAKE_CURRENT_SOURCE_DIR}/ToolCase.cmake)
+set(hardening_dir ${PROJECT_SOURCE_DIR}/test/data/hardening)
+
+# tool_case(NAME TOOL EXIT MESSAGE ARGS a|b|c [INPUT file] [GENERATE file HEAD h LINE l REPEAT n TAIL t SEPARATOR s])
+function(tool_case name tool exit message)
+  cmake_parse_arguments(C "" "ARGS;INPUT;GENERATE;HEAD;LINE;REPEAT;TAIL;SEPARATOR" "" ${ARGN})
+  set(defs -DTOOL=$<TARGET_FILE:${tool}> "-DARGS=${C_ARGS}" -DEXIT=${exit} "-DMESSAGE=${message}" -DSECONDS=30)
+  foreach(var INPUT GENERATE HEAD LINE REPEAT TAIL SEPARATOR)
+    if(DEFINED C_${var})
+      list(APPEND defs "-D${var}=${C_${var}}")
+    endif()
+  endforeach()
+  add_test(NAME tool_${name} COMMAND ${CMAKE_COMMAND} ${defs} -P ${tool_case_script})
+  set_tests_properties(tool_${name} PROPERTIES TIMEOUT 60)
+endfunction()
+
+# Every file of test/data/hardening through cdr_plan, with the text its header expects.
+file(GLOB hardening_files CONFIGURE_DEPENDS ${hardening_dir}/*.yaml)
+foreach(file ${hardening_files})
+  get_filename_component(case ${file} NAME_WE)
+  file(STRINGS ${file} expect REGEX "^# expect-text: ")
+  string(REGEX REPLACE "^# expect-text: " "" expect "${expect}")
+  string(REGEX REPLACE "([][+.*()^$?|\\\\])" "\\\\\\1" expect "${expect}")
+  tool_case(plan_${case} cdr_plan 2 "cdr_plan: ${file}:.*${expect}" INPUT ${file}
+            ARGS "--scenario|@INPUT@|--time|0.5")
+endforeach()
+
+# The issue's fuzz finds through the other two tools as well.
+foreach(case inlet_box_1e308 warehouse_aisle_width_1e9 maze_radius_denormal maze_tunnel_width_4294967297
+             warehouse_end_corridor_100000 hallway_speed_denormal_bay_rows)
+  tool_case(skeleton_${case} cdr_skeleton 2 "cdr_skeleton: ${hardening_dir}/${case}.yaml:[0-9]+:[0-9]+: "
+            INPUT ${hardening_dir}/${case}.yaml ARGS "--scenario|@INPUT@|--time|0.5")
+  tool_case(benchmark_${case} cdr_benchmark 2 "cdr_benchmark: ${hardening_dir}/${case}.yaml:[0-9]+:[0-9]+: "
+            INPUT ${hardening_dir}/${case}.yaml
+            ARGS "--scenario|@INPUT@|--time|0.5|--runs|1|--out|${CMAKE_CURRENT_BINARY_DIR}/bad.log")
+endforeach()
+# RRT on the 1e308 box crashed as CDR-RRT did.
+tool_case(plan_rrt_inlet_box_1e308 cdr_plan 2 "obstacles\\[0\\]\\.box\\.max\\[0\\]: must be at most 10000 m"
+          INPUT ${hardening_dir}/inlet_box_1e308.yaml ARGS "--scenario|@INPUT@|--time|0.5|--planner|RRT")
+
+# Inputs too large to keep in the tree, written by the case itself.
+set(scratch ${CMAKE_CURRENT_BINARY_DIR})
+tool_case(plan_repeated_keys_72MB cdr_plan 2 "the file has 72000000 bytes; the limit is 67108864 \\(64 MiB\\)"
+          GENERATE ${scratch}/repeated_keys_72MB.yaml LINE "name: x" REPEAT 9000000 ARGS "--scenario|@INPUT@")
+tool_case(plan_repeated_keys_10MB cdr_plan 2 ":2:1: name: duplicate key 'name' \\(first at line 1\\)"
+          GENERATE ${scratch}/repeated_keys_10MB.yaml LINE "name: x" REPEAT 1250000 ARGS "--scenario|@INPUT@")
+tool_case(skeleton_repeated_keys_10MB cdr_skeleton 2 ":2:1: name: duplicate key 'name'"
+          GENERATE ${scratch}/repeated_keys_10MB_skeleton.yaml LINE "name: x" REPEAT 1250000
+          ARGS "--scenario|@INPUT@")
+# (Flow mappings: an unbalanced '[' would confuse CMake's lists.)
+tool_case(plan_nested_100000 cdr_plan 2 "nested_100000.yaml:1:[0-9]+: [^ ]*a\\.a\\.a.*: nested more than 32 levels deep"
+          GENERATE ${scratch}/nested_100000.yaml HEAD "description: " LINE "{a:" SEPARATOR " " REPEAT 100000
+          ARGS "--scenario|@INPUT@")
+tool_case(validate_nested_plan_100000 cdr_validate 2 "nested more than 32 levels deep"
+          GENERATE ${scratch}/nested_plan.yaml HEAD "robots: " LINE "{a:" SEPARATOR " " REPEAT 100000
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/inlet.yaml|--plan|@INPUT@")
+tool_case(validate_plan_error_style cdr_validate 2 "plan_style.yaml:3:[0-9]+: dimension: must be 2 or 3"
+          GENERATE ${scratch}/plan_style.yaml HEAD "format: ompl_cdr_plan\\nversion: 1\\n" LINE "dimension: 4"
+          REPEAT 1 TAIL "scenario: x\\nmakespan: 0\\nrobots: []\\n"
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/inlet.yaml|--plan|@INPUT@")
