@@ -16,6 +16,7 @@
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Scenario.h"
+#include "ompl_cdr/ScenarioLimits.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/skeleton/Termination.h"
 
@@ -102,7 +103,10 @@ inline Scenario loadScenario(const CommandLine& cli, bool allowNoRobots = false)
         throw ScenarioError(map.file +
                             ": no robots: give --scen FILE --agents K, or write a scenario YAML with a map: "
                             "section and robots");
-    return importMapScenario(map, agents);
+    Scenario scenario = importMapScenario(map, agents);
+    if (const std::string problem = scenarioLimitProblem(scenario); !problem.empty())
+        throw ScenarioError(map.file + ": " + problem + " (docs/scenarios.md, Limits)");
+    return scenario;
 }
 
 /// \brief The problem options the planning tools share: --resolution, --range, --angular-speed.

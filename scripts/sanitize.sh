@@ -3,13 +3,14 @@
 # build directory (default build-asan/, never build/) and runs every test with ctest. Any sanitizer report
 # aborts the test that triggered it, so "100% tests passed" means no report.
 #   scripts/sanitize.sh [CTEST_ARGS...]     e.g. scripts/sanitize.sh -R ScenarioLoader
-# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2).
+# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL (default ON; OFF skips
+# the two CGAL translation units, by far the slowest to compile, and the 3D skeleton tests with them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${SANITIZE_BUILD_DIR:-build-asan}
 jobs=${JOBS:-2}
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_CDR_WITH_CGAL="${SANITIZE_CGAL:-ON}" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$sanitizers" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null

@@ -36,8 +36,34 @@ std::string limitProblem(double value, const Limit& limit)
     return "";
 }
 
-std::string scaleProblem(const Scenario& scenario)
+std::string scenarioLimitProblem(const Scenario& scenario)
 {
+    if (scenario.robots.size() > limits::maxRobots)
+        return "at most " + std::to_string(limits::maxRobots) + " robots, got " +
+               std::to_string(scenario.robots.size());
+    for (const Robot& robot : scenario.robots)
+    {
+        const RobotGeometry& g = robot.geometry;
+        double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+        if (g.shape == RobotGeometry::Shape::Box)
+            for (int a = 0; a < scenario.dimension; ++a)
+            {
+                smallest = std::min(smallest, 2.0 * g.halfExtents[a]);
+                largest = std::max(largest, 2.0 * g.halfExtents[a]);
+            }
+        else
+            smallest = largest = g.radius;
+        if (g.shape == RobotGeometry::Shape::Cylinder)
+        {
+            smallest = std::min(smallest, g.length);
+            largest = std::max(largest, g.length);
+        }
+        for (const double size : {smallest, largest})
+            if (const std::string problem = limitProblem(size, limits::robotSize); !problem.empty())
+                return "robot '" + robot.name + "': its size " + problem;
+        if (const std::string problem = limitProblem(robot.maxSpeed, limits::speed); !problem.empty())
+            return "robot '" + robot.name + "': its speed " + problem;
+    }
     const skeleton::Box& bounds = scenario.workspace.bounds;
     double side = 0.0;
     for (int a = 0; a < scenario.dimension; ++a)

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "ompl_cdr/MapImport.h"
 #include "detail/YamlLimits.h"
+#include "ompl_cdr/MapImport.h"
 #include "ompl_cdr/RobotModel.h"
 #include "ompl_cdr/ScenarioFamilies.h"
 #include "ompl_cdr/ScenarioLimits.h"
@@ -588,8 +588,9 @@ void scenSection(const Source& source, const Mapping& top, const Value& v, Parse
                     "must be 1.." + std::to_string(parsed.scenEntries) + " (the agents " + scen.file +
                         " lists), got " + std::to_string(agents));
     if (static_cast<std::size_t>(agents) > limits::maxRobots)
-        source.fail(agentsValue.key, agentsValue.node.Mark(),
-                    "at most " + std::to_string(limits::maxRobots) + " robots, got " + std::to_string(agents));
+        source.fail(
+            agentsValue.key, agentsValue.node.Mark(),
+            "at most " + std::to_string(limits::maxRobots) + " robots, got " + std::to_string(agents));
     scen.agents = static_cast<std::size_t>(agents);
     if (auto g = m.get("geometry"))
         scen.geometry = geometry(source, *g, 2);
@@ -852,7 +853,7 @@ Scenario loadScenario(const std::string& path, std::optional<int> robots)
                         "requested " + std::to_string(*robots) +
                             " robots, but this scenario has a fixed team of " +
                             std::to_string(s.robots.size()));
-        if (const std::string problem = scaleProblem(s); !problem.empty())
+        if (const std::string problem = scenarioLimitProblem(s); !problem.empty())
             source.fail("bounds", parsed.boundsMark, problem);
         if (auto issue = findStartGoalIssue(s))
         {
@@ -889,7 +890,7 @@ Scenario loadScenario(const std::string& path, std::optional<int> robots)
     generated.description = s.description;
     generated.goalTolerance = s.goalTolerance;
     generated.skeletonFile = s.skeletonFile;
-    if (const std::string problem = scaleProblem(generated); !problem.empty())
+    if (const std::string problem = scenarioLimitProblem(generated); !problem.empty())
         source.fail("family", parsed.familyMark, problem);
     if (auto issue = findStartGoalIssue(generated))
     {

@@ -60,3 +60,7 @@ tool_case(validate_plan_error_style cdr_validate 2 "plan_style.yaml:3:[0-9]+: di
           GENERATE ${scratch}/plan_style.yaml HEAD "format: ompl_cdr_plan\\nversion: 1\\n" LINE "dimension: 4"
           REPEAT 1 TAIL "scenario: x\\nmakespan: 0\\nrobots: []\\n"
           ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/inlet.yaml|--plan|@INPUT@")
+
+# An imported map is held to the same limits (here: robots of 10 um radius, --radius).
+tool_case(plan_map_robot_too_small cdr_plan 2 "office.map: robot '[^']*': its size must be at least 0.001 m"
+          ARGS "--map|${PROJECT_SOURCE_DIR}/scenarios/maps/office.map|--scen|${PROJECT_SOURCE_DIR}/scenarios/maps/office.scen|--agents|2|--radius|0.00001|--time|0.5")

@@ -68,8 +68,9 @@ inline constexpr std::size_t maxPlanNodes = 8000000;
 /// are 1 mm .. 1 km), got 1e-09"; denormal numbers are always rejected.
 std::string limitProblem(double value, const Limit& limit);
 
-/// \brief "" if the workspace is within the world limits (sides, coordinates; a workspace from an imported map
-/// is only checked here) and its largest side is at most limits::maxExtentPerRobotRadius times the
-/// smallest robot's bounding radius, else what is wrong.
-std::string scaleProblem(const Scenario& scenario);
+/// \brief "" if a whole scenario, however it was made (a file, an imported map, code), is within the limits
+/// that do not depend on how it is written: the world (sides, coordinates of the bounds), the robot count,
+/// each robot's size and speed, and the largest side over the smallest robot bounding radius
+/// (limits::maxExtentPerRobotRadius). Else what is wrong.
+std::string scenarioLimitProblem(const Scenario& scenario);
 }  // namespace ompl_cdr
