@@ -179,7 +179,11 @@ int main(int argc, char** argv)
                 (planner->params().getParam("retime", plannerRetimes) && plannerRetimes == "1"))
             {
                 const auto begin = std::chrono::steady_clock::now();
-                if (auto retimed = Retimer::forProblem(*problem).retime(plan))
+                Retimer retimer = Retimer::forProblem(*problem);
+                const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
+                const auto pastBudget = tools::deadline(begin, Retimer::kBudgetSeconds);
+                retimer.setStopCondition([pastLimit, pastBudget] { return pastLimit() || pastBudget(); });
+                if (auto retimed = retimer.retime(plan))
                     plan = std::move(*retimed);
                 retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
                 for (const RobotPlan& r : plan.robots)

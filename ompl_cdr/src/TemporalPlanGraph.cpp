@@ -124,8 +124,11 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                 1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep))));
     const double finest = maxStep / 8.0;
 
+    const auto stopped = [&options] { return options.stop && options.stop(); };
     for (int round = 0; round <= options.refinements; ++round)
     {
+        if (stopped())
+            return std::nullopt;
         TemporalPlanGraph g;
         g.source_ = plan;
         g.byRobot_.assign(n, {});
@@ -174,6 +177,8 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
         const int zr = dim == 3 ? 1 : 0;
         for (std::size_t p = 0; p < g.pieces_.size(); ++p)
         {
+            if (p % 256 == 0 && stopped())
+                return std::nullopt;
             Piece& a = g.pieces_[p];
             const CellKey key = keyOf(a);
             for (long long dx = -1; dx <= 1; ++dx)

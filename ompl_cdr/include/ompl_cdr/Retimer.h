@@ -30,6 +30,11 @@ public:
     /// \brief The retimer of \a problem's robots (bounding radii of its collision checker).
     static Retimer forProblem(const MultiRobotProblem& problem);
 
+    /// \brief Seconds a caller should give retiming at most: the pair search grows with how often robots
+    /// pass the same places (track N = 256 needs over a minute), so large teams keep their lockstep plan.
+    static constexpr double kBudgetSeconds = 2.0;
+    /// \brief Retiming gives up (retime() returns nothing) once \a stop returns true.
+    void setStopCondition(std::function<bool()> stop) { options_.stop = std::move(stop); }
     /// \brief The lockstep plan of \a path (as Plan::fromPath, robots named after the subspaces).
     Plan lockstepPlan(const ompl::geometric::PathGeometric& path) const;
     /// \brief The retimed plan of \a plan, with precedences; nothing if no graph could be built or the

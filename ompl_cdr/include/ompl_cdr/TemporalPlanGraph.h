@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,9 @@ public:
         double maxStep{0.0};     ///< metres a robot moves per piece at most (<= 0: twice the smallest radius)
         int refinements{6};      ///< times a move with an unorderable pair may be cut in two
         double clearance{1e-4};  ///< metres added to the collision distance (covers the planner's margin)
+        /// When it returns true the build gives up (nothing): the pair search grows with how often robots
+        /// pass the same places, which large teams on long plans make slow.
+        std::function<bool()> stop;
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.

@@ -854,7 +854,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
     {
         OMPL_INFORM("%s: already solved (call clear() to plan anew): returning the same solution",
                     getName().c_str());
-        return reportSolution(lastGoalMotion_, lastGoalSide_);
+        return reportSolution(lastGoalMotion_, lastGoalSide_, ptc);
     }
     if (!composite_ && phase_ == Phase::None && !roadmap_)
         initGuidance(ptc);
@@ -906,7 +906,7 @@ ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
                     static_cast<int>(phase_));
         return ob::PlannerStatus::TIMEOUT;
     }
-    return reportSolution(solution, goalSide);
+    return reportSolution(solution, goalSide, ptc);
 }
 
 CDRRRT::Mode CDRRRT::chooseMode()
@@ -991,7 +991,8 @@ void CDRRRT::updateRegion(Mode mode, const Motion* added, const ob::PlannerTermi
         regionFailed(ptc);
 }
 
-ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide)
+ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
+                                         const ob::PlannerTerminationCondition& ptc)
 {
     if (solution != lastGoalMotion_ || !solutionPath_)
     {
@@ -1009,7 +1010,7 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide)
         if (shortcut_)
             shortenPath(*solutionPath_);
         if (retime_)
-            retimePath(*solutionPath_);
+            retimePath(*solutionPath_, ptc);
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
@@ -1070,14 +1071,19 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     si_->freeState(b);
 }
 
-void CDRRRT::retimePath(og::PathGeometric& path) const
+void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc) const
 {
     // The speeds come from the makespan objective; without it there is no timing to improve.
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
     const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
     if (!space || !objective)
         return;
-    const Retimer retimer(space, objective->metric(), radii_);
+    Retimer retimer(space, objective->metric(), radii_);
+    // Past the time limit or the budget the lockstep path stands: retiming improves, it is not required.
+    const auto giveUp = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(Retimer::kBudgetSeconds));
+    retimer.setStopCondition([&ptc, giveUp] { return ptc.eval() || std::chrono::steady_clock::now() > giveUp; });
     if (const auto plan = retimer.retime(path))
         path = retimer.toPath(*plan, si_);
 }

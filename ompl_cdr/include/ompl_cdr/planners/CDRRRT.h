@@ -259,7 +259,8 @@ private:
     void updateRegion(Mode mode, const Motion* added, const ompl::base::PlannerTerminationCondition& ptc);
     /// Adds the path to \a solution (joined to the goal tree at \a goalSide, if any; shortened when
     /// shortcut is on) to the problem definition.
-    ompl::base::PlannerStatus reportSolution(Motion* solution, Motion* goalSide);
+    ompl::base::PlannerStatus reportSolution(Motion* solution, Motion* goalSide,
+                                             const ompl::base::PlannerTerminationCondition& ptc);
 
     Eigen::Vector3d position(const ompl::base::State* state, std::size_t robot) const;
     void setPosition(ompl::base::State* state, std::size_t robot, const Eigen::Vector3d& p) const;
@@ -271,7 +272,7 @@ private:
     /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
     void shortenPath(ompl::geometric::PathGeometric& path);
     /// Retimes \a path (a state at every event time of the retimed plan) if that shortens its makespan.
-    void retimePath(ompl::geometric::PathGeometric& path) const;
+    void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc) const;
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
