@@ -545,8 +545,9 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
                            });
         std::sort(near.begin(), near.end());
         near.erase(std::unique(near.begin(), near.end()), near.end());
-        for (const auto& [dist, u] : near)
+        for (const auto& candidate : near)
         {
+            const std::size_t u = candidate.second;  // a named copy: lambdas cannot capture bindings in C++17
             const Eigen::Vector3d& q = position(u);
             if (w < first && graphMutable_->findEdge(static_cast<mapf::VertexId>(u),
                                                      static_cast<mapf::VertexId>(w)) != mapf::kNoEdge)
