@@ -31,7 +31,9 @@ artifacts="$dir/artifacts/"
 mkdir -p "$corpus" "$artifacts"
 # Seeds go into the corpus directory, so the run can start from a copy of the inputs of the tree.
 find "${seeds[@]}" -maxdepth 1 -type f \( -name '*.yaml' -o -name '*.urdf' \) -exec cp -n {} "$corpus/" \;
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
+# ASan's quarantine of freed memory (256 MiB by default) would count against the 512 MiB limit: a 300 s run
+# stopped "out-of-memory" at 518 MiB RSS with 26 MiB live and 237 MiB quarantined.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:quarantine_size_mb=32${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 "$dir/bin/fuzz_$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=512 -max_len=65536 \
   -dict="$dict" -artifact_prefix="$artifacts" -print_final_stats=1 "$corpus"
