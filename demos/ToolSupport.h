@@ -13,6 +13,7 @@
 
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/MapImport.h"
+#include "ompl_cdr/Plan.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Scenario.h"
@@ -106,6 +107,17 @@ inline Scenario loadScenario(const CommandLine& cli, bool allowNoRobots = false)
     Scenario scenario = importMapScenario(map, agents);
     if (const std::string problem = scenarioLimitProblem(scenario); !problem.empty())
         throw ScenarioError(map.file + ": " + problem + " (docs/scenarios.md, Limits)");
+    return scenario;
+}
+
+/// \brief The scenario of the tool options for an existing \a plan: a family file given without --robots
+/// takes its team size from the plan.
+inline Scenario loadScenarioForPlan(const CommandLine& cli, const Plan& plan)
+{
+    Scenario scenario = loadScenario(cli);
+    if (!cli.given("robots") && !cli.given("map") && scenario.robots.size() != plan.robots.size() &&
+        !scenario.family.empty())
+        scenario = ompl_cdr::loadScenario(cli.get("scenario"), static_cast<int>(plan.robots.size()));
     return scenario;
 }
 

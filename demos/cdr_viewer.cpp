@@ -45,11 +45,7 @@ int main(int argc, char** argv)
     try
     {
         plan = readPlan(planFile);
-        scenario = tools::loadScenario(cli);
-        // A family file without --robots: take the team size from the plan.
-        if (!cli.given("robots") && !cli.given("map") && scenario.robots.size() != plan.robots.size() &&
-            !scenario.family.empty())
-            scenario = loadScenario(scenarioFile, static_cast<int>(plan.robots.size()));
+        scenario = tools::loadScenarioForPlan(cli, plan);
     }
     catch (const std::exception& e)  // UsageError, PlanError and ScenarioError name the option or file
     {
