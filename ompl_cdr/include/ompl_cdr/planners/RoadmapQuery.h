@@ -1,0 +1,26 @@
+#pragma once
+
+#include <optional>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ompl_cdr
+{
+/// \brief The query a roadmap baseline's solve() starts from (DecoupledPRM, MRdRRT): the start state and a
+/// goal that can be sampled (one configuration per robot), or the status solve() returns at once.
+struct RoadmapQuery
+{
+    /// \brief Reads \a planner's problem: a repeated solve() re-adds the stored \a solution (EXACT_SOLUTION);
+    /// a goal that cannot be sampled (UNRECOGNIZED_GOAL_TYPE) or a missing or invalid start (INVALID_START)
+    /// end solve() too.
+    static RoadmapQuery of(const ompl::base::Planner& planner,
+                           const std::shared_ptr<ompl::geometric::PathGeometric>& solution);
+
+    /// \brief Set when solve() returns it without planning.
+    std::optional<ompl::base::PlannerStatus> status;
+    const ompl::base::State* start{nullptr};
+    ompl::base::GoalSampleableRegion* goal{nullptr};
+};
+}  // namespace ompl_cdr

@@ -1,0 +1,33 @@
+#include "ompl_cdr/planners/RoadmapQuery.h"
+
+#include <ompl/util/Console.h>
+
+namespace ob = ompl::base;
+
+namespace ompl_cdr
+{
+RoadmapQuery RoadmapQuery::of(const ob::Planner& planner,
+                              const std::shared_ptr<ompl::geometric::PathGeometric>& solution)
+{
+    RoadmapQuery query;
+    const ob::ProblemDefinitionPtr& pdef = planner.getProblemDefinition();
+    if (solution)
+    {
+        pdef->addSolutionPath(solution, false, 0.0, planner.getName());
+        query.status = ob::PlannerStatus::EXACT_SOLUTION;
+        return query;
+    }
+    query.goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef->getGoal().get());
+    if (!query.goal || !query.goal->canSample())
+    {
+        OMPL_ERROR("%s: needs a goal it can sample (one goal configuration per robot)",
+                   planner.getName().c_str());
+        query.status = ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        return query;
+    }
+    query.start = pdef->getStartStateCount() > 0 ? pdef->getStartState(0) : nullptr;
+    if (!query.start || !planner.getSpaceInformation()->isValid(query.start))
+        query.status = ob::PlannerStatus::INVALID_START;
+    return query;
+}
+}  // namespace ompl_cdr
