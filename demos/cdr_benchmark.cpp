@@ -11,9 +11,12 @@
 #include <chrono>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "ProgressLine.h"
+#include "StoppablePlanner.h"
 #include "ToolSupport.h"
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
@@ -56,6 +59,10 @@ int main(int argc, char** argv)
     cli.addOption("name", "TEXT", "experiment name, spaces become _ (default: <scenario>_<N>robots)");
     cli.addOption("param", "NAME=VALUE,...",
                   "planner parameters, set on every listed planner that declares them (e.g. mapf=PBS)");
+    cli.addOption("stop-after", "K",
+                  "stop a planner after K failed runs in a row (unsolved or invalid): its remaining runs are "
+                  "recorded unsolved at the time cap without running (column cell_stopped); 0: never",
+                  "0");
     cli.addFlag("simplify", "let Benchmark simplify each solution (makespan is then the simplified one's)");
     cli.addFlag("retime",
                 "retime every solution along its temporal plan graph (column retime_time; makespan and soc "
@@ -65,7 +72,7 @@ int main(int argc, char** argv)
 
     ProblemOptions options;
     std::vector<std::string> planners;
-    unsigned int runs = 0;
+    unsigned int runs = 0, stopAfter = 0;
     double timeLimit = 0.0, memory = 0.0;
     long long seed = 1;
     try
@@ -83,6 +90,7 @@ int main(int argc, char** argv)
                 throw UsageError("option --planners: unknown planner '" + p +
                                  "' (known: " + tools::plannerList() + ")");
         runs = static_cast<unsigned int>(cli.getInt("runs", 1, 1000000));
+        stopAfter = static_cast<unsigned int>(cli.getInt("stop-after", 0, 1000000));
         timeLimit = cli.getDouble("time", 1e-3, 1e7);
         memory = cli.getDouble("memory", 1.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
@@ -153,15 +161,23 @@ int main(int argc, char** argv)
         }
         benchmark.addExperimentParameter("planner_params", "TEXT", cli.get("param"));
     }
+    // Each planner runs inside a StoppablePlanner, so that --stop-after can skip its remaining runs.
+    std::map<const ompl::base::Planner*, unsigned int> failuresInARow;
     for (const auto& planner : made)
-        benchmark.addPlanner(planner);
+    {
+        auto stoppable = std::make_shared<tools::StoppablePlanner>(planner);
+        failuresInARow[stoppable.get()] = 0;
+        benchmark.addPlanner(stoppable);
+    }
+    if (stopAfter > 0)
+        benchmark.addExperimentParameter("stop_after", "INTEGER", std::to_string(stopAfter));
 
     const LowerBound bound = LowerBound::compute(scenario);
     const bool retime = cli.flag("retime");
     const Retimer retimer = Retimer::forProblem(*problem);
     if (retime)
         benchmark.addExperimentParameter("retime", "BOOLEAN", "1");
-    unsigned int validated = 0, solvedRuns = 0;
+    unsigned int validated = 0, solvedRuns = 0, stoppedRuns = 0;
     tools::ProgressLine progress("cdr_benchmark", runs * static_cast<unsigned int>(planners.size()), "runs");
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
@@ -194,6 +210,17 @@ int main(int argc, char** argv)
             }
             validated += valid ? 1 : 0;
             run["validated BOOLEAN"] = valid ? "1" : "0";
+            auto* stoppable = static_cast<tools::StoppablePlanner*>(planner.get());
+            run["cell_stopped BOOLEAN"] = stoppable->skippedLastRun() ? "1" : "0";
+            if (stoppable->skippedLastRun())
+            {
+                ++stoppedRuns;  // a skipped run is a failure at the cap, as if it had run out of time
+                run["time REAL"] = JsonObject::number(timeLimit);
+            }
+            unsigned int& failures = failuresInARow[planner.get()];
+            failures = valid ? 0 : failures + 1;
+            if (stopAfter > 0 && failures >= stopAfter)
+                stoppable->stop();
             progress.step(planner->getName());
         });
 
@@ -226,13 +253,17 @@ int main(int argc, char** argv)
     file.close();
     const unsigned int total = runs * static_cast<unsigned int>(planners.size());
     std::cout << "wrote " << logFile << ": " << total << " runs, " << solvedRuns << " solved, " << validated
-              << " validated\n";
+              << " validated";
+    if (stoppedRuns > 0)
+        std::cout << ", " << stoppedRuns << " not run (stopped after " << stopAfter << " failures in a row)";
+    std::cout << "\n";
     if (cli.flag("json"))
     {
         JsonObject out;
         out.add("scenario", scenario.name).add("robots", n).add("planners", planners).add("runs", runs);
         out.add("time_limit_s", timeLimit).add("seed", seed).add("log", logFile);
         out.add("total_runs", total).add("solved_runs", solvedRuns).add("validated_runs", validated);
+        out.add("stopped_runs", stoppedRuns);
         out.add("ompl_version", omplVersion());
         std::cout << out.str() << std::endl;
     }

@@ -5,9 +5,11 @@
 # into one ompl_benchmark_statistics database and the tables and plots are made from it.
 #
 #   scripts/compare.sh [--preset paper|scaling|quick|maps] [--runs R] [--time S] [--jobs J] [--out DIR]
-#                      [--list] [--cell K] [--no-run]
+#                      [--stop-after K] [--list] [--cell K] [--no-run]
 #     --cells "S N P; S N P; ..."  an explicit cell list instead of a preset's (e.g. a reduced sweep)
-#     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2; CDRRRT, RRT, RRTConnect, PRM)
+#     --preset   paper: the paper's table (N = 2, 4, 6; inlet 2) with its eight methods: CDRRRT, RRT, RRTConnect,
+#                       PRM, DecoupledPRM, MRdRRT, CBSMP, MAPFC (a planner that cdr_benchmark does not know is
+#                       left out, with a message)
 #                scaling: track and warehouse_1m at N = 10, 24, 50, 100, 128, 256 (families step by 2), CDRRRT alone
 #                quick: a small smoke sweep
 #                maps: the MovingAI maps of --maps as continuous worlds (cell 1 m, discs r = 0.3 m, 1 m/s), scen
@@ -15,7 +17,9 @@
 #                      A cell "movingai/MAP-random-I K P" is scen I of MAP with its first K agents, one run
 #                      each, so the five scen files give five runs per (map, k)
 #     --maps DIR the MovingAI benchmark folder (default ../shared/mapf-benchmark: DIR/MAP/MAP.map, MAP-random-I.scen)
-#     --runs     runs per cell (paper 10, scaling 5, quick 3, maps 1) --time  cap per run, s (60, 600, 10, 60)
+#     --runs     runs per cell (paper 5, scaling 5, quick 3, maps 1) --time  cap per run, s (30, 600, 10, 60)
+#     --stop-after K  a cell stops after K failed runs in a row; its other runs count as failures at the cap
+#                (cdr_benchmark --stop-after, column cell_stopped; default 3, 0: every run is run)
 #     --jobs     cells at once (default 1: timings of concurrent cells disturb each other on 2 cores)
 #     --out      output folder (default results/<preset>): logs/, <preset>.db, tables and plots
 #     --bin DIR  where cdr_benchmark is (default build/bin)
@@ -25,7 +29,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-preset=paper runs="" cap="" jobs=1 out="" list=0 cell="" run=1 explicit="" bin=build/bin
+preset=paper runs="" cap="" stop_after=3 jobs=1 out="" list=0 cell="" run=1 explicit="" bin=build/bin
 maps=../shared/mapf-benchmark
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -36,6 +40,7 @@ while [ $# -gt 0 ]; do
     --runs) runs=$2; shift 2 ;;
     --time) cap=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --stop-after) stop_after=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --list) list=1; shift ;;
     --cell) cell=$2; shift 2 ;;
@@ -45,14 +50,15 @@ while [ $# -gt 0 ]; do
   esac
 done
 
+paper_planners="CDRRRT RRT RRTConnect PRM DecoupledPRM MRdRRT CBSMP MAPFC"
 cells() {
   if [ -n "$explicit" ]; then echo "$explicit" | tr ';' '\n' | sed 's/^ *//;/^$/d'; return; fi
   case "$preset" in
     paper)
       for s in hallway_cross hallway_flow track warehouse_1m warehouse_2m warehouse_4m open_cross maze_cross_3d; do
-        for n in 2 4 6; do for p in CDRRRT RRT RRTConnect PRM; do echo "$s $n $p"; done; done
+        for n in 2 4 6; do for p in $paper_planners; do echo "$s $n $p"; done; done
       done
-      for p in CDRRRT RRT RRTConnect PRM; do echo "inlet 2 $p"; done ;;
+      for p in $paper_planners; do echo "inlet 2 $p"; done ;;
     scaling)
       for s in track warehouse_1m; do for n in 10 24 50 100 128 256; do echo "$s $n CDRRRT"; done; done ;;
     quick)
@@ -70,19 +76,29 @@ cells() {
   esac
 }
 case "$preset" in
-  paper) runs=${runs:-10} cap=${cap:-60} ;;
+  paper) runs=${runs:-5} cap=${cap:-30} ;;
   scaling) runs=${runs:-5} cap=${cap:-600} ;;
   quick) runs=${runs:-3} cap=${cap:-10} ;;
   maps) runs=${runs:-1} cap=${cap:-60} ;;
 esac
 out=${out:-results/$preset}
 
-if [ "$list" = 1 ]; then cells; exit 0; fi
+# A planner that this cdr_benchmark does not know (one not landed yet) leaves the list, said once.
+known=$("$bin/cdr_benchmark" --help | sed -n 's/.*(known: \([^)]*\)).*/\1/p' | tr -d ',')
+known_cells() {
+  local s n p missing=""
+  while read -r s n p; do
+    if [[ " $known " == *" $p "* ]]; then echo "$s $n $p"
+    elif [[ " $missing " != *" $p "* ]]; then missing="$missing $p"; echo "compare.sh: $p is not a planner of $bin/cdr_benchmark (known: $known): its cells are left out" >&2
+    fi
+  done < <(cells)
+}
+if [ "$list" = 1 ]; then known_cells; exit 0; fi
 
 mkdir -p "$out/logs"
 # Progress: every finished cell appends a line (ran / skipped) to $progress_file; the line printed after it
 # says cells done, elapsed and ETA (from the cells this invocation ran), in place on a terminal.
-progress_file="$out/.progress.$$" start_s=$(date +%s) total_cells=$(cells | wc -l) progress_tty=0
+progress_file="$out/.progress.$$" start_s=$(date +%s) total_cells=$(known_cells 2>/dev/null | wc -l) progress_tty=0
 [ -n "$cell" ] && total_cells=1
 [ -t 2 ] && progress_tty=1
 : > "$progress_file"
@@ -105,19 +121,19 @@ run_cell() {  # scenario robots planner; scenario movingai/MAP-random-I is scen 
   fi
   [ -s "$stem.log" ] && { progress skipped "$@"; return 0; }  # resumable: a finished cell is not rerun
   "$bin/cdr_benchmark" "${problem[@]}" --planners "$3" --runs "$runs" \
-    --time "$cap" --seed 1 --out "$stem.log.tmp" > "$stem.stdout" 2>&1 && mv "$stem.log.tmp" "$stem.log" \
+    --time "$cap" --stop-after "$stop_after" --seed 1 --out "$stem.log.tmp" > "$stem.stdout" 2>&1 && mv "$stem.log.tmp" "$stem.log" \
     || echo "compare.sh: cell $1 $2 $3 failed (see $stem.stdout)" >&2
   progress ran "$@"
 }
-export -f run_cell progress; export out runs cap bin maps progress_file start_s total_cells progress_tty
+export -f run_cell progress; export out runs cap stop_after bin maps progress_file start_s total_cells progress_tty
 
 if [ "$run" = 1 ]; then
   if [ -n "$cell" ]; then
-    run_cell $(cells | sed -n "${cell}p")
+    run_cell $(known_cells | sed -n "${cell}p")
   elif command -v parallel >/dev/null; then
-    cells | parallel -j "$jobs" --colsep ' ' run_cell {1} {2} {3}
+    known_cells | parallel -j "$jobs" --colsep ' ' run_cell {1} {2} {3}
   else
-    cells | xargs -P "$jobs" -L 1 bash -c 'run_cell "$0" "$1" "$2"'
+    known_cells | xargs -P "$jobs" -L 1 bash -c 'run_cell "$0" "$1" "$2"'
   fi
   [ "$progress_tty" = 1 ] && echo >&2
 fi
