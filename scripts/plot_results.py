@@ -3,7 +3,9 @@
 
 Per (scenario, robots, planner): runs, successes (an exact solution the independent validator accepted),
 median planning time with failures counted at the time cap, median makespan over the successes, and the
-number of solutions the validator checked. Runs of one (scenario, robots, planner) from several logs are
+number of solutions the validator checked. A cell stopped after failures in a row (cdr_benchmark --stop-after,
+column cell_stopped) shows its runs that were not run as "(K not run)" next to the success count; they are
+failures at the cap like the others. Runs of one (scenario, robots, planner) from several logs are
 pooled (e.g. the maps preset: one run per scen file, the scenario being the map); cells.md has the same
 figures with one row per (scenario, N) and a column group per planner. Plots: one PNG per
 scenario (success, median time, median makespan against the team size) and overview.png (success and median
@@ -37,19 +39,20 @@ def load(db):
             raise SystemExit(f"{db}: experiments table has no '{needed}' column (not a cdr_benchmark log?)")
     makespan = "makespan" if "makespan" in run_cols else "NULL"
     validated = "validated" if "validated" in run_cols else "NULL"
+    stopped = "cell_stopped" if "cell_stopped" in run_cols else "0"
     cur.execute(
-        f"""SELECT e.scenario, e.robots, p.name, e.timelimit, r.time, r.status, {makespan}, {validated}
+        f"""SELECT e.scenario, e.robots, p.name, e.timelimit, r.time, r.status, {makespan}, {validated}, {stopped}
             FROM runs r JOIN experiments e ON r.experimentid = e.id JOIN plannerConfigs p ON r.plannerid = p.id"""
     )
     cur2 = con.cursor()
     cur2.execute("SELECT value, description FROM enums WHERE name = 'status'")
     status_names = dict(cur2.fetchall())
     cells = collections.defaultdict(list)
-    for scenario, robots, planner, cap, time, status, span, valid in cur.fetchall():
+    for scenario, robots, planner, cap, time, status, span, valid, skipped in cur.fetchall():
         exact = status_names.get(status, "") == "Exact solution"
         planner = planner.split("_", 1)[1] if planner.startswith("geometric_") else planner
         cells[(os.path.basename(str(scenario)).replace(".yaml", ""), int(robots), planner)].append(
-            dict(cap=cap, time=time, exact=exact, makespan=span, valid=valid)
+            dict(cap=cap, time=time, exact=exact, makespan=span, valid=valid, skipped=skipped == 1)
         )
     return cells
 
@@ -68,8 +71,14 @@ def summarise(runs):
         median_makespan=statistics.median(spans) if spans else None,
         checked=checked,
         rejected=rejected,
+        skipped=sum(1 for r in runs if r["skipped"]),
         cap=cap,
     )
+
+
+def success(s):
+    """'3/5', or '1/5 (2 not run)' where the cell was stopped."""
+    return f"{s['success']}/{s['runs']}" + (f" ({s['skipped']} not run)" if s["skipped"] else "")
 
 
 def markdown(summary):
@@ -80,7 +89,7 @@ def markdown(summary):
     for (scenario, robots, planner), s in sorted(summary.items()):
         span = f"{s['median_makespan']:.2f}" if s["median_makespan"] is not None else "–"
         lines.append(
-            f"| {scenario} | {robots} | {planner} | {s['success']}/{s['runs']} | {s['median_time']:.3f} "
+            f"| {scenario} | {robots} | {planner} | {success(s)} | {s['median_time']:.3f} "
             f"| {span} | {s['checked'] - s['rejected']}/{s['checked']} |"
         )
     return "\n".join(lines)
@@ -100,7 +109,7 @@ def pivot(summary):
                 row += ["", "", ""]
                 continue
             span = f"{s['median_makespan']:.1f}" if s["median_makespan"] is not None else "–"
-            row += [f"{s['success']}/{s['runs']}", f"{s['median_time']:.2f}", span]
+            row += [success(s), f"{s['median_time']:.2f}", span]
         lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
 
@@ -118,7 +127,8 @@ def targets(summary):
     ]
     for (scenario, robots), planners in sorted(cells.items()):
         cdr = next((s for name, s in planners.items() if "CDR" in name), None)
-        stock = {name: s for name, s in planners.items() if "CDR" not in name and "DR-RRT" not in name}
+        # Stock planners only (OMPL's, on the composite space), not the roadmap baselines (Decoupled PRM, MRdRRT, ...).
+        stock = {name: s for name, s in planners.items() if name.startswith("Composite ")}
         if cdr is None or not stock:
             continue
         best_name, best = min(stock.items(), key=lambda item: item[1]["median_time"])
@@ -189,7 +199,8 @@ def overview(summary, out):
     for (scenario, planner), points in sorted(lines.items()):
         points.sort(key=lambda p: p[0])
         colour = styles.setdefault(scenario, f"C{len(styles) % 10}")
-        marker = next((m for name, m in (("CDR", "o"), ("RRTConnect", "s"), ("PRM", "^")) if name in planner), "x")
+        markers = (("CDR", "o"), ("RRTConnect", "s"), ("Decoupled", "D"), ("MRdRRT", "v"), ("CBS", "P"), ("MAPF", "*"), ("PRM", "^"))
+        marker = next((m for name, m in markers if name in planner), "x")
         style = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":")
         success_and_time_axes(ax_success, ax_time, points, points[0][1]["cap"], label=f"{scenario} {planner}", **style)
     ax_time.legend(fontsize=7, ncol=2)

@@ -56,4 +56,10 @@ add_test(NAME cli_dump_scenario_roundtrip
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/dump_scenario_roundtrip.cmake)
 set_tests_properties(cli_dump_scenario_roundtrip PROPERTIES TIMEOUT 120)
 
+# cdr_benchmark --stop-after: a planner's remaining runs are skipped after K failures in a row, logged at the cap.
+add_test(NAME cli_benchmark_stop_after
+         COMMAND ${CMAKE_COMMAND} -DBIN=${PROJECT_BINARY_DIR}/bin -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/track.yaml
+                 -DWORK=${PROJECT_BINARY_DIR}/benchmark-stop-after -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/benchmark_stop_after.cmake)
+set_tests_properties(cli_benchmark_stop_after PROPERTIES TIMEOUT 60)
+
 add_subdirectory(tools)
