@@ -21,10 +21,12 @@
 #include "ompl_cdr/CommandLine.h"
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/LowerBound.h"
+#include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/ScenarioLoader.h"
+#include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
 namespace ot = ompl::tools;
@@ -174,7 +176,6 @@ int main(int argc, char** argv)
 
     const LowerBound bound = LowerBound::compute(scenario);
     const bool retime = cli.flag("retime");
-    const Retimer retimer = Retimer::forProblem(*problem);
     if (retime)
         benchmark.addExperimentParameter("retime", "BOOLEAN", "1");
     unsigned int validated = 0, solvedRuns = 0, stoppedRuns = 0;
@@ -192,10 +193,15 @@ int main(int argc, char** argv)
                 const auto* path = pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>();
                 Plan plan = problem->makePlan(*path);
                 run["lockstep_makespan REAL"] = JsonObject::number(plan.makespan);
-                if (retime)
+                const auto cdr = std::dynamic_pointer_cast<CDRRRT>(planner);
+                if (retime && cdr && cdr->retimedPlan())
+                    run["retime_time REAL"] = JsonObject::number(cdr->retimeSeconds());  // done in solve()
+                else if (retime)
                 {
                     const auto begin = std::chrono::steady_clock::now();
-                    if (auto retimed = retimer.retime(plan))
+                    const auto pastBudget = tools::deadline(begin, Retimer::kBudgetSeconds);
+                    if (auto retimed = PlanShortener::retimeAndShorten(
+                            *problem, plan, static_cast<std::uint32_t>(seed), pastBudget))
                         plan = std::move(*retimed);
                     run["retime_time REAL"] = JsonObject::number(
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());

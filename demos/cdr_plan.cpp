@@ -14,12 +14,14 @@
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/LowerBound.h"
 #include "ompl_cdr/PlanIO.h"
+#include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/PlanSvg.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/ScenarioWriter.h"
+#include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
 
@@ -174,21 +176,30 @@ int main(int argc, char** argv)
             pathStates = static_cast<unsigned int>(path.getStateCount());
             plan = problem->makePlan(path);
             rawMakespan = plan.makespan;
-            std::string plannerRetimes;
-            if (cli.flag("retime") ||
-                (planner->params().getParam("retime", plannerRetimes) && plannerRetimes == "1"))
+            const auto cdr = std::dynamic_pointer_cast<CDRRRT>(planner);
+            if (cdr && cdr->retimedPlan() && !cli.flag("simplify"))
+            {
+                // Its own schedule with the precedences (a retiming of its retimed path may give up).
+                Plan own = *cdr->retimedPlan();
+                own.scenario = plan.scenario;
+                for (std::size_t i = 0; i < own.robots.size(); ++i)
+                    own.robots[i].name = plan.robots[i].name;
+                plan = std::move(own);
+                retimeTime = cdr->retimeSeconds();
+            }
+            else if (cli.flag("retime") || (cdr && cdr->getRetime()))
             {
                 const auto begin = std::chrono::steady_clock::now();
-                Retimer retimer = Retimer::forProblem(*problem);
                 const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
                 const auto pastBudget = tools::deadline(begin, Retimer::kBudgetSeconds);
-                retimer.setStopCondition([pastLimit, pastBudget] { return pastLimit() || pastBudget(); });
-                if (auto retimed = retimer.retime(plan))
+                if (auto retimed = PlanShortener::retimeAndShorten(
+                        *problem, plan, static_cast<std::uint32_t>(seed),
+                        [pastLimit, pastBudget] { return pastLimit() || pastBudget(); }))
                     plan = std::move(*retimed);
                 retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-                for (const RobotPlan& r : plan.robots)
-                    precedences += r.precedences.size();
             }
+            for (const RobotPlan& r : plan.robots)
+                precedences += r.precedences.size();
             makespan = plan.makespan;
             const auto v = problem->validator().firstViolation(plan);
             valid = !v;

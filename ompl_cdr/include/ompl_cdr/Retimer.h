@@ -45,6 +45,10 @@ public:
     /// \brief The composite path through every event time of \a plan.
     ompl::geometric::PathGeometric toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const;
 
+    const MultiRobotSpacePtr& space() const { return space_; }
+    const MakespanMetric& metric() const { return metric_; }
+    const std::vector<double>& radii() const { return radii_; }
+
 private:
     MultiRobotSpacePtr space_;
     MakespanMetric metric_;

@@ -13,6 +13,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
@@ -142,6 +143,7 @@ void CDRRRT::declareParameters()
     declareParam<bool>("detour", this, &CDRRRT::setDetour, &CDRRRT::getDetour, "0,1");
     declareParam<bool>("shortcut", this, &CDRRRT::setShortcut, &CDRRRT::getShortcut, "0,1");
     declareParam<bool>("retime", this, &CDRRRT::setRetime, &CDRRRT::getRetime, "0,1");
+    declareParam<bool>("robot_shortcut", this, &CDRRRT::setRobotShortcut, &CDRRRT::getRobotShortcut, "0,1");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("composite edges INTEGER",
@@ -277,6 +279,8 @@ void CDRRRT::clear()
     lastGoalMotion_ = nullptr;
     lastGoalSide_ = nullptr;
     solutionPath_.reset();
+    retimedPlan_.reset();
+    retimeSeconds_ = 0.0;
     startRoot_ = nullptr;
     goalRoot_ = nullptr;
     startTreeTurn_ = true;
@@ -1007,10 +1011,15 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
         // The goal-tree node equals the start-tree one; its parents lead to the goal.
         for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
             solutionPath_->append(m->state);
+        retimedPlan_.reset();
         if (shortcut_)
             shortenPath(*solutionPath_);
         if (retime_)
+        {
+            const auto begin = std::chrono::steady_clock::now();
             retimePath(*solutionPath_, ptc);
+            retimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
@@ -1071,7 +1080,7 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     si_->freeState(b);
 }
 
-void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc) const
+void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
 {
     // The speeds come from the makespan objective; without it there is no timing to improve.
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
@@ -1080,12 +1089,19 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
         return;
     Retimer retimer(space, objective->metric(), radii_);
     // Past the time limit or the budget the lockstep path stands: retiming improves, it is not required.
-    const auto giveUp = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                            std::chrono::duration<double>(Retimer::kBudgetSeconds));
-    retimer.setStopCondition([&ptc, giveUp] { return ptc.eval() || std::chrono::steady_clock::now() > giveUp; });
-    if (const auto plan = retimer.retime(path))
-        path = retimer.toPath(*plan, si_);
+    const auto giveUp =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(Retimer::kBudgetSeconds));
+    const auto stop = [&ptc, giveUp] { return ptc.eval() || std::chrono::steady_clock::now() > giveUp; };
+    retimer.setStopCondition(stop);
+    auto plan = retimer.retime(path);
+    if (!plan)
+        return;
+    PlanShortener::Options options;
+    options.stop = stop;
+    retimedPlan_ =
+        robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
+    path = retimer.toPath(*retimedPlan_, si_);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const
@@ -1120,6 +1136,7 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
     data.properties["backtracks INTEGER"] = std::to_string(backtracks());
     data.properties["mapf calls INTEGER"] = std::to_string(mapfCalls());
     data.properties["mapf time REAL"] = std::to_string(mapfSeconds());
+    data.properties["retime time REAL"] = std::to_string(retimeSeconds_);
     data.properties["goal tree states INTEGER"] = std::to_string(goalTree_ ? goalTree_->size() : 0);
     data.properties["mapf solver STRING"] =
         composite_ && !composite_->guidanceSolver().empty() ? composite_->guidanceSolver() : "none";

@@ -15,6 +15,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_cdr/CollisionChecker.h"
+#include "ompl_cdr/Plan.h"
 #include "ompl_cdr/mapf/Objective.h"
 #include "ompl_cdr/planners/CompositeRegion.h"
 #include "ompl_cdr/planners/CompositeSkeleton.h"
@@ -159,9 +160,19 @@ public:
     void setShortcut(bool shortcut) { shortcut_ = shortcut; }
     bool getShortcut() const { return shortcut_; }
     /// \brief Whether the solution is retimed along its temporal plan graph (Retimer: robots move
-    /// asynchronously, each as early as its precedences allow) before it is returned.
+    /// asynchronously, each as early as its precedences allow) and each robot's own path then shortened
+    /// where the others' timed motions permit (PlanShortener) before it is returned.
     void setRetime(bool retime) { retime_ = retime; }
     bool getRetime() const { return retime_; }
+    /// \brief Whether a retimed solution's robots get their own paths shortened (PlanShortener; on by
+    /// default, needs retime).
+    void setRobotShortcut(bool shortcut) { robotShortcut_ = shortcut; }
+    bool getRobotShortcut() const { return robotShortcut_; }
+    /// \brief The timed plan, with its precedences, whose event times the solution path goes through
+    /// (robots named after the subspaces); nothing unless the current solution was retimed.
+    const std::optional<Plan>& retimedPlan() const { return retimedPlan_; }
+    /// \brief Seconds the current solution's retiming and shortening took (inside solve()).
+    double retimeSeconds() const { return retimeSeconds_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -271,8 +282,9 @@ private:
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
     /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
     void shortenPath(ompl::geometric::PathGeometric& path);
-    /// Retimes \a path (a state at every event time of the retimed plan) if that shortens its makespan.
-    void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc) const;
+    /// Retimes \a path (a state at every event time of the retimed, then shortened plan, kept in
+    /// retimedPlan_) if that shortens its makespan.
+    void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
@@ -311,6 +323,9 @@ private:
     bool detour_{true};
     bool shortcut_{true};
     bool retime_{true};
+    bool robotShortcut_{true};
+    std::optional<Plan> retimedPlan_;
+    double retimeSeconds_{0.0};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).

@@ -1,0 +1,245 @@
+#include "ompl_cdr/PlanShortener.h"
+
+#include <algorithm>
+#include <numeric>
+
+#include "ompl_cdr/ProblemFactory.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_cdr
+{
+namespace
+{
+/// Seconds a shortcut must save on its robot's own path to be worth a check.
+constexpr double kMinGain = 1e-6;
+/// Rounds in a row without a shorter schedule after which shortening stops.
+constexpr unsigned int kFruitlessRounds = 3;
+
+/// Index of the first waypoint of \a w later than \a t.
+std::size_t firstAfter(const std::vector<Waypoint>& w, double t)
+{
+    return static_cast<std::size_t>(
+        std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.time; }) -
+        w.begin());
+}
+
+/// Times of \a r's waypoints strictly inside (t0, t1), appended to \a times.
+void appendInnerTimes(const RobotPlan& r, double t0, double t1, std::vector<double>& times)
+{
+    for (std::size_t k = firstAfter(r.waypoints, t0); k < r.waypoints.size() && r.waypoints[k].time < t1; ++k)
+        times.push_back(r.waypoints[k].time);
+}
+
+/// The box around \a r's positions over [t0, t1].
+Eigen::AlignedBox3d sweptBox(const RobotPlan& r, double t0, double t1, int dimension)
+{
+    Eigen::AlignedBox3d box(r.poseAt(t0, dimension).position);
+    box.extend(r.poseAt(t1, dimension).position);
+    for (std::size_t k = firstAfter(r.waypoints, t0); k < r.waypoints.size() && r.waypoints[k].time < t1; ++k)
+        box.extend(r.waypoints[k].pose.position);
+    return box;
+}
+
+std::vector<double> sortedUnique(std::vector<double> times)
+{
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end()), times.end());
+    return times;
+}
+}  // namespace
+
+PlanShortener::PlanShortener(Retimer retimer, ob::SpaceInformationPtr si, CollisionCheckerPtr checker,
+                             Options options)
+    : retimer_(std::move(retimer)),
+      si_(std::move(si)),
+      checker_(std::move(checker)),
+      options_(std::move(options))
+{
+    if (checker_ && !checker_->allSpheres())
+        checker_.reset();  // the exact one-robot sweeps need sphere-like robots
+    if (checker_ && checker_->robotCount() != retimer_.space()->robotCount())
+        throw std::invalid_argument("PlanShortener: the checker has another robot count than the space");
+    setStopCondition(options_.stop);
+}
+
+PlanShortener PlanShortener::forProblem(const MultiRobotProblem& problem, Options options)
+{
+    return PlanShortener(Retimer::forProblem(problem), problem.spaceInformation(), problem.checker(),
+                         std::move(options));
+}
+
+std::optional<Plan> PlanShortener::retimeAndShorten(const MultiRobotProblem& problem, const Plan& plan,
+                                                    std::uint32_t seed, std::function<bool()> stop)
+{
+    Options options;
+    options.stop = std::move(stop);
+    const PlanShortener shortener = forProblem(problem, options);
+    auto retimed = shortener.retimer_.retime(plan);
+    if (!retimed)
+        return std::nullopt;
+    ompl::RNG rng(seed);
+    Plan shortened = shortener.shorten(*retimed, rng);
+    shortened.scenario = plan.scenario;
+    return shortened;
+}
+
+void PlanShortener::setStopCondition(std::function<bool()> stop)
+{
+    options_.stop = std::move(stop);
+    retimer_.setStopCondition(options_.stop);
+}
+
+Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
+{
+    Plan best = plan;
+    double bestSoc = best.sumOfCosts();
+    Plan work = plan;
+    std::vector<std::size_t> order(plan.robots.size());
+    unsigned int fruitless = 0;
+    for (unsigned int round = 0; round < options_.rounds && fruitless < kFruitlessRounds && !stopped();
+         ++round)
+    {
+        // 1. Shortcuts, the robots that arrive last first: they set the makespan.
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(),
+                         [&work](std::size_t a, std::size_t b)
+                         { return work.arrivalTime(a) > work.arrivalTime(b); });
+        bool changed = false;
+        for (std::size_t i : order)
+            for (unsigned int k = 0; k < options_.triesPerRobot && !stopped(); ++k)
+                changed = tryShortcut(work, i, rng) || changed;
+        if (!changed)
+        {
+            ++fruitless;
+            continue;
+        }
+        // 2. A new graph and schedule: the shortened robots and those waiting for them may go earlier.
+        auto retimed = retimer_.retime(work);
+        if (!retimed)
+            break;  // stopped, or no graph: the best plan so far stands
+        work = std::move(*retimed);
+        const double soc = work.sumOfCosts();
+        if (work.makespan < best.makespan - 1e-9 ||
+            (work.makespan <= best.makespan + 1e-9 && soc < bestSoc - 1e-9))
+        {
+            best = work;
+            bestSoc = soc;
+            fruitless = 0;
+        }
+        else
+            ++fruitless;
+    }
+    return best;
+}
+
+bool PlanShortener::tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng) const
+{
+    const std::vector<Waypoint>& w = plan.robots[robot].waypoints;
+    if (w.size() < 3)
+        return false;
+    const MakespanMetric& metric = retimer_.metric();
+    const int a = rng.uniformInt(0, static_cast<int>(w.size()) - 3);
+    const int b = rng.uniformInt(a + 2, static_cast<int>(w.size()) - 1);
+    double along = 0.0;
+    for (int k = a; k < b; ++k)
+        along += metric.robotDuration(robot, w[k].pose, w[k + 1].pose);
+    const double direct = metric.robotDuration(robot, w[a].pose, w[b].pose);
+    const double t0 = w[a].time, t1 = w[b].time;
+    if (direct > along - kMinGain || direct > t1 - t0)
+        return false;
+    // Two timings that leave every other robot's unchanged: go at once and wait at b, or wait and go.
+    for (const bool early : {true, false})
+    {
+        RobotPlan candidate;
+        candidate.name = plan.robots[robot].name;
+        candidate.waypoints.assign(w.begin(), w.begin() + a + 1);
+        if (t1 - t0 - direct > 1e-9)
+            candidate.waypoints.push_back(early ? Waypoint{t0 + direct, w[b].pose}
+                                                : Waypoint{t1 - direct, w[a].pose});
+        candidate.waypoints.insert(candidate.waypoints.end(), w.begin() + b, w.end());
+        if (!windowFree(plan, robot, candidate, t0, t1))
+            continue;
+        plan.robots[robot] = std::move(candidate);
+        for (RobotPlan& r : plan.robots)
+            r.precedences.clear();  // they belonged to the old timing; the next retiming makes new ones
+        return true;
+    }
+    return false;
+}
+
+bool PlanShortener::windowFree(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0,
+                               double t1) const
+{
+    return checker_ ? windowFreeExact(plan, robot, candidate, t0, t1)
+                    : windowFreeComposite(plan, robot, candidate, t0, t1);
+}
+
+bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const RobotPlan& candidate,
+                                    double t0, double t1) const
+{
+    const int dim = plan.dimension;
+    std::vector<double> own{t0, t1};
+    appendInnerTimes(candidate, t0, t1, own);
+    own = sortedUnique(own);
+    for (std::size_t k = 0; k + 1 < own.size(); ++k)
+        if (!checker_->sweptFree(robot, candidate.poseAt(own[k], dim).position,
+                                 candidate.poseAt(own[k + 1], dim).position))
+            return false;
+    const Eigen::AlignedBox3d mine = sweptBox(candidate, t0, t1, dim);
+    for (std::size_t j = 0; j < plan.robots.size(); ++j)
+    {
+        if (j == robot)
+            continue;
+        const RobotPlan& other = plan.robots[j];
+        const double reach = checker_->boundingRadius(robot) + checker_->boundingRadius(j);
+        Eigen::AlignedBox3d theirs = sweptBox(other, t0, t1, dim);
+        theirs.min().array() -= reach;
+        theirs.max().array() += reach;
+        if (!theirs.intersects(mine))
+            continue;
+        std::vector<double> times = own;
+        appendInnerTimes(other, t0, t1, times);
+        times = sortedUnique(std::move(times));
+        // Between consecutive event times both move linearly: the closest approach is exact.
+        for (std::size_t k = 0; k + 1 < times.size(); ++k)
+            if (!checker_->sweptPairFree(robot, candidate.poseAt(times[k], dim).position,
+                                         candidate.poseAt(times[k + 1], dim).position, j,
+                                         other.poseAt(times[k], dim).position,
+                                         other.poseAt(times[k + 1], dim).position))
+                return false;
+    }
+    return true;
+}
+
+bool PlanShortener::windowFreeComposite(const Plan& plan, std::size_t robot, const RobotPlan& candidate,
+                                        double t0, double t1) const
+{
+    const int dim = plan.dimension;
+    const MultiRobotSpace& space = *retimer_.space();
+    std::vector<double> times{t0, t1};
+    appendInnerTimes(candidate, t0, t1, times);
+    for (const RobotPlan& r : plan.robots)
+        appendInnerTimes(r, t0, t1, times);
+    times = sortedUnique(std::move(times));
+    ob::State* previous = si_->allocState();
+    ob::State* next = si_->allocState();
+    auto fill = [&](ob::State* state, double t)
+    {
+        for (std::size_t i = 0; i < plan.robots.size(); ++i)
+            space.setPose(state, static_cast<unsigned int>(i),
+                          (i == robot ? candidate : plan.robots[i]).poseAt(t, dim));
+    };
+    fill(previous, times.front());
+    bool free = true;
+    for (std::size_t k = 1; k < times.size() && free; ++k)
+    {
+        fill(next, times[k]);
+        free = si_->checkMotion(previous, next);
+        std::swap(previous, next);
+    }
+    si_->freeState(previous);
+    si_->freeState(next);
+    return free;
+}
+}  // namespace ompl_cdr

@@ -1,0 +1,123 @@
+// Per-robot path shortening of retimed plans: never longer, always valid, shorter where a robot's own
+// detour is free to cut; CDR-RRT's own retimed plan is what it returns, also on a repeated solve().
+
+#include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
+#include <filesystem>
+
+#include "FoundationTestUtil.h"
+#include "ompl_cdr/PlanShortener.h"
+#include "ompl_cdr/PlannerFactory.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/CDRRRT.h"
+
+using namespace ompl_cdr;
+using namespace ompl_cdr::test;
+
+namespace
+{
+/// A detours over the top of a 10 x 6 room while B goes straight along the bottom; with \a block, a box in
+/// the middle of the room forbids A's straight line.
+Scenario detour(const RobotGeometry& shape, bool block)
+{
+    Scenario s = room2(10, 6);
+    s.name = "detour";
+    if (block)
+        s.workspace.boxes.push_back(aabb({4.5, 2.5, 0}, {5.5, 3.5, 0}));
+    s.robots.push_back(robot("A", shape, pose2(0.5, 3), pose2(9.5, 3)));
+    s.robots.push_back(robot("B", shape, pose2(0.5, 0.7), pose2(9.5, 0.7)));
+    return s;
+}
+
+Plan detourPlan(const Scenario& s)
+{
+    return planOf(s,
+                  {trajectory("A", {pose2(0.5, 3), pose2(3, 5), pose2(5, 5.3), pose2(7, 5), pose2(9.5, 3)}),
+                   trajectory("B", {pose2(0.5, 0.7), pose2(9.5, 0.7)})});
+}
+
+/// Shortens the retimed detour plan; checks it is valid and no longer, returns its makespan.
+double shortenedMakespan(const Scenario& s)
+{
+    auto problem = ProblemFactory::create(s);
+    const Plan plan = detourPlan(s);
+    EXPECT_TRUE(problem->validator().isValid(plan));
+    const auto shortened = PlanShortener::retimeAndShorten(*problem, plan, 7, {});
+    if (!shortened)
+        return plan.makespan;
+    EXPECT_LE(shortened->makespan, plan.makespan + 1e-9);
+    const auto v = problem->validator().firstViolation(*shortened);
+    EXPECT_FALSE(v) << v->describe();
+    return shortened->makespan;
+}
+
+std::string scenarioFile(const std::string& name)
+{
+    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+}  // namespace
+
+TEST(PlanShortener, CutsAFreeDetour)
+{
+    const Scenario s = detour(disc(0.3), false);
+    EXPECT_GT(detourPlan(s).makespan, 10.0);
+    EXPECT_NEAR(shortenedMakespan(s), 9.0, 0.05);  // A straight across at 1 m/s
+}
+
+TEST(PlanShortener, CompositeChecksForBoxRobots)
+{
+    // Non-round robots: shortcuts are checked with the motion validator on composite states.
+    const Scenario s = detour(box(0.3, 0.2), false);
+    EXPECT_LT(shortenedMakespan(s), detourPlan(s).makespan - 0.5);
+}
+
+TEST(PlanShortener, KeepsClearOfObstacles)
+{
+    // The straight line is blocked: shorter, valid, but not straight through the box.
+    for (const auto& shape : {disc(0.3), box(0.3, 0.2)})
+    {
+        const Scenario s = detour(shape, true);
+        const double m = shortenedMakespan(s);
+        EXPECT_GT(m, 9.0 + 0.05);
+        EXPECT_LE(m, detourPlan(s).makespan + 1e-9);
+    }
+}
+
+TEST(PlanShortener, CdrrrtPlansNoLongerAndValidAndSecondSolveReturnsTheSame)
+{
+    if (!std::filesystem::exists(scenarioFile("open_cross")))
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    for (const std::string name : {"open_cross", "track"})
+    {
+        double makespan[2] = {0.0, 0.0};
+        for (int shortcut = 0; shortcut <= 1; ++shortcut)
+        {
+            auto problem = ProblemFactory::fromFile(scenarioFile(name), 6);
+            auto planner = CDRRRT::forProblem(*problem);
+            planner->setSeed(3);
+            planner->setRobotShortcut(shortcut == 1);
+            problem->setup()->setPlanner(planner);
+            ASSERT_EQ(problem->setup()->solve(20.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+            ASSERT_TRUE(planner->retimedPlan()) << name;
+            Plan own = *planner->retimedPlan();
+            own.scenario = problem->scenario().name;
+            for (std::size_t i = 0; i < own.robots.size(); ++i)
+                own.robots[i].name = problem->scenario().robots[i].name;
+            const auto v = problem->validator().firstViolation(own);
+            EXPECT_FALSE(v) << name << ": " << v->describe();
+            // The solution path goes through its event times: the same makespan in lockstep.
+            const auto& path = problem->setup()->getSolutionPath();
+            EXPECT_NEAR(problem->makePlan(path).makespan, own.makespan, 1e-6 * own.makespan);
+            makespan[shortcut] = own.makespan;
+
+            // Solved already: the same path and plan again, nothing re-shortened or re-retimed.
+            const std::size_t states = path.getStateCount();
+            ASSERT_EQ(problem->setup()->solve(20.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+            EXPECT_EQ(problem->setup()->getSolutionPath().getStateCount(), states);
+            EXPECT_EQ(planner->retimedPlan()->makespan, own.makespan);
+        }
+        EXPECT_LE(makespan[1], makespan[0] + 1e-9) << name;
+    }
+}
