@@ -5,26 +5,18 @@
 
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include "BruteForce.h"
 #include "TestProblems.h"
 #include "ompl_cdr/mapf/CbsSolver.h"
-#include "ompl_cdr/mapf/GraphFile.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
 
 using namespace ompl_cdr::mapf;
 using ompl_cdr::mapf::test::BruteForce;
+using ompl_cdr::mapf::test::describe;
 
 namespace
 {
-std::string describe(const Problem& p)
-{
-    std::ostringstream s;
-    GraphFile::write(p, s);
-    return s.str();
-}
-
 struct Stats
 {
     int solvable = 0;

@@ -7,12 +7,10 @@
 
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include "BruteForce.h"
 #include "TestProblems.h"
 #include "ompl_cdr/mapf/CbsSolver.h"
-#include "ompl_cdr/mapf/GraphFile.h"
 #include "ompl_cdr/mapf/GridMap.h"
 #include "ompl_cdr/mapf/LacamSolver.h"
 #include "ompl_cdr/mapf/PbsSolver.h"
@@ -21,16 +19,10 @@
 
 using namespace ompl_cdr::mapf;
 using ompl_cdr::mapf::test::BruteForce;
+using ompl_cdr::mapf::test::describe;
 
 namespace
 {
-std::string describe(const Problem& p)
-{
-    std::ostringstream s;
-    GraphFile::write(p, s);
-    return s.str();
-}
-
 struct Family
 {
     bool unit;

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <memory>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
+#include "ompl_cdr/mapf/GraphFile.h"
 #include "ompl_cdr/mapf/Problem.h"
 #include "ompl_cdr/mapf/SolutionChecker.h"
 
@@ -20,6 +23,14 @@ inline std::shared_ptr<Graph> pathGraph(std::size_t n, double vertexCapacity = 1
     for (std::size_t i = 0; i + 1 < n; ++i)
         g->addEdge(static_cast<VertexId>(i), static_cast<VertexId>(i + 1), edgeCapacity);
     return g;
+}
+
+/// The instance in GraphFile's text form, for failure messages.
+inline std::string describe(const Problem& p)
+{
+    std::ostringstream s;
+    GraphFile::write(p, s);
+    return s.str();
 }
 
 inline Problem makeProblem(std::shared_ptr<const Graph> graph, std::vector<Agent> agents,
