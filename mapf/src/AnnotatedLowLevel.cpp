@@ -51,6 +51,27 @@ std::uint32_t AnnotatedLowLevel::stepConflicts(std::size_t agent, const AgentSte
     return n;
 }
 
+Time AnnotatedLowLevel::restFreeFrom(std::size_t agent, const std::vector<Path>& others) const
+{
+    const VertexId goal = problem_.agents[agent].goal;
+    const AgentStep rest{goal, kNoEdge, goal};
+    Time from = 0;
+    for (std::size_t j = 0; j < others.size(); ++j)
+    {
+        if (j == agent || others[j].vertices.empty())
+            continue;
+        // At t = cost() agent j has parked: a conflict then lasts forever.
+        for (Time t = 0; t <= others[j].cost(); ++t)
+            if (finder_.stepsConflict(agent, rest, j, AnnotatedConflictFinder::stepOf(others[j], t), t))
+            {
+                if (t == others[j].cost())
+                    return kForever;
+                from = std::max(from, t + 1);
+            }
+    }
+    return from;
+}
+
 namespace
 {
 struct SearchNode
@@ -82,8 +103,8 @@ Path reconstruct(const std::vector<SearchNode>& nodes, std::int64_t last)
 std::optional<LowLevelPath> AnnotatedLowLevel::plan(std::size_t agent,
                                                     const std::vector<std::uint32_t>& distances,
                                                     const AgentConstraintTable& table,
-                                                    const std::vector<Path>& others,
-                                                    SearchBudget& budget) const
+                                                    const std::vector<Path>& others, SearchBudget& budget,
+                                                    bool othersAreObstacles) const
 {
     using Kind = AnnotatedConstraint::Kind;
     const Graph& graph = *problem_.graph;
@@ -91,6 +112,15 @@ std::optional<LowLevelPath> AnnotatedLowLevel::plan(std::size_t agent,
     const VertexId goal = problem_.agents[agent].goal;
     if (distances[start] == DistanceCache::kUnreachable || table.forbidden(Kind::Vertex, start, 0))
         return std::nullopt;
+    const Time goalFrom =
+        std::max(table.goalFreeFrom(), othersAreObstacles ? restFreeFrom(agent, others) : 0);
+    if (goalFrom == kForever)
+        return std::nullopt;
+    if (othersAreObstacles)
+        for (std::size_t j = 0; j < others.size(); ++j)
+            if (j != agent && !others[j].vertices.empty() &&
+                finder_.verticesConflict(agent, start, j, others[j].at(0), 0))
+                return std::nullopt;
     // Past every constraint and every other path's end nothing changes but the time: merge those times.
     Time horizon = table.lastTime();
     for (const Path& p : others)
@@ -173,7 +203,7 @@ std::optional<LowLevelPath> AnnotatedLowLevel::plan(std::size_t agent,
         open.erase(current);
         nodes[current].closed = true;
         const SearchNode node = nodes[current];
-        if (node.vertex == goal && node.time >= table.goalFreeFrom())
+        if (node.vertex == goal && node.time >= goalFrom)
             return LowLevelPath{reconstruct(nodes, current), static_cast<Time>(fmin)};
 
         const Time next = node.time + 1;
@@ -184,8 +214,10 @@ std::optional<LowLevelPath> AnnotatedLowLevel::plan(std::size_t agent,
             if (edge == kNoEdge ? table.forbidden(Kind::Wait, to, node.time)
                                 : table.forbidden(Kind::Edge, edge, node.time))
                 return;
-            const std::uint32_t conflicts =
-                node.conflicts + stepConflicts(agent, {node.vertex, edge, to}, node.time, others);
+            const std::uint32_t added = stepConflicts(agent, {node.vertex, edge, to}, node.time, others);
+            if (added > 0 && othersAreObstacles)
+                return;
+            const std::uint32_t conflicts = node.conflicts + added;
             push({to, next, static_cast<std::uint32_t>(next) + distances[to], conflicts, current, edge,
                   false});
         };

@@ -64,12 +64,17 @@ public:
     AnnotatedLowLevel(const AnnotatedProblem& problem, double suboptimality);
     /// Agent \a agent's path under \a table, with fewest conflicts with \a others (its own entry and
     /// empty paths are ignored) among paths within the bound; nothing when no path exists or \a budget
-    /// ran out. \a distances: moves from every vertex to the agent's goal.
+    /// ran out. \a distances: moves from every vertex to the agent's goal. With \a othersAreObstacles
+    /// no conflict with \a others is allowed at all, also while the agent rests at its goal afterwards
+    /// (prioritized planning).
     std::optional<LowLevelPath> plan(std::size_t agent, const std::vector<std::uint32_t>& distances,
                                      const AgentConstraintTable& table, const std::vector<Path>& others,
-                                     SearchBudget& budget) const;
+                                     SearchBudget& budget, bool othersAreObstacles = false) const;
 
 private:
+    /// The earliest time from which \a agent can rest at its goal without conflicting with \a others
+    /// (kForever if one of them ends in conflict with it).
+    Time restFreeFrom(std::size_t agent, const std::vector<Path>& others) const;
     std::uint32_t stepConflicts(std::size_t agent, const AgentStep& step, Time t,
                                 const std::vector<Path>& others) const;
 

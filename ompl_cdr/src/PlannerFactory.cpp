@@ -8,6 +8,7 @@
 #include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/DRRRT.h"
 #include "ompl_cdr/planners/DecoupledPRM.h"
+#include "ompl_cdr/planners/MAPFC.h"
 #include "ompl_cdr/planners/MRdRRT.h"
 
 namespace og = ompl::geometric;
@@ -36,6 +37,7 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("CDRRRT", "CDR-RRT", [](const MultiRobotProblem& p) { return CDRRRT::forProblem(p); });
     factory.add("DecoupledPRM", "Decoupled PRM", &DecoupledPRM::forProblem);
     factory.add("MRdRRT", "MRdRRT", &MRdRRT::forProblem);
+    factory.add("MAPFC", "MAPFC", &MAPFC::forProblem);
 }
 }  // namespace
 

@@ -12,6 +12,7 @@
 #include "TestProblems.h"
 #include "ompl_cdr/mapf/AnnotatedCbsSolver.h"
 #include "ompl_cdr/mapf/AnnotatedConflict.h"
+#include "ompl_cdr/mapf/AnnotatedPrioritizedSolver.h"
 #include "ompl_cdr/mapf/CbsSolver.h"
 
 using namespace ompl_cdr::mapf;
@@ -350,4 +351,48 @@ TEST(AnnotatedCbs, ConflictingStartsHaveNoSolutionAndLimitsStopTheSearch)
     limits = {};
     limits.terminate = [] { return true; };
     EXPECT_EQ(AnnotatedCbsSolver().solve(p, limits).reason, StopReason::Terminated);
+}
+
+TEST(AnnotatedPrioritized, ValidOnRandomAnnotationsAndLetsTheCorridorSwapWait)
+{
+    std::mt19937 rng(7);
+    int solved = 0;
+    for (int k = 0; k < 60; ++k)
+    {
+        const AnnotatedProblem p = randomAnnotated(rng, 8, 2 + k % 3, 1 + k % 2, 2 + k % 5);
+        const Result r = AnnotatedPrioritizedSolver({50, 3}).solve(p);
+        if (r.status != Status::Solved)
+            continue;
+        ++solved;
+        expectWalks(p, r.paths);
+        EXPECT_EQ(AnnotatedConflictFinder(p).count(r.paths), 0u) << "instance " << k;
+        const auto optimum = bruteForceOptimum(p);
+        ASSERT_TRUE(optimum.has_value());
+        EXPECT_GE(r.sumOfCosts, *optimum);
+    }
+    EXPECT_GE(solved, 30);
+
+    // A corridor 0..9 with a pocket 2 - 10 - 11; 10 touches vertex 2 and both corridor edges at 2, so
+    // the agent going 0 -> 9 must duck to 11 while the other comes through: agent 1 first (agent 0 first
+    // fails, agent 1 then goes first).
+    auto g = test::pathGraph(10);
+    g->addVertex();
+    g->addVertex();
+    g->addEdge(2, 10);
+    g->addEdge(10, 11);
+    auto notes = std::make_shared<ConflictAnnotations>(ConflictAnnotations::standard(*g));
+    notes->addVertexVertex(10, 0, 2, 0);
+    notes->addVertexEdge(10, 0, g->findEdge(1, 2), 0);
+    notes->addVertexEdge(10, 0, g->findEdge(2, 3), 0);
+    AnnotatedProblem corridor;
+    corridor.graph = g;
+    corridor.agents = {{0, 9, 1.0}, {9, 0, 1.0}};
+    corridor.annotations = notes;
+    const Result r = AnnotatedPrioritizedSolver().solve(corridor);
+    ASSERT_EQ(r.status, Status::Solved) << r.message;
+    EXPECT_EQ(r.message, "2 priority orders");
+    EXPECT_EQ(AnnotatedConflictFinder(corridor).count(r.paths), 0u);
+    EXPECT_NE(std::find(r.paths[0].vertices.begin(), r.paths[0].vertices.end(), 11),
+              r.paths[0].vertices.end());
+    EXPECT_GE(r.sumOfCosts, *bruteForceOptimum(corridor));
 }
