@@ -11,6 +11,7 @@
 #include "ompl_cdr/mapf/AnnotatedConflict.h"
 #include "ompl_cdr/mapf/AnnotatedPrioritizedSolver.h"
 #include "ompl_cdr/planners/RoadmapAnnotator.h"
+#include "ompl_cdr/planners/RoadmapQuery.h"
 #include "ompl_cdr/planners/SpaceTimeSearch.h"
 
 namespace ob = ompl::base;
@@ -220,20 +221,11 @@ bool MAPFC::annotateMissedContact(const ompl::geometric::PathGeometric& path,
 ob::PlannerStatus MAPFC::solve(const ob::PlannerTerminationCondition& ptc)
 {
     checkValidity();
-    if (solution_)
-    {
-        pdef_->addSolutionPath(solution_, false, 0.0, getName());
-        return ob::PlannerStatus::EXACT_SOLUTION;
-    }
-    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-    if (!goal || !goal->canSample())
-    {
-        OMPL_ERROR("%s: needs a goal it can sample (one goal configuration per robot)", getName().c_str());
-        return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-    }
-    const ob::State* start = pdef_->getStartState(0);
-    if (!start || !si_->isValid(start))
-        return ob::PlannerStatus::INVALID_START;
+    const RoadmapQuery query = RoadmapQuery::of(*this, solution_);
+    if (query.status)
+        return *query.status;
+    auto* goal = query.goal;
+    const ob::State* start = query.start;
     ob::State* goalState = si_->allocState();
     goal->sampleGoal(goalState);
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
