@@ -5,6 +5,7 @@
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <stdexcept>
 
+#include "ompl_cdr/planners/CBSMP.h"
 #include "ompl_cdr/planners/CDRRRT.h"
 #include "ompl_cdr/planners/DRRRT.h"
 #include "ompl_cdr/planners/DecoupledPRM.h"
@@ -38,6 +39,7 @@ void registerBuiltinPlanners(PlannerFactory& factory)
     factory.add("DecoupledPRM", "Decoupled PRM", &DecoupledPRM::forProblem);
     factory.add("MRdRRT", "MRdRRT", &MRdRRT::forProblem);
     factory.add("MAPFC", "MAPFC", &MAPFC::forProblem);
+    factory.add("CBSMP", "CBS-MP", &CBSMP::forProblem);
 }
 }  // namespace
 

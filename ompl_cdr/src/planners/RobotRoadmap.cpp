@@ -1,5 +1,6 @@
 #include "ompl_cdr/planners/RobotRoadmap.h"
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <queue>
@@ -17,8 +18,6 @@ namespace og = ompl::geometric;
 
 namespace ompl_cdr
 {
-namespace
-{
 /// Exposes what growing a roadmap by hand needs from OMPL's PRM (milestones and components are protected).
 class RobotPRM : public og::PRM
 {
@@ -29,6 +28,8 @@ public:
     const ob::State* stateOf(Vertex v) const { return stateProperty_[v]; }
 };
 
+namespace
+{
 /// The robot alone against the workspace, exactly (swept capsule) for a round robot under an exact
 /// composite validator, otherwise at the composite validator's resolution against its inflated checker.
 class RobotMotionValidator : public ob::MotionValidator
@@ -112,31 +113,89 @@ RobotRoadmap::~RobotRoadmap()
 bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned int minVertices,
                          const ob::PlannerTerminationCondition& ptc)
 {
-    auto prm = std::make_shared<RobotPRM>(si_);
+    begin(start, goal);
+    growUntil([&] { return prm_->milestoneCount() >= minVertices && prm_->connected(prmStart_, prmGoal_); },
+              ptc, nullptr);
+    return sync();
+}
+
+bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned int minVertices,
+                         const ob::PlannerTerminationCondition& ptc, RoadmapGuide& guide)
+{
+    begin(start, goal);
+    guide.added(start, true);
+    growUntil([&] { return prm_->milestoneCount() >= minVertices && prm_->connected(prmStart_, prmGoal_); },
+              ptc, &guide);
+    return sync();
+}
+
+bool RobotRoadmap::grow(unsigned int vertices, const ob::PlannerTerminationCondition& ptc,
+                        RoadmapGuide* guide)
+{
+    if (!prm_)
+        return false;
+    const std::size_t target = prm_->milestoneCount() + vertices;
+    growUntil([&] { return prm_->milestoneCount() >= target; }, ptc, guide);
+    return sync();
+}
+
+void RobotRoadmap::begin(const ob::State* start, const ob::State* goal)
+{
+    prm_ = std::make_shared<RobotPRM>(si_);
     // PRM completes its setup (connection strategy, objective) only with a problem definition.
     auto pdef = std::make_shared<ob::ProblemDefinition>(si_);
     pdef->setStartAndGoalStates(start, goal);
-    prm->setProblemDefinition(pdef);
-    prm->setup();
-    const auto startVertex = prm->addState(start);
-    const auto goalVertex = prm->addState(goal);
+    prm_->setProblemDefinition(pdef);
+    prm_->setup();
+    if (maxEdgeLength_ > 0.0)
+        prm_->setConnectionFilter(
+            [this](const og::PRM::Vertex& a, const og::PRM::Vertex& b)
+            {
+                return (transform(prm_->stateOf(a)).translation() - transform(prm_->stateOf(b)).translation())
+                           .norm() <= maxEdgeLength_;
+            });
+    offset_ = size();
+    synced_ = 0;
+    prmStart_ = prm_->addState(start);
+    prmGoal_ = prm_->addState(goal);
+}
+
+void RobotRoadmap::growUntil(const std::function<bool()>& done, const ob::PlannerTerminationCondition& ptc,
+                             RoadmapGuide* guide)
+{
     // A termination condition evaluated at every sample: no time slicing, so the roadmap depends on the
     // seed only.
-    prm->growRoadmap(ob::PlannerTerminationCondition(
-        [&] {
-            return ptc() || (prm->milestoneCount() >= minVertices && prm->connected(startVertex, goalVertex));
-        }));
-    const bool connected = prm->connected(startVertex, goalVertex);
+    if (!guide)
+    {
+        prm_->growRoadmap(ob::PlannerTerminationCondition([&] { return ptc() || done(); }));
+        return;
+    }
+    ob::State* work = si_->allocState();
+    while (!ptc() && !done())
+        if (guide->sample(work))
+            guide->added(work, prm_->connected(prm_->addState(work), prmStart_));
+    si_->freeState(work);
+}
 
-    const auto& graph = prm->getRoadmap();
-    const std::size_t offset = size();
+bool RobotRoadmap::sync()
+{
+    // PRM only appends milestones and joins each new one to older ones: every edge not copied yet has an
+    // endpoint not copied yet.
+    const auto& graph = prm_->getRoadmap();
     auto index = boost::get(boost::vertex_index, graph);
+    const std::size_t before = synced_;
     for (auto [v, end] = boost::vertices(graph); v != end; ++v)
-        addVertex(prm->stateOf(*v));
+        if (index[*v] >= before)
+            addVertex(prm_->stateOf(*v));
+    synced_ = boost::num_vertices(graph);
     for (auto [e, end] = boost::edges(graph); e != end; ++e)
-        addEdge(offset + index[boost::source(*e, graph)], offset + index[boost::target(*e, graph)]);
-    setQuery(offset + index[startVertex], offset + index[goalVertex]);
-    return connected;
+    {
+        const std::size_t a = index[boost::source(*e, graph)], b = index[boost::target(*e, graph)];
+        if (std::max(a, b) >= before)
+            addEdge(offset_ + a, offset_ + b);
+    }
+    setQuery(offset_ + prmStart_, offset_ + prmGoal_);
+    return prm_->connected(prmStart_, prmGoal_);
 }
 
 std::size_t RobotRoadmap::addVertex(const ob::State* state)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <queue>
 #include <tuple>
 #include <unordered_set>
@@ -17,6 +18,8 @@ namespace
 {
 /// Times closer than this are one time (composite breakpoints, zero-length checks).
 constexpr double kTimeEpsilon = 1e-9;
+/// A wait until a constraint's window closes ends this much after it (windows are closed intervals).
+constexpr double kReleaseMargin = 1e-6;
 
 double travel(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double boundingRadius)
 {
@@ -48,17 +51,23 @@ SpaceTimeSearch::Where SpaceTimeSearch::locate(const TimedPath& path, double t)
 bool SpaceTimeSearch::pairFree(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
                                const TimedPath& other) const
 {
+    return pairFreeWithin(robot, u, v, t0, t1, other, t0, std::max(t0, t1));
+}
+
+bool SpaceTimeSearch::pairFreeWithin(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
+                                     const TimedPath& other, double from, double to) const
+{
     const RobotRoadmap& mine = *roadmaps_[robot];
     const RobotRoadmap& theirs = *roadmaps_[other.robot];
     const bool round = mine.round() && theirs.round();
     const CollisionChecker& checker = round ? *checker_ : *inflated_;
     const double reach = checker.boundingRadius(robot) + checker.boundingRadius(other.robot);
 
-    std::vector<double> cuts{t0};
+    std::vector<double> cuts{from};
     for (double t : other.times)
-        if (t > t0 + kTimeEpsilon && t < t1 - kTimeEpsilon)
+        if (t > from + kTimeEpsilon && t < to - kTimeEpsilon)
             cuts.push_back(t);
-    cuts.push_back(std::max(t0, t1));
+    cuts.push_back(to);
 
     const double span = t1 - t0;
     auto mineAt = [&](double t) { return mine.transformBetween(u, v, span > 0.0 ? (t - t0) / span : 0.0); };
@@ -103,84 +112,140 @@ bool SpaceTimeSearch::moveFree(unsigned int robot, std::size_t u, std::size_t v,
     return true;
 }
 
+bool SpaceTimeSearch::constraintsAllow(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
+                                       const MotionConstraints& constraints) const
+{
+    for (const MotionConstraint& c : constraints.constraints())
+    {
+        const double from = std::max(t0, c.begin);
+        const double to = std::min(t1, c.end);
+        if (from > to)
+            continue;
+        // The other robot's move as a timed path; it is only looked at inside its window, which lies
+        // within the move.
+        const TimedPath ghost{
+            c.other,
+            c.from == c.to ? std::vector<std::size_t>{c.from} : std::vector<std::size_t>{c.from, c.to},
+            c.from == c.to ? std::vector<double>{c.moveBegin} : std::vector<double>{c.moveBegin, c.moveEnd}};
+        // Staying for good (t1 = inf) is one static check: the ghost's window is finite.
+        const double last = std::isfinite(to) ? to : from;
+        if (!pairFreeWithin(robot, u, v, t0, std::isfinite(t1) ? t1 : t0, ghost, from, last))
+            return false;
+    }
+    return true;
+}
+
 std::optional<TimedPath> SpaceTimeSearch::plan(unsigned int robot, std::size_t from,
                                                const std::vector<TimedPath>& fixed,
-                                               const ob::PlannerTerminationCondition& ptc,
-                                               double startDelay) const
+                                               const ob::PlannerTerminationCondition& ptc, double startDelay,
+                                               const MotionConstraints* constraints,
+                                               const std::vector<TimedPath>* soft) const
 {
     const RobotRoadmap& roadmap = *roadmaps_[robot];
-    if (!std::isfinite(roadmap.timeToGoal(from)) || !moveFree(robot, from, from, 0.0, startDelay, fixed))
+    auto allowed = [&](std::size_t u, std::size_t v, double t0, double t1)
+    { return !constraints || constraintsAllow(robot, u, v, t0, t1, *constraints); };
+    if (!std::isfinite(roadmap.timeToGoal(from)) || !moveFree(robot, from, from, 0.0, startDelay, fixed) ||
+        (startDelay > 0.0 && !allowed(from, from, 0.0, startDelay)))
         return std::nullopt;
     double horizon = 0.0;
     for (const TimedPath& other : fixed)
         horizon = std::max(horizon, other.endTime());
+    if (constraints)
+        horizon = std::max(horizon, constraints->lastTime());
+    if (soft)
+        for (const TimedPath& other : *soft)
+            horizon = std::max(horizon, other.endTime());
     // Beyond this the fixed robots rest; a path that needs longer than that plus a generous detour is not
     // searched for.
     const double timeCap = startDelay + horizon + 3.0 * roadmap.timeToGoal(from) + 30.0 * waitTime_;
 
-    struct Node
-    {
-        std::size_t vertex;
-        double time;
-        long parent;
-    };
-    std::vector<Node> nodes{{from, startDelay, -1}};
+    // A* on time + soft-conflict penalties (0 without soft paths). A "rest" node stands for staying at the
+    // goal for good once that was charged its own penalty.
+    std::vector<SearchNode> nodes{{from, startDelay, -1, 0.0, false}};
     using Entry = std::tuple<double, std::size_t>;  // f, node index (ties: first pushed)
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     open.push({roadmap.timeToGoal(from), 0});
     std::unordered_set<std::uint64_t> closed;
     auto key = [&](std::size_t vertex, double time)
     { return (std::uint64_t(vertex) << 24) ^ std::uint64_t(std::llround(time / waitTime_)); };
+    auto penaltyOf = [&](std::size_t u, std::size_t v, double t0, double t1)
+    {
+        double penalty = 0.0;
+        if (soft)
+            for (const TimedPath& other : *soft)
+                if (!pairFree(robot, u, v, t0, t1, other))
+                    penalty += conflictPenalty_;
+        return penalty;
+    };
 
     std::size_t expanded = 0;
     while (!open.empty())
     {
-        const Node node = nodes[std::get<1>(open.top())];
         const long index = static_cast<long>(std::get<1>(open.top()));
+        const SearchNode node = nodes[index];
         open.pop();
+        if (node.rest)
+            return reconstruct(nodes, node.parent, from, startDelay, robot);
         if (!closed.insert(key(node.vertex, node.time)).second)
             continue;
         ++expansions_;
         if (++expanded > maxExpansions_ || (expanded % 128 == 0 && ptc()))
             return std::nullopt;
         if (node.vertex == roadmap.goal() &&
+            (!constraints || constraintsAllow(robot, node.vertex, node.vertex, node.time,
+                                              std::numeric_limits<double>::infinity(), *constraints)) &&
             moveFree(robot, node.vertex, node.vertex, node.time, std::max(node.time, horizon), fixed))
         {
-            TimedPath path;
-            path.robot = robot;
-            for (long k = index; k >= 0; k = nodes[k].parent)
-            {
-                // Keep only the first and last state of a wait.
-                const std::size_t n = path.vertices.size();
-                if (n >= 2 && path.vertices[n - 1] == nodes[k].vertex &&
-                    path.vertices[n - 2] == nodes[k].vertex)
-                    path.vertices.pop_back(), path.times.pop_back();
-                path.vertices.push_back(nodes[k].vertex);
-                path.times.push_back(nodes[k].time);
-            }
-            std::reverse(path.vertices.begin(), path.vertices.end());
-            std::reverse(path.times.begin(), path.times.end());
-            if (startDelay > 0.0)
-            {
-                path.vertices.insert(path.vertices.begin(), from);
-                path.times.insert(path.times.begin(), 0.0);
-            }
-            return path;
+            const double restPenalty =
+                penaltyOf(node.vertex, node.vertex, node.time, std::max(node.time, horizon));
+            if (!soft)
+                return reconstruct(nodes, index, from, startDelay, robot);
+            nodes.push_back({node.vertex, node.time, index, node.penalty + restPenalty, true});
+            open.push({node.time + node.penalty + restPenalty, nodes.size() - 1});
         }
         auto tryMove = [&](std::size_t to, double duration)
         {
             const double t = node.time + duration;
-            if (t > timeCap || closed.count(key(to, t)) ||
+            if (t > timeCap || closed.count(key(to, t)) || !allowed(node.vertex, to, node.time, t) ||
                 !moveFree(robot, node.vertex, to, node.time, t, fixed))
                 return;
-            nodes.push_back({to, t, index});
-            open.push({t + roadmap.timeToGoal(to), nodes.size() - 1});
+            const double penalty = node.penalty + penaltyOf(node.vertex, to, node.time, t);
+            nodes.push_back({to, t, index, penalty, false});
+            open.push({t + penalty + roadmap.timeToGoal(to), nodes.size() - 1});
         };
         tryMove(node.vertex, waitTime_);
+        if (constraints)
+            for (double release : constraints->releaseTimes())
+                if (release > node.time + kTimeEpsilon && release < node.time + waitTime_)
+                    tryMove(node.vertex, release - node.time + kReleaseMargin);
         for (const RobotRoadmap::Edge& edge : roadmap.edges(node.vertex))
             tryMove(edge.to, edge.duration);
     }
     return std::nullopt;
+}
+
+TimedPath SpaceTimeSearch::reconstruct(const std::vector<SearchNode>& nodes, long last, std::size_t from,
+                                       double startDelay, unsigned int robot)
+{
+    TimedPath path;
+    path.robot = robot;
+    for (long k = last; k >= 0; k = nodes[k].parent)
+    {
+        // Keep only the first and last state of a wait.
+        const std::size_t n = path.vertices.size();
+        if (n >= 2 && path.vertices[n - 1] == nodes[k].vertex && path.vertices[n - 2] == nodes[k].vertex)
+            path.vertices.pop_back(), path.times.pop_back();
+        path.vertices.push_back(nodes[k].vertex);
+        path.times.push_back(nodes[k].time);
+    }
+    std::reverse(path.vertices.begin(), path.vertices.end());
+    std::reverse(path.times.begin(), path.times.end());
+    if (startDelay > 0.0)
+    {
+        path.vertices.insert(path.vertices.begin(), from);
+        path.times.insert(path.times.begin(), 0.0);
+    }
+    return path;
 }
 
 std::shared_ptr<ompl::geometric::PathGeometric> SpaceTimeSearch::compose(

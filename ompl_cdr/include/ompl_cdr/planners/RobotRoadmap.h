@@ -2,6 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -10,6 +12,19 @@
 namespace ompl_cdr
 {
 class MultiRobotProblem;
+class RobotPRM;
+
+/// \brief Biases where a RobotRoadmap samples (e.g. DR-PRM's regions): it proposes samples and hears what
+/// became of them.
+class RoadmapGuide
+{
+public:
+    virtual ~RoadmapGuide() = default;
+    /// \brief Writes a sample of the robot's subspace into \a state; false if it found no valid one.
+    virtual bool sample(ompl::base::State* state) = 0;
+    /// \brief \a state was added to the roadmap; \a connected tells whether it joined the start's component.
+    virtual void added(const ompl::base::State* state, bool connected) = 0;
+};
 
 /// \brief One robot's roadmap for the decoupled baselines (DecoupledPRM, MRdRRT): a graph on the robot's
 /// own SE2/SE3 subspace of the problem's MultiRobotSpace whose vertices and edges are valid for that robot
@@ -41,6 +56,18 @@ public:
     /// OMPL seed (no time-sliced roadmap construction). Returns true if start and goal are connected.
     bool build(const ompl::base::State* start, const ompl::base::State* goal, unsigned int minVertices,
                const ompl::base::PlannerTerminationCondition& ptc);
+    /// \brief As build(), but every sample comes from \a guide (which must outlive the roadmap's growth).
+    bool build(const ompl::base::State* start, const ompl::base::State* goal, unsigned int minVertices,
+               const ompl::base::PlannerTerminationCondition& ptc, RoadmapGuide& guide);
+    /// \brief Adds \a vertices more samples to a built roadmap (from \a guide if given) and updates the
+    /// vertices, edges and times to goal; existing vertex indices stay valid. Returns true if start and goal
+    /// are connected.
+    bool grow(unsigned int vertices, const ompl::base::PlannerTerminationCondition& ptc,
+              RoadmapGuide* guide = nullptr);
+
+    /// \brief Longest edge (distance between the positions, metres) build() and grow() add; 0: no limit
+    /// (PRM's k nearest neighbours). Short edges keep CBS-MP's constraints local.
+    void setMaxEdgeLength(double metres) { maxEdgeLength_ = metres; }
 
     /// \brief Adds a copy of the robot substate \a state; returns its index.
     std::size_t addVertex(const ompl::base::State* state);
@@ -76,6 +103,14 @@ public:
     Eigen::Isometry3d transformBetween(std::size_t u, std::size_t v, double fraction) const;
 
 private:
+    /// Starts the PRM with \a start and \a goal as its first milestones.
+    void begin(const ompl::base::State* start, const ompl::base::State* goal);
+    /// Samples until \a done or \a ptc; from \a guide when given, otherwise PRM's own sampler.
+    void growUntil(const std::function<bool()>& done, const ompl::base::PlannerTerminationCondition& ptc,
+                   RoadmapGuide* guide);
+    /// Copies the PRM's new vertices and edges and recomputes the times to goal; true if start and goal
+    /// are connected.
+    bool sync();
     void computeTimesToGoal();
 
     const MultiRobotProblem& problem_;
@@ -93,5 +128,13 @@ private:
     std::vector<std::size_t> nextTowardsGoal_;
     std::size_t start_{0};
     std::size_t goal_{0};
+    /// The PRM that build() grew (kept for grow()), its milestone count already copied, the index of its
+    /// first milestone here, and its start and goal milestones.
+    std::shared_ptr<RobotPRM> prm_;
+    double maxEdgeLength_{0.0};
+    std::size_t synced_{0};
+    std::size_t offset_{0};
+    std::size_t prmStart_{0};
+    std::size_t prmGoal_{0};
 };
 }  // namespace ompl_cdr

@@ -9,6 +9,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "ompl_cdr/planners/MotionConstraints.h"
 #include "ompl_cdr/planners/RobotRoadmap.h"
 
 namespace ompl_cdr
@@ -46,13 +47,21 @@ public:
 
     void setWaitTime(double seconds) { waitTime_ = seconds; }
     void setMaxExpansions(std::size_t expansions) { maxExpansions_ = expansions; }
+    /// \brief Seconds added per collision with a soft path (see plan()).
+    void setConflictPenalty(double seconds) { conflictPenalty_ = seconds; }
+    double conflictPenalty() const { return conflictPenalty_; }
 
     /// \brief A path of robot \a robot from its roadmap vertex \a from to its roadmap goal avoiding \a fixed,
     /// leaving \a from no earlier than \a startDelay seconds, or nothing (no path within the expansions, the
-    /// time horizon or \a ptc).
+    /// time horizon or \a ptc). With \a constraints (CBS-MP), no move or wait breaks one and the robot
+    /// rests at its goal only where no constraint follows; it may also wait until a constraint's window
+    /// at its vertex has closed (not only in wait_time steps). With \a soft, every move, wait or final rest
+    /// that collides with one of those paths costs conflictPenalty() seconds more: the path minimises time
+    /// plus penalties.
     std::optional<TimedPath> plan(unsigned int robot, std::size_t from, const std::vector<TimedPath>& fixed,
-                                  const ompl::base::PlannerTerminationCondition& ptc,
-                                  double startDelay = 0.0) const;
+                                  const ompl::base::PlannerTerminationCondition& ptc, double startDelay = 0.0,
+                                  const MotionConstraints* constraints = nullptr,
+                                  const std::vector<TimedPath>* soft = nullptr) const;
 
     /// \brief True if robot \a robot moving from vertex \a u at \a t0 to vertex \a v at \a t1 (u = v:
     /// waiting) stays clear of every robot in \a fixed.
@@ -68,17 +77,38 @@ public:
     /// \brief Number of search states expanded since construction.
     std::size_t expansions() const { return expansions_; }
 
-private:
-    /// Segment of \a path at time \a t: vertices (u, v) and the fraction between them.
+    /// \brief Segment of a timed path at a time: vertices (u, v) and the fraction between them.
     struct Where
     {
         std::size_t u;
         std::size_t v;
         double fraction;
     };
+
+public:
+    /// \brief Where \a path is at time \a t.
     static Where locate(const TimedPath& path, double t);
+
+private:
+    struct SearchNode
+    {
+        std::size_t vertex;
+        double time;
+        long parent;
+        double penalty;  ///< soft-conflict penalties so far
+        bool rest;       ///< stays at the goal for good (charged)
+    };
+    static TimedPath reconstruct(const std::vector<SearchNode>& nodes, long last, std::size_t from,
+                                 double startDelay, unsigned int robot);
     bool pairFree(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
                   const TimedPath& other) const;
+    /// pairFree over the part [from, to] of the move's time [t0, t1] only.
+    bool pairFreeWithin(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
+                        const TimedPath& other, double from, double to) const;
+    /// True if moving from \a u at \a t0 to \a v at \a t1 (t1 = +inf: staying at u for good) keeps clear
+    /// of every constraint's robot during its window.
+    bool constraintsAllow(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
+                          const MotionConstraints& constraints) const;
 
     const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps_;
     std::shared_ptr<const CollisionChecker> checker_;
@@ -86,6 +116,7 @@ private:
     double resolution_;
     double waitTime_{0.5};
     std::size_t maxExpansions_{200000};
+    double conflictPenalty_{20.0};
     mutable std::size_t expansions_{0};
 };
 

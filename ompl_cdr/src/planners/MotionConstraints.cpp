@@ -1,0 +1,20 @@
+#include "ompl_cdr/planners/MotionConstraints.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_cdr
+{
+void MotionConstraints::add(const MotionConstraint& constraint)
+{
+    constraints_.push_back(constraint);
+    // A window open for good (a robot resting at its goal) has no end to wait for.
+    if (!std::isfinite(constraint.end))
+    {
+        lastTime_ = std::max(lastTime_, constraint.begin);
+        return;
+    }
+    releases_.insert(std::upper_bound(releases_.begin(), releases_.end(), constraint.end), constraint.end);
+    lastTime_ = std::max(lastTime_, constraint.end);
+}
+}  // namespace ompl_cdr
