@@ -4,10 +4,9 @@
 #include <limits>
 #include <stdexcept>
 
-#include <ompl/base/goals/GoalSampleableRegion.h>
-
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
+#include "ompl_cdr/planners/RoadmapQuery.h"
 #include "ompl_cdr/skeleton/QuerySkeleton.h"
 
 namespace ob = ompl::base;
@@ -205,22 +204,12 @@ std::shared_ptr<ompl::geometric::PathGeometric> CBSMP::compose(const std::vector
 ob::PlannerStatus CBSMP::solve(const ob::PlannerTerminationCondition& ptc)
 {
     checkValidity();
-    if (solution_)
-    {
-        pdef_->addSolutionPath(solution_, false, 0.0, getName());
-        return ob::PlannerStatus::EXACT_SOLUTION;
-    }
-    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
-    if (!goal || !goal->canSample())
-    {
-        OMPL_ERROR("%s: needs a goal it can sample (one goal configuration per robot)", getName().c_str());
-        return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
-    }
-    const ob::State* start = pdef_->getStartState(0);
-    if (!start || !si_->isValid(start))
-        return ob::PlannerStatus::INVALID_START;
+    const RoadmapQuery query = RoadmapQuery::of(*this, solution_);
+    if (query.status)
+        return *query.status;
+    const ob::State* start = query.start;
     ob::State* goalState = si_->allocState();
-    goal->sampleGoal(goalState);
+    query.goal->sampleGoal(goalState);
     const bool roadmapsReady = buildRoadmaps(start, goalState, ptc);
     si_->freeState(goalState);
     if (!roadmapsReady)
@@ -243,7 +232,7 @@ ob::PlannerStatus CBSMP::solve(const ob::PlannerTerminationCondition& ptc)
         if (outcome == RoadmapCbs::Outcome::Stopped)
             break;
         growRoadmaps(cbs_->troubled(), ptc);
-        budget *= 2;
+        budget = std::min<std::size_t>(2 * budget, std::size_t(1) << 30);
         cbs_->setMaxNodes(budget);
     }
     OMPL_INFORM("%s: no solution after %u searches, %zu constraint-tree nodes, %u roadmap growths",

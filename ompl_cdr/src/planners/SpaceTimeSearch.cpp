@@ -115,21 +115,16 @@ bool SpaceTimeSearch::moveFree(unsigned int robot, std::size_t u, std::size_t v,
 bool SpaceTimeSearch::constraintsAllow(unsigned int robot, std::size_t u, std::size_t v, double t0, double t1,
                                        const MotionConstraints& constraints) const
 {
-    for (const MotionConstraint& c : constraints.constraints())
+    for (std::size_t i = 0; i < constraints.size(); ++i)
     {
+        const MotionConstraint& c = constraints.constraints()[i];
         const double from = std::max(t0, c.begin);
         const double to = std::min(t1, c.end);
         if (from > to)
             continue;
-        // The other robot's move as a timed path; it is only looked at inside its window, which lies
-        // within the move.
-        const TimedPath ghost{
-            c.other,
-            c.from == c.to ? std::vector<std::size_t>{c.from} : std::vector<std::size_t>{c.from, c.to},
-            c.from == c.to ? std::vector<double>{c.moveBegin} : std::vector<double>{c.moveBegin, c.moveEnd}};
-        // Staying for good (t1 = inf) is one static check: the ghost's window is finite.
+        // Staying for good (t1 = inf) against an endless window is one static check.
         const double last = std::isfinite(to) ? to : from;
-        if (!pairFreeWithin(robot, u, v, t0, std::isfinite(t1) ? t1 : t0, ghost, from, last))
+        if (!pairFreeWithin(robot, u, v, t0, std::isfinite(t1) ? t1 : t0, constraints.ghost(i), from, last))
             return false;
     }
     return true;
@@ -215,9 +210,12 @@ std::optional<TimedPath> SpaceTimeSearch::plan(unsigned int robot, std::size_t f
         };
         tryMove(node.vertex, waitTime_);
         if (constraints)
-            for (double release : constraints->releaseTimes())
-                if (release > node.time + kTimeEpsilon && release < node.time + waitTime_)
-                    tryMove(node.vertex, release - node.time + kReleaseMargin);
+        {
+            const auto& releases = constraints->releaseTimes();
+            for (auto it = std::upper_bound(releases.begin(), releases.end(), node.time + kTimeEpsilon);
+                 it != releases.end() && *it < node.time + waitTime_; ++it)
+                tryMove(node.vertex, *it - node.time + kReleaseMargin);
+        }
         for (const RobotRoadmap::Edge& edge : roadmap.edges(node.vertex))
             tryMove(edge.to, edge.duration);
     }

@@ -3,6 +3,8 @@
 #include <cstddef>
 #include <vector>
 
+#include "ompl_cdr/planners/TimedPath.h"
+
 namespace ompl_cdr
 {
 /// \brief A CBS-MP constraint on one robot: during the window [begin, end] seconds it must keep clear of
@@ -27,6 +29,8 @@ class MotionConstraints
 {
 public:
     void add(const MotionConstraint& constraint);
+    /// \brief The other robot's move of constraints()[i] as a timed path (valid inside its window).
+    const TimedPath& ghost(std::size_t i) const { return ghosts_[i]; }
     bool empty() const { return constraints_.empty(); }
     std::size_t size() const { return constraints_.size(); }
     const std::vector<MotionConstraint>& constraints() const { return constraints_; }
@@ -39,6 +43,7 @@ public:
 
 private:
     std::vector<MotionConstraint> constraints_;
+    std::vector<TimedPath> ghosts_;
     std::vector<double> releases_;
     double lastTime_{-1.0};
 };

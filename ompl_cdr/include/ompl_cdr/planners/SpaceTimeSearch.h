@@ -11,20 +11,11 @@
 
 #include "ompl_cdr/planners/MotionConstraints.h"
 #include "ompl_cdr/planners/RobotRoadmap.h"
+#include "ompl_cdr/planners/TimedPath.h"
 
 namespace ompl_cdr
 {
 class CollisionChecker;
-
-/// \brief A robot's timed path on its roadmap: at vertices[k] at times[k] (times[0] = 0, increasing),
-/// moving along OMPL's interpolation in between, and resting at the last vertex afterwards.
-struct TimedPath
-{
-    unsigned int robot{0};
-    std::vector<std::size_t> vertices;
-    std::vector<double> times;
-    double endTime() const { return times.empty() ? 0.0 : times.back(); }
-};
 
 /// \brief Space-time A* for one robot on its roadmap among robots whose timed paths are fixed
 /// (prioritized planning, as in Silver 2005 / the decoupled PRM of Sanchez & Latombe 2002).
