@@ -1,5 +1,7 @@
 # cdr_benchmark --stop-after: RRT cannot solve track N = 6 in 0.2 s, so after 2 failures in a row the other 2
 # runs are not run and are logged unsolved at the cap. Args: BIN (build/bin), SCENARIO, WORK (scratch directory).
+# Empty values (runs that were not run) must keep their place in the list.
+cmake_policy(SET CMP0007 NEW)
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 execute_process(COMMAND ${BIN}/cdr_benchmark --scenario ${SCENARIO} --robots 6 --planners RRT --runs 4 --time 0.2
