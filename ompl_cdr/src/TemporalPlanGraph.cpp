@@ -13,6 +13,8 @@ using Vec3 = Eigen::Vector3d;
 
 /// Pieces shorter than this (seconds) are no motion.
 constexpr double kMinDuration = 1e-9;
+/// Rounds after the refinements that only cut unorderable pairs' moves at each other's piece times.
+constexpr int kAlignRounds = 2;
 /// Seconds by which a piece may overlap the next in the plan's timing and still count as before it.
 constexpr double kTimeSlack = 1e-9;
 
@@ -49,6 +51,27 @@ double segmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec
         s = std::clamp((b - c) / a, 0.0, 1.0);
     }
     return (p0 + s * d1 - (q0 + t * d2)).norm();
+}
+
+/// Fractions 0 = f0 < f1 < ... = 1 at which a move from time \a t0 to \a t1 is cut: \a parts equal pieces,
+/// also cut at the \a times inside it.
+std::vector<double> cutFractions(std::size_t parts, const std::vector<double>& times, double t0, double t1)
+{
+    std::vector<double> at;
+    for (std::size_t k = 0; k <= parts; ++k)
+        at.push_back(static_cast<double>(k) / static_cast<double>(parts));
+    for (double t : times)
+        if (t > t0 && t < t1)
+            at.push_back((t - t0) / (t1 - t0));
+    std::sort(at.begin(), at.end());
+    // Cuts closer than this (as a fraction of the move) make no piece of their own.
+    constexpr double kMinFraction = 1e-9;
+    std::vector<double> kept{0.0};
+    for (double f : at)
+        if (f - kept.back() > kMinFraction && 1.0 - f > kMinFraction)
+            kept.push_back(f);
+    kept.push_back(1.0);
+    return kept;
 }
 
 struct CellKey
@@ -123,9 +146,17 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
             cuts[i].push_back(std::max<std::size_t>(
                 1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep))));
     const double finest = maxStep / 8.0;
+    // Times at which a move is also cut: those of the pieces of other robots it could not be ordered with,
+    // so that the two move piece by piece in step (a robot tailing another closer than a piece length is
+    // orderable only so, however fine both are cut).
+    std::vector<std::vector<std::vector<double>>> aligned(n);
+    for (std::size_t i = 0; i < n; ++i)
+        aligned[i].resize(moves[i].size());
 
     const auto stopped = [&options] { return options.stop && options.stop(); };
-    for (int round = 0; round <= options.refinements; ++round)
+    // After the refinements, rounds that only align the moves of unorderable pairs.
+    const int lastRound = options.refinements + kAlignRounds;
+    for (int round = 0; round <= lastRound; ++round)
     {
         if (stopped())
             return std::nullopt;
@@ -138,17 +169,17 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
             for (std::size_t m = 0; m < moves[i].size(); ++m)
             {
                 const Move& mv = moves[i][m];
-                const std::size_t parts = cuts[i][m];
-                for (std::size_t k = 0; k < parts; ++k)
+                const std::vector<double> at = cutFractions(cuts[i][m], aligned[i][m], mv.t0, mv.t1);
+                for (std::size_t k = 0; k + 1 < at.size(); ++k)
                 {
-                    const double s0 = static_cast<double>(k) / parts, s1 = static_cast<double>(k + 1) / parts;
+                    const double s0 = at[k], s1 = at[k + 1];
                     Piece p;
                     p.robot = i;
                     p.interval = m;
                     p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
-                    p.t1 = k + 1 == parts ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
+                    p.t1 = k + 2 == at.size() ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
                     p.from = k == 0 ? mv.from : RobotPlan::interpolate(mv.from, mv.to, s0, dim);
-                    p.to = k + 1 == parts ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim);
+                    p.to = k + 2 == at.size() ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim);
                     p.duration = metric.robotDuration(i, p.from, p.to);
                     if (p.duration <= kMinDuration)
                         continue;
@@ -208,9 +239,12 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                                 continue;
                             }
                             // They overlapped in time: one waits where it stands while the other moves.
+                            // (Off the other's bounding disc is enough: the plan itself may pass closer than
+                            // reach, so requiring reach here would leave such pairs unorderable.)
+                            const double contact = radii[a.robot] + radii[b.robot];
                             auto clear = [&](const Piece& mover, const Pose& stand) {
                                 return pointSegmentDistance(stand.position, mover.from.position,
-                                                            mover.to.position) >= reach;
+                                                            mover.to.position) >= contact;
                             };
                             const bool coarse = std::max(travel(a.robot, a.from, a.to),
                                                          travel(b.robot, b.from, b.to)) > finest;
@@ -222,7 +256,16 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                             else
                                 ordered = false;
                             unorderable = unorderable || !ordered;
-                            if (coarse || !ordered)
+                            if (!ordered)
+                            {
+                                auto& atA = aligned[origin[p].first][origin[p].second];
+                                auto& atB = aligned[origin[q].first][origin[q].second];
+                                atA.insert(atA.end(), {b.t0, b.t1});
+                                atB.insert(atB.end(), {a.t0, a.t1});
+                            }
+                            // Coarse pieces are cut finer (also ordered ones: a follower may trail by a
+                            // piece); unorderable ones are also cut at each other's times (aligned).
+                            if (coarse || (!ordered && round < options.refinements))
                             {
                                 refine[p] = refine[q] = 1;
                                 refinable = true;
@@ -232,7 +275,7 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
         }
         if (unorderable || (refinable && round < options.refinements))
         {
-            if (round == options.refinements)
+            if (round == lastRound)
                 return std::nullopt;
             // A move with a piece to refine is cut twice as fine.
             std::vector<std::vector<char>> finer(n);
@@ -243,7 +286,7 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                     finer[origin[p].first][origin[p].second] = 1;
             for (std::size_t i = 0; i < n; ++i)
                 for (std::size_t m = 0; m < moves[i].size(); ++m)
-                    if (finer[i][m])
+                    if (finer[i][m] && round < options.refinements)
                         cuts[i][m] *= 2;
             continue;
         }

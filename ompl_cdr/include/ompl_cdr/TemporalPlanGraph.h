@@ -17,7 +17,8 @@ namespace ompl_cdr
 /// straight moves) come within collision distance get a precedence edge oriented as in the plan's timing:
 /// the earlier one ends before the later one starts. Two such pieces that overlapped in time are ordered so
 /// that the one waiting stands clear of the other's sweep; where that is impossible, or where one would
-/// trail the other by a long piece, both moves are cut finer. Any execution that respects the edges is
+/// trail the other by a long piece, both moves are cut finer, and an unorderable pair's moves also at each
+/// other's piece times (a robot tailing another closely is orderable only piece by piece in step). Any execution that respects the edges is
 /// collision-free, whatever the delays: at any instant two robots are either on pieces that never come close,
 /// or in a pair of poses that the original plan already had at one time.
 class TemporalPlanGraph

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <atomic>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -326,6 +327,7 @@ private:
     bool robotShortcut_{true};
     std::optional<Plan> retimedPlan_;
     double retimeSeconds_{0.0};
+    std::chrono::steady_clock::time_point solveStart_;  ///< when the current solve() began
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).
