@@ -97,8 +97,10 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
     Plan work = plan;
     std::vector<std::size_t> order(plan.robots.size());
     unsigned int fruitless = 0;
-    for (unsigned int round = 0; round < options_.rounds && fruitless < kFruitlessRounds && !stopped();
-         ++round)
+    const std::size_t perRound = std::max<std::size_t>(1, plan.robots.size() * options_.triesPerRobot);
+    const auto rounds = static_cast<unsigned int>(
+        std::min<std::size_t>(options_.rounds, std::max<std::size_t>(1, options_.tryBudget / perRound)));
+    for (unsigned int round = 0; round < rounds && fruitless < kFruitlessRounds && !stopped(); ++round)
     {
         // 1. Shortcuts, the robots that arrive last first: they set the makespan.
         std::iota(order.begin(), order.end(), 0);

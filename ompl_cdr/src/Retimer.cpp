@@ -8,6 +8,12 @@ namespace og = ompl::geometric;
 
 namespace ompl_cdr
 {
+namespace
+{
+/// Event times closer than this (seconds) are one composite state of Retimer::toPath.
+constexpr double kEventMergeSeconds = 1e-7;
+}  // namespace
+
 Retimer::Retimer(MultiRobotSpacePtr space, MakespanMetric metric, std::vector<double> radii,
                  TemporalPlanGraph::Options options)
     : space_(std::move(space)), metric_(std::move(metric)), radii_(std::move(radii)), options_(options)
@@ -67,10 +73,17 @@ og::PathGeometric Retimer::toPath(const Plan& plan, const ompl::base::SpaceInfor
         for (const Waypoint& w : r.waypoints)
             times.push_back(w.time);
     std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end()), times.end());
+    // Event times of different robots that only round-off separates make one state: a segment of 1e-15 s
+    // would time its robots' round-off as speed. The last time (every robot arrived) is kept.
+    std::vector<double> events;
+    for (double t : times)
+        if (events.empty() || t > events.back() + kEventMergeSeconds)
+            events.push_back(t);
+    if (!times.empty() && times.back() > events.back())
+        events.back() = times.back();
     og::PathGeometric path(si);
     ompl::base::State* state = si->allocState();
-    for (double t : times)
+    for (double t : events)
     {
         for (unsigned int i = 0; i < plan.robots.size(); ++i)
             space_->setPose(state, i, plan.robots[i].poseAt(t, plan.dimension));

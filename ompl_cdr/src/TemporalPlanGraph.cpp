@@ -13,6 +13,8 @@ using Vec3 = Eigen::Vector3d;
 
 /// Pieces shorter than this (seconds) are no motion.
 constexpr double kMinDuration = 1e-9;
+/// Seconds an alignment cut leaves at least on either side.
+constexpr double kMinPieceSeconds = 1e-6;
 /// Rounds after the refinements that only cut unorderable pairs' moves at each other's piece times.
 constexpr int kAlignRounds = 2;
 /// Seconds by which a piece may overlap the next in the plan's timing and still count as before it.
@@ -64,11 +66,12 @@ std::vector<double> cutFractions(std::size_t parts, const std::vector<double>& t
         if (t > t0 && t < t1)
             at.push_back((t - t0) / (t1 - t0));
     std::sort(at.begin(), at.end());
-    // Cuts closer than this (as a fraction of the move) make no piece of their own.
-    constexpr double kMinFraction = 1e-9;
+    // Cuts closer than kMinPieceSeconds make no piece of their own (speeds of shorter ones drown in
+    // round-off).
+    const double minFraction = std::max(1e-9, kMinPieceSeconds / (t1 - t0));
     std::vector<double> kept{0.0};
     for (double f : at)
-        if (f - kept.back() > kMinFraction && 1.0 - f > kMinFraction)
+        if (f - kept.back() > minFraction && 1.0 - f > minFraction)
             kept.push_back(f);
     kept.push_back(1.0);
     return kept;

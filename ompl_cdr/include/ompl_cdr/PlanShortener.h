@@ -28,7 +28,10 @@ public:
     {
         unsigned int triesPerRobot{4};  ///< shortcut tries per robot and round
         unsigned int rounds{20};        ///< at most this many retimings
-        std::function<bool()> stop;     ///< gives up (keeping the best plan so far) once it returns true
+        /// Shortcut tries of one shorten() at most (fewer rounds for larger teams, each of which costs a
+        /// retiming): a work limit rather than a time limit, so a seed still fixes the result.
+        unsigned int tryBudget{2000};
+        std::function<bool()> stop;  ///< gives up (keeping the best plan so far) once it returns true
     };
 
     /// \brief Shortens plans of \a retimer's robots. Motions are checked against \a checker when it has

@@ -29,10 +29,6 @@ namespace
 constexpr int kSampleTries = 30;
 /// Shortcut cut points this close (composite metric) to a path state snap to it.
 constexpr double kShortcutSnap = 1e-3;
-/// Per-robot shortening stops once retiming and shortening have taken this share of the planning time
-/// before them, or kShortenFloorSeconds if that is more: they improve a plan, finding it comes first.
-constexpr double kShortenShare = 0.04;
-constexpr double kShortenFloorSeconds = 0.3;
 
 const ob::State* component(const ob::State* s, std::size_t i)
 {
@@ -838,7 +834,6 @@ bool CDRRRT::growBidirectional(ob::State* sample, ob::State* scratch, ob::GoalSa
 
 ob::PlannerStatus CDRRRT::solve(const ob::PlannerTerminationCondition& ptc)
 {
-    solveStart_ = std::chrono::steady_clock::now();
     checkValidity();
     auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
     if (!goal)
@@ -1094,22 +1089,16 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
         return;
     Retimer retimer(space, objective->metric(), radii_);
     // Past the time limit or the budget the lockstep path stands: retiming improves, it is not required.
-    const auto begin = std::chrono::steady_clock::now();
-    const auto after = [begin](double seconds)
-    {
-        return begin + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                           std::chrono::duration<double>(seconds));
-    };
-    const auto giveUp = after(Retimer::kBudgetSeconds);
+    const auto giveUp =
+        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                               std::chrono::duration<double>(Retimer::kBudgetSeconds));
     const auto stop = [&ptc, giveUp] { return ptc.eval() || std::chrono::steady_clock::now() > giveUp; };
     retimer.setStopCondition(stop);
     auto plan = retimer.retime(path);
     if (!plan)
         return;
-    const double planned = std::chrono::duration<double>(begin - solveStart_).count();
-    const auto enough = after(std::max(kShortenFloorSeconds, kShortenShare * planned));
     PlanShortener::Options options;
-    options.stop = [stop, enough] { return stop() || std::chrono::steady_clock::now() > enough; };
+    options.stop = stop;
     retimedPlan_ =
         robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
     path = retimer.toPath(*retimedPlan_, si_);

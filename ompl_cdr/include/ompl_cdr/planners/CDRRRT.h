@@ -2,7 +2,6 @@
 
 #include <Eigen/Core>
 #include <atomic>
-#include <chrono>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -327,7 +326,6 @@ private:
     bool robotShortcut_{true};
     std::optional<Plan> retimedPlan_;
     double retimeSeconds_{0.0};
-    std::chrono::steady_clock::time_point solveStart_;  ///< when the current solve() began
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).
