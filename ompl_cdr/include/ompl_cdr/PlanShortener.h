@@ -27,7 +27,7 @@ public:
     struct Options
     {
         unsigned int triesPerRobot{4};  ///< shortcut tries per robot and round
-        unsigned int rounds{20};        ///< at most this many retimings
+        unsigned int rounds{6};         ///< at most this many retimings
         /// Shortcut tries of one shorten() at most (fewer rounds for larger teams, each of which costs a
         /// retiming): a work limit rather than a time limit, so a seed still fixes the result.
         unsigned int tryBudget{2000};
