@@ -7,7 +7,8 @@ number of solutions the validator checked. A cell stopped after failures in a ro
 column cell_stopped) shows its runs that were not run as "(K not run)" next to the success count; they are
 failures at the cap like the others. Runs of one (scenario, robots, planner) from several logs are
 pooled (e.g. the maps preset: one run per scen file, the scenario being the map); cells.md has the same
-figures with one row per (scenario, N) and a column group per planner. Plots: one PNG per
+figures with one row per (scenario, N) and a column group per planner, compact.md the same in two narrow
+tables ("success, median time" per planner; median makespans). Plots: one PNG per
 scenario (success, median time, median makespan against the team size) and overview.png (success and median
 time of every scenario and planner in one figure).
 
@@ -112,6 +113,25 @@ def pivot(summary):
             row += [success(s), f"{s['median_time']:.2f}", span]
         lines.append("| " + " | ".join(row) + " |")
     return "\n".join(lines)
+
+
+def compact(summary):
+    """Two narrow tables for many planners, one row per (scenario, N): 'success, median time' per planner, then
+    the median makespans."""
+    planners = sorted({planner for (_, _, planner) in summary}, key=lambda p: ("CDR" not in p, "Composite" not in p, p))
+    cells = sorted({(scenario, robots) for (scenario, robots, _) in summary})
+    head = "| scenario | N | " + " | ".join(planners) + " |"
+    rule = "|---|---|" + "---|" * len(planners)
+    times, spans = [head, rule], [head, rule]
+    for scenario, robots in cells:
+        time_row, span_row = [scenario, str(robots)], [scenario, str(robots)]
+        for planner in planners:
+            s = summary.get((scenario, robots, planner))
+            time_row.append(f"{success(s)}, {s['median_time']:.2f}" if s else "")
+            span_row.append(f"{s['median_makespan']:.1f}" if s and s["median_makespan"] is not None else ("–" if s else ""))
+        times.append("| " + " | ".join(time_row) + " |")
+        spans.append("| " + " | ".join(span_row) + " |")
+    return "\n".join(times) + "\n\nMedian makespan (s) of the successful runs:\n\n" + "\n".join(spans)
 
 
 def targets(summary):
@@ -223,6 +243,8 @@ def main():
         f.write(table + "\n")
     with open(os.path.join(args.out, "cells.md"), "w") as f:  # the same, one row per (scenario, N)
         f.write(pivot(summary) + "\n")
+    with open(os.path.join(args.out, "compact.md"), "w") as f:  # success and median time; makespans apart
+        f.write(compact(summary) + "\n")
     print(table)
     comparison = targets(summary)
     if comparison.count("\n") > 1:
