@@ -260,6 +260,6 @@ void CBSMP::getPlannerData(ob::PlannerData& data) const
     data.properties["roadmap growths INTEGER"] = std::to_string(growths_);
     data.properties["cbs searches INTEGER"] = std::to_string(searches_);
     data.properties["constraint tree nodes INTEGER"] = std::to_string(cbs_ ? cbs_->expandedNodes() : 0);
-    data.properties["low-level searches INTEGER"] = std::to_string(cbs_ ? cbs_->lowLevelSearches() : 0);
+    data.properties["low level searches INTEGER"] = std::to_string(cbs_ ? cbs_->lowLevelSearches() : 0);
 }
 }  // namespace ompl_cdr
