@@ -10,7 +10,8 @@ pooled (e.g. the maps preset: one run per scen file, the scenario being the map)
 figures with one row per (scenario, N) and a column group per planner, compact.md the same in two narrow
 tables ("success, median time" per planner; median makespans). Plots: one PNG per
 scenario (success, median time, median makespan against the team size) and overview.png (success and median
-time of every scenario and planner in one figure).
+time of every scenario and planner in one figure) and matrix.png (the same as two labelled heat maps, rows
+(scenario, N), columns planners: readable with many planners).
 
     /usr/bin/python3 scripts/plot_results.py results.db --out DIR
 """
@@ -183,7 +184,16 @@ def success_and_time_axes(ax_success, ax_time, points, cap, **style):
     ax_time.set_ylabel("median planning time (s), failures at cap")
 
 
+MARKERS = (("CDR", "o"), ("RRTConnect", "s"), ("Decoupled", "D"), ("MRdRRT", "v"), ("CBS", "P"), ("MAPF", "*"), ("PRM", "^"))
+
+
+def marker(planner):
+    return next((m for name, m in MARKERS if name in planner), "x")
+
+
 def plot(summary, out):
+    # One colour and marker per planner in every panel and figure (a panel may lack some planners).
+    colours = {p: f"C{i % 10}" for i, p in enumerate(sorted({planner for (_, _, planner) in summary}))}
     by_scenario = collections.defaultdict(lambda: collections.defaultdict(list))
     for (scenario, robots, planner), s in summary.items():
         by_scenario[scenario][planner].append((robots, s))
@@ -193,10 +203,11 @@ def plot(summary, out):
         for planner, points in sorted(planners.items()):
             points.sort(key=lambda p: p[0])
             cap = points[0][1]["cap"]
-            success_and_time_axes(ax_success, ax_time, points, cap, marker="o", label=planner)
+            style = dict(color=colours[planner], marker=marker(planner), label=planner)
+            success_and_time_axes(ax_success, ax_time, points, cap, **style)
             spans = [(n, p["median_makespan"]) for n, p in points if p["median_makespan"] is not None]
             if spans:
-                ax_span.plot(*zip(*spans), marker="o", label=planner)
+                ax_span.plot(*zip(*spans), **style)
         ax_span.set_xlabel("robots")
         ax_span.set_ylabel("median makespan (s)")
         ax_time.legend(fontsize=8)
@@ -219,13 +230,53 @@ def overview(summary, out):
     for (scenario, planner), points in sorted(lines.items()):
         points.sort(key=lambda p: p[0])
         colour = styles.setdefault(scenario, f"C{len(styles) % 10}")
-        markers = (("CDR", "o"), ("RRTConnect", "s"), ("Decoupled", "D"), ("MRdRRT", "v"), ("CBS", "P"), ("MAPF", "*"), ("PRM", "^"))
-        marker = next((m for name, m in markers if name in planner), "x")
-        style = dict(color=colour, marker=marker, linestyle="-" if "CDR" in planner else ":")
+        style = dict(color=colour, marker=marker(planner), linestyle="-" if "CDR" in planner else ":")
         success_and_time_axes(ax_success, ax_time, points, points[0][1]["cap"], label=f"{scenario} {planner}", **style)
     ax_time.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     path = os.path.join(out, "overview.png")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def matrix(summary, out):
+    """Success (%) and median time (failures at the cap) as two heat maps, rows (scenario, N), columns planners,
+    each cell labelled: the overview that stays readable with many planners."""
+    planners = sorted({planner for (_, _, planner) in summary}, key=lambda p: ("CDR" not in p, "Composite" not in p, p))
+    rows = sorted({(scenario, robots) for (scenario, robots, _) in summary})
+    fig, axes = plt.subplots(1, 2, figsize=(3.2 + 1.9 * len(planners), 0.8 + 0.3 * len(rows)))
+    for ax, key, title in ((axes[0], "success", "validated successes (%)"),
+                           (axes[1], "median_time", "median planning time (s), failures at cap")):
+        values, labels = [], []
+        for row in rows:
+            line, text = [], []
+            for planner in planners:
+                s = summary.get((row[0], row[1], planner))
+                if s is None:
+                    line.append(float("nan"))
+                    text.append("")
+                elif key == "success":
+                    line.append(100.0 * s["success"] / s["runs"])
+                    text.append(f"{s['success']}/{s['runs']}")
+                else:
+                    line.append(max(s["median_time"], 1e-3))
+                    text.append(f"{s['median_time']:.2f}")
+            values.append(line)
+            labels.append(text)
+        norm = matplotlib.colors.LogNorm(1e-3, max(s["cap"] for s in summary.values())) if key != "success" else None
+        cmap = "RdYlGn" if key == "success" else "RdYlGn_r"
+        ax.imshow(values, cmap=cmap, norm=norm, vmin=None if norm else 0, vmax=None if norm else 100, aspect="auto")
+        for i, text in enumerate(labels):
+            for j, label in enumerate(text):
+                ax.text(j, i, label, ha="center", va="center", fontsize=7)
+        ax.set_xticks(range(len(planners)))
+        ax.set_xticklabels(planners, rotation=30, ha="right", fontsize=8)
+        ax.set_yticks(range(len(rows)))
+        ax.set_yticklabels([f"{scenario} {robots}" for scenario, robots in rows], fontsize=8)
+        ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    path = os.path.join(out, "matrix.png")
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
@@ -255,7 +306,7 @@ def main():
     validated = sum(s["checked"] - s["rejected"] for s in summary.values())
     checked = sum(s["checked"] for s in summary.values())
     print(f"\nvalidator: {validated} of {checked} exact solutions accepted")
-    for path in plot(summary, args.out) + [overview(summary, args.out)]:
+    for path in plot(summary, args.out) + [overview(summary, args.out), matrix(summary, args.out)]:
         print("wrote", path)
 
 
