@@ -52,9 +52,9 @@ public:
           budget_(limits),
           lowLevel_(problem, suboptimality),
           finder_(problem),
-          open_(OpenLess{this}),
-          focal_(FocalLess{this}),
-          waiting_(CostLess{this})
+          open_(NodeLess<ByLowerBound>{this}),
+          focal_(NodeLess<ByConflictsThenCost>{this}),
+          waiting_(NodeLess<ByCost>{this})
     {
         DistanceCache cache(problem.graph);
         for (const Agent& agent : problem.agents)
@@ -64,37 +64,30 @@ public:
     Result run();
 
 private:
-    struct OpenLess
+    /// Orders node indices by a key of the node, then by index.
+    template <typename Key>
+    struct NodeLess
     {
         const Search* s;
         bool operator()(std::size_t x, std::size_t y) const
         {
-            const TreeNode& a = *s->nodes_[x];
-            const TreeNode& b = *s->nodes_[y];
-            return a.lowerBound != b.lowerBound ? a.lowerBound < b.lowerBound : x < y;
+            return std::pair(Key()(*s->nodes_[x]), x) < std::pair(Key()(*s->nodes_[y]), y);
         }
     };
-    struct FocalLess
+    struct ByLowerBound
     {
-        const Search* s;
-        bool operator()(std::size_t x, std::size_t y) const
+        std::uint64_t operator()(const TreeNode& n) const { return n.lowerBound; }
+    };
+    struct ByConflictsThenCost
+    {
+        std::pair<std::size_t, std::uint64_t> operator()(const TreeNode& n) const
         {
-            const TreeNode& a = *s->nodes_[x];
-            const TreeNode& b = *s->nodes_[y];
-            if (a.conflictCount != b.conflictCount)
-                return a.conflictCount < b.conflictCount;
-            return a.cost != b.cost ? a.cost < b.cost : x < y;
+            return {n.conflictCount, n.cost};
         }
     };
-    struct CostLess
+    struct ByCost
     {
-        const Search* s;
-        bool operator()(std::size_t x, std::size_t y) const
-        {
-            const TreeNode& a = *s->nodes_[x];
-            const TreeNode& b = *s->nodes_[y];
-            return a.cost != b.cost ? a.cost < b.cost : x < y;
-        }
+        std::uint64_t operator()(const TreeNode& n) const { return n.cost; }
     };
 
     /// Plans agent \a agent of \a node under the node's constraints; false if it has no path.
@@ -113,9 +106,9 @@ private:
     AnnotatedConflictFinder finder_;
     std::vector<std::vector<std::uint32_t>> distances_;
     std::vector<std::unique_ptr<TreeNode>> nodes_;
-    std::set<std::size_t, OpenLess> open_;     ///< every unexpanded node, by lower bound
-    std::set<std::size_t, FocalLess> focal_;   ///< those within the bound, by conflicts
-    std::set<std::size_t, CostLess> waiting_;  ///< the others, by cost
+    std::set<std::size_t, NodeLess<ByLowerBound>> open_;          ///< every unexpanded node
+    std::set<std::size_t, NodeLess<ByConflictsThenCost>> focal_;  ///< those within the bound
+    std::set<std::size_t, NodeLess<ByCost>> waiting_;             ///< the others
     double bound_{-1.0};
     std::uint64_t lowLevelCalls_{0};
 };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 
 #include "ompl_cdr/mapf/DistanceCache.h"
@@ -131,25 +132,16 @@ std::optional<LowLevelPath> AnnotatedLowLevel::plan(std::size_t agent,
 
     std::vector<SearchNode> nodes;
     std::unordered_map<std::uint64_t, std::int64_t> byKey;
+    // Open: by f, then fewer conflicts; focal: by conflicts, then f; both prefer later times (deeper).
     const auto openLess = [&](std::int64_t x, std::int64_t y)
     {
-        const SearchNode& a = nodes[x];
-        const SearchNode& b = nodes[y];
-        if (a.f != b.f)
-            return a.f < b.f;
-        if (a.conflicts != b.conflicts)
-            return a.conflicts < b.conflicts;
-        return a.time != b.time ? a.time > b.time : x < y;
+        const SearchNode &a = nodes[x], &b = nodes[y];
+        return std::tuple(a.f, a.conflicts, -a.time, x) < std::tuple(b.f, b.conflicts, -b.time, y);
     };
     const auto focalLess = [&](std::int64_t x, std::int64_t y)
     {
-        const SearchNode& a = nodes[x];
-        const SearchNode& b = nodes[y];
-        if (a.conflicts != b.conflicts)
-            return a.conflicts < b.conflicts;
-        if (a.f != b.f)
-            return a.f < b.f;
-        return a.time != b.time ? a.time > b.time : x < y;
+        const SearchNode &a = nodes[x], &b = nodes[y];
+        return std::tuple(a.conflicts, a.f, -a.time, x) < std::tuple(b.conflicts, b.f, -b.time, y);
     };
     std::set<std::int64_t, decltype(openLess)> open(openLess);
     std::set<std::int64_t, decltype(focalLess)> focal(focalLess);

@@ -20,6 +20,9 @@ namespace ompl_cdr
 {
 namespace
 {
+/// Priority orders tried before the roadmap counts as holding no plan (two robots have only two orders).
+constexpr std::size_t kPriorityRestarts = 100;
+
 const ob::State* component(const ob::State* state, unsigned int robot)
 {
     return state->as<ob::CompoundState>()->components[robot];
@@ -55,11 +58,6 @@ ob::PlannerPtr MAPFC::forProblem(const MultiRobotProblem& problem)
     return std::make_shared<MAPFC>(problem);
 }
 
-void MAPFC::setup()
-{
-    ob::Planner::setup();
-}
-
 void MAPFC::clear()
 {
     ob::Planner::clear();
@@ -73,6 +71,8 @@ void MAPFC::clear()
     mapfNodes_ = 0;
     mapfSeconds_ = 0.0;
     mapfSolver_.clear();
+    roadmapOptions_.deltaScale = 1.0;
+    refinements_ = 0;
 }
 
 mapf::Result MAPFC::solveDiscrete(const ob::PlannerTerminationCondition& ptc)
@@ -86,9 +86,8 @@ mapf::Result MAPFC::solveDiscrete(const ob::PlannerTerminationCondition& ptc)
     if (result.status == mapf::Status::GaveUp && !ptc)
     {
         limits.timeSeconds = std::numeric_limits<double>::infinity();
-        const mapf::AnnotatedPrioritizedSolver pp(
-            mapf::AnnotatedPrioritizedOptions{std::numeric_limits<std::size_t>::max() - 1,
-                                              static_cast<std::uint64_t>(rng_.uniformInt(0, 1 << 30))});
+        const mapf::AnnotatedPrioritizedSolver pp(mapf::AnnotatedPrioritizedOptions{
+            kPriorityRestarts, static_cast<std::uint64_t>(rng_.uniformInt(0, 1 << 30))});
         const std::string first = result.message;
         const double seconds = result.runtimeSeconds;
         const std::uint64_t nodes = result.highLevelGenerated;
@@ -99,6 +98,16 @@ mapf::Result MAPFC::solveDiscrete(const ob::PlannerTerminationCondition& ptc)
         result.highLevelGenerated += nodes;
     }
     return result;
+}
+
+bool MAPFC::refineRoadmap(const ob::State* start, const ob::State* goal,
+                          const ob::PlannerTerminationCondition& ptc)
+{
+    roadmapOptions_.deltaScale *= 0.5;
+    roadmap_.reset();
+    ++refinements_;
+    OMPL_INFORM("%s: rebuilding the roadmap with half the sparse delta", getName().c_str());
+    return prepare(start, goal, ptc);
 }
 
 std::vector<double> MAPFC::classRadii()
@@ -124,6 +133,8 @@ bool MAPFC::prepare(const ob::State* start, const ob::State* goal, const ob::Pla
     // SPARStwo stops at its failure limit; while a robot's start and goal are not connected yet, grow on.
     while (!roadmap_->build(start, goal, roadmapOptions_, ptc))
     {
+        OMPL_DEBUG("%s: %zu roadmap vertices, %s", getName().c_str(), roadmap_->spannerVertices(),
+                   roadmap_->failure().c_str());
         if (ptc || roadmap_->failedForGood())
         {
             OMPL_WARN("%s: %s", getName().c_str(), roadmap_->failure().c_str());
@@ -242,7 +253,10 @@ ob::PlannerStatus MAPFC::solve(const ob::PlannerTerminationCondition& ptc)
             {
                 OMPL_INFORM("%s: %s on the roadmap: %s", getName().c_str(),
                             mapf::toString(result.status).c_str(), result.message.c_str());
-                break;
+                // No plan on this roadmap (or none found): a denser one may have the places to wait.
+                if (ptc || !refineRoadmap(start, goalState, ptc))
+                    break;
+                continue;
             }
             auto path = compose(result.paths, start, goalState);
             if (compositePathValid(si_, *path) &&
@@ -275,13 +289,7 @@ void MAPFC::getPlannerData(ob::PlannerData& data) const
 {
     ob::Planner::getPlannerData(data);
     if (solution_)
-    {
-        const auto& states = solution_->getStates();
-        data.addStartVertex(ob::PlannerDataVertex(states.front()));
-        for (std::size_t k = 1; k < states.size(); ++k)
-            data.addEdge(ob::PlannerDataVertex(states[k - 1]), ob::PlannerDataVertex(states[k]));
-        data.addGoalVertex(ob::PlannerDataVertex(states.back()));
-    }
+        addPathToPlannerData(data, *solution_);
     const auto* graph = roadmap_ ? roadmap_->graph().get() : nullptr;
     data.properties["roadmap vertices INTEGER"] = std::to_string(graph ? graph->numVertices() : 0);
     data.properties["roadmap edges INTEGER"] = std::to_string(graph ? graph->numEdges() : 0);
@@ -290,6 +298,7 @@ void MAPFC::getPlannerData(ob::PlannerData& data) const
     data.properties["mapf nodes INTEGER"] = std::to_string(mapfNodes_);
     data.properties["mapf time REAL"] = std::to_string(mapfSeconds_);
     data.properties["repairs INTEGER"] = std::to_string(repairs_);
+    data.properties["roadmap refinements INTEGER"] = std::to_string(refinements_);
     data.properties["mapf solver STRING"] = mapfSolver_;
 }
 }  // namespace ompl_cdr

@@ -30,4 +30,15 @@ RoadmapQuery RoadmapQuery::of(const ob::Planner& planner,
         query.status = ob::PlannerStatus::INVALID_START;
     return query;
 }
+
+void addPathToPlannerData(ob::PlannerData& data, const ompl::geometric::PathGeometric& path)
+{
+    const std::size_t n = path.getStateCount();
+    if (n == 0)
+        return;
+    data.addStartVertex(ob::PlannerDataVertex(path.getState(0)));
+    for (std::size_t k = 1; k < n; ++k)
+        data.addEdge(ob::PlannerDataVertex(path.getState(k - 1)), ob::PlannerDataVertex(path.getState(k)));
+    data.addGoalVertex(ob::PlannerDataVertex(path.getState(n - 1)));
+}
 }  // namespace ompl_cdr

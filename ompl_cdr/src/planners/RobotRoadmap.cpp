@@ -12,6 +12,7 @@
 #include <ompl/geometric/planners/prm/PRM.h>
 
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/WholeMotionValidator.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -32,12 +33,12 @@ namespace
 {
 /// The robot alone against the workspace, exactly (swept capsule) for a round robot under an exact
 /// composite validator, otherwise at the composite validator's resolution against its inflated checker.
-class RobotMotionValidator : public ob::MotionValidator
+class RobotMotionValidator : public WholeMotionValidator
 {
 public:
     RobotMotionValidator(const ob::SpaceInformationPtr& si, const RobotRoadmap& roadmap,
                          const MultiRobotProblem& problem)
-        : ob::MotionValidator(si), roadmap_(roadmap), problem_(problem)
+        : WholeMotionValidator(si), roadmap_(roadmap), problem_(problem)
     {
     }
 
@@ -64,20 +65,6 @@ public:
         }
         si_->freeState(work);
         valid ? ++valid_ : ++invalid_;
-        return valid;
-    }
-
-    bool checkMotion(const ob::State* s1, const ob::State* s2,
-                     std::pair<ob::State*, double>& last) const override
-    {
-        // PRM never asks for the last valid state; answer conservatively with the start.
-        const bool valid = checkMotion(s1, s2);
-        if (!valid)
-        {
-            if (last.first)
-                si_->copyState(last.first, s1);
-            last.second = 0.0;
-        }
         return valid;
     }
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <numeric>
 
-#include <ompl/base/MotionValidator.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <ompl/geometric/planners/prm/SPARStwo.h>
 
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/WholeMotionValidator.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -24,31 +24,18 @@ const ob::State* component(const ob::State* state, unsigned int robot)
 }
 
 /// The disc alone along a straight motion (exact: its swept capsule).
-class DiscMotionValidator : public ob::MotionValidator
+class DiscMotionValidator : public WholeMotionValidator
 {
 public:
     DiscMotionValidator(const ob::SpaceInformationPtr& si,
                         std::function<bool(const ob::State*, const ob::State*)> free)
-        : ob::MotionValidator(si), free_(std::move(free))
+        : WholeMotionValidator(si), free_(std::move(free))
     {
     }
     bool checkMotion(const ob::State* s1, const ob::State* s2) const override
     {
         const bool valid = free_(s1, s2);
         valid ? ++valid_ : ++invalid_;
-        return valid;
-    }
-    bool checkMotion(const ob::State* s1, const ob::State* s2,
-                     std::pair<ob::State*, double>& last) const override
-    {
-        // SPARStwo never asks for the last valid state; answer conservatively with the start.
-        const bool valid = checkMotion(s1, s2);
-        if (!valid)
-        {
-            if (last.first)
-                si_->copyState(last.first, s1);
-            last.second = 0.0;
-        }
         return valid;
     }
 
@@ -136,7 +123,7 @@ void SparseRoadmap::setUpSpanner(const ob::State* start, const ob::State* goal, 
 {
     spanner_ = std::make_shared<og::SPARStwo>(si_);
     const double extent = si_->getMaximumExtent();
-    sparseDelta_ = options.sparseDelta > 0.0 ? options.sparseDelta : 4.0 * radius_;
+    sparseDelta_ = options.deltaScale * (options.sparseDelta > 0.0 ? options.sparseDelta : 4.0 * radius_);
     spanner_->setSparseDeltaFraction(sparseDelta_ / extent);
     if (options.denseDelta > 0.0)
         spanner_->setDenseDeltaFraction(options.denseDelta / extent);

@@ -28,7 +28,8 @@ class MultiRobotProblem;
 ///    edge-edge; one relation per pair of robot sizes).
 /// 3. CBS (suboptimality 1, optimal for the sum of steps) or ECBS (w > 1) over the annotated graph
 ///    (mapf::AnnotatedCbsSolver) for up to mapf_time seconds, then prioritized planning with random
-///    restarts on the same annotations (mapf::AnnotatedPrioritizedSolver) until the termination condition:
+///    restarts on the same annotations (mapf::AnnotatedPrioritizedSolver, 100 orders; if none works the
+///    roadmap is rebuilt with half the sparse delta and step 2 follows again):
 ///    CBS cannot get past head-on meetings in single-file corridors in useful time (each split delays one
 ///    robot by one step), prioritized planning lets one robot wait for the other at once.
 /// 4. The discrete plan as a composite path: one state per time step, every robot at its vertex of that
@@ -50,7 +51,6 @@ public:
     using ompl::base::Planner::solve;
     ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
     void clear() override;
-    void setup() override;
     void getPlannerData(ompl::base::PlannerData& data) const override;
 
     /// \brief SPARStwo's visibility range Δ, metres (0: 4 × the largest bounding radius).
@@ -65,7 +65,7 @@ public:
     /// \brief Consecutive samples SPARStwo may fail to add before the roadmap counts as complete.
     void setRoadmapFailures(unsigned int failures) { roadmapOptions_.maxFailures = failures; }
     unsigned int getRoadmapFailures() const { return roadmapOptions_.maxFailures; }
-    /// \brief w of ECBS: plans cost at most w × the optimal sum of steps; 1 runs CBS (optimal).
+    /// \brief w of ECBS: plans cost at most w × the optimal sum of steps (default 1.2); 1 runs CBS (optimal).
     void setSuboptimality(double w) { suboptimality_ = w; }
     double getSuboptimality() const { return suboptimality_; }
     /// \brief Wall-clock cap of each CBS/ECBS call (seconds); prioritized planning follows until the
@@ -84,6 +84,9 @@ private:
     /// Builds the roadmap and the annotated MAPF problem; false if \a ptc or the roadmap cannot connect.
     bool prepare(const ompl::base::State* start, const ompl::base::State* goal,
                  const ompl::base::PlannerTerminationCondition& ptc);
+    /// Rebuilds roadmap and annotations with half the sparse delta; false as prepare().
+    bool refineRoadmap(const ompl::base::State* start, const ompl::base::State* goal,
+                       const ompl::base::PlannerTerminationCondition& ptc);
     /// Robot classes: one per distinct bounding radius (grown by the checker's margin).
     std::vector<double> classRadii();
     /// CBS/ECBS for up to mapf_time, then prioritized planning with restarts until \a ptc.
@@ -99,7 +102,7 @@ private:
 
     const MultiRobotProblem& problem_;
     SparseRoadmap::Options roadmapOptions_;
-    double suboptimality_{1.0};
+    double suboptimality_{1.2};
     double mapfTime_{2.0};
 
     std::unique_ptr<SparseRoadmap> roadmap_;
@@ -111,6 +114,7 @@ private:
     std::string mapfSolver_;  ///< the stage that answered last
     unsigned int mapfCalls_{0};
     unsigned int repairs_{0};
+    unsigned int refinements_{0};
     std::uint64_t mapfNodes_{0};
     double mapfSeconds_{0.0};
 };

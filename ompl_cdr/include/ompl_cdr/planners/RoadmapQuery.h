@@ -3,6 +3,7 @@
 #include <optional>
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -23,4 +24,8 @@ struct RoadmapQuery
     const ompl::base::State* start{nullptr};
     ompl::base::GoalSampleableRegion* goal{nullptr};
 };
+
+/// \brief Adds \a path to \a data as a chain of vertices from a start vertex to a goal vertex (what the
+/// roadmap baselines' getPlannerData() reports of their solution).
+void addPathToPlannerData(ompl::base::PlannerData& data, const ompl::geometric::PathGeometric& path);
 }  // namespace ompl_cdr

@@ -41,6 +41,8 @@ public:
         double denseDelta{0.0};
         double stretchFactor{3.0};
         unsigned int maxFailures{1000};
+        /// \brief Multiplies the sparse delta (MAPFC halves it when the roadmap holds no plan).
+        double deltaScale{1.0};
     };
 
     /// \brief An empty roadmap for \a problem (which must outlive it).
