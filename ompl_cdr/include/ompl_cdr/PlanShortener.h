@@ -2,7 +2,9 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
+#include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "ompl_cdr/CollisionChecker.h"
 #include "ompl_cdr/Plan.h"
