@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <ompl/util/Time.h>
+
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
 #include "ompl_cdr/planners/RoadmapQuery.h"
@@ -80,6 +82,15 @@ void CBSMP::setMapfObjective(const std::string& objective)
 std::string CBSMP::getMapfObjective() const
 {
     return mapf::toString(objective_);
+}
+
+unsigned long CBSMP::regionSamples() const
+{
+    unsigned long samples = 0;
+    for (const auto& guide : guides_)
+        if (guide)
+            samples += guide->regionSamples();
+    return samples;
 }
 
 void CBSMP::setup()
@@ -210,10 +221,16 @@ ob::PlannerStatus CBSMP::solve(const ob::PlannerTerminationCondition& ptc)
     const ob::State* start = query.start;
     ob::State* goalState = si_->allocState();
     query.goal->sampleGoal(goalState);
+    const ompl::time::point began = ompl::time::now();
     const bool roadmapsReady = buildRoadmaps(start, goalState, ptc);
     si_->freeState(goalState);
     if (!roadmapsReady)
         return ob::PlannerStatus::TIMEOUT;
+    std::size_t vertices = 0;
+    for (const auto& roadmap : roadmaps_)
+        vertices += roadmap->size();
+    OMPL_INFORM("%s: roadmaps with %zu vertices (%lu region samples) in %.3f s", getName().c_str(), vertices,
+                regionSamples(), ompl::time::seconds(ompl::time::now() - began));
 
     std::size_t budget = ctBudget_;
     auto accept = [this](const std::vector<TimedPath>& paths)
@@ -258,6 +275,7 @@ void CBSMP::getPlannerData(ob::PlannerData& data) const
     data.properties["roadmap vertices INTEGER"] = std::to_string(vertices);
     data.properties["roadmap edges INTEGER"] = std::to_string(edges);
     data.properties["roadmap growths INTEGER"] = std::to_string(growths_);
+    data.properties["region samples INTEGER"] = std::to_string(regionSamples());
     data.properties["cbs searches INTEGER"] = std::to_string(searches_);
     data.properties["constraint tree nodes INTEGER"] = std::to_string(cbs_ ? cbs_->expandedNodes() : 0);
     data.properties["low level searches INTEGER"] = std::to_string(cbs_ ? cbs_->lowLevelSearches() : 0);

@@ -9,6 +9,9 @@ namespace ompl_cdr
 {
 namespace
 {
+/// Tries a region sample gets to be a valid state (DR-RRT's kRegionSampleAttempts).
+constexpr int kRegionSampleAttempts = 10;
+
 void setPosition(ob::State* state, const Eigen::Vector3d& p, int dimension)
 {
     if (dimension == 2)
@@ -30,28 +33,39 @@ bool RegionGuide::sample(ob::State* state)
 {
     const auto& si = roadmap_.spaceInformation();
     pending_.reset();
-    sampler_->sampleUniform(state);
     if (regions_->empty() || rng_.uniform01() < explore_)
+    {
+        sampler_->sampleUniform(state);
         return si->isValid(state);
+    }
     const std::size_t region = regions_->select(rng_);
     ++regionSamples_;
     const int dimension = si->getStateSpace()->getType() == ob::STATE_SPACE_SE2 ? 2 : 3;
-    setPosition(state, regions_->regions()[region].sample(rng_, dimension), dimension);
-    if (si->satisfiesBounds(state) && si->isValid(state))
+    // As DR-RRT's sampleInRegion: a few tries for a valid state; a region fails by samples that cannot be
+    // connected, not by the walls inside its ball.
+    for (int attempt = 0; attempt < kRegionSampleAttempts; ++attempt)
     {
-        pending_ = region;
-        return true;
+        sampler_->sampleUniform(state);
+        setPosition(state, regions_->regions()[region].sample(rng_, dimension), dimension);
+        if (si->satisfiesBounds(state) && si->isValid(state))
+        {
+            pending_ = region;
+            return true;
+        }
     }
     regions_->recordExtension(region, false);
     return false;
 }
 
-void RegionGuide::added(const ob::State* state, bool connected)
+void RegionGuide::added(const ob::State* state, bool joined, bool /*connected*/)
 {
     if (pending_)
-        regions_->recordExtension(*pending_, connected);
+        regions_->recordExtension(*pending_, joined);
     pending_.reset();
-    if (connected)
+    // DR-PRM advances a region once a sample in it is connected to the roadmap (not necessarily to the
+    // start: measured on maze_cross_3d N = 2 seed 1, start-connected advancing lost the only region after
+    // 20 isolated samples and needed 10481 vertices, 6.2 s; this rule 8686 vertices, 4.1 s).
+    if (joined)
         regions_->addNode(roadmap_.transform(state).translation());
 }
 }  // namespace ompl_cdr

@@ -26,6 +26,7 @@ public:
     using og::PRM::PRM;
     Vertex addState(const ob::State* state) { return addMilestone(si_->cloneState(state)); }
     bool connected(Vertex a, Vertex b) { return sameComponent(a, b); }
+    bool joined(Vertex v) const { return boost::out_degree(v, g_) > 0; }
     const ob::State* stateOf(Vertex v) const { return stateProperty_[v]; }
 };
 
@@ -110,7 +111,7 @@ bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned
                          const ob::PlannerTerminationCondition& ptc, RoadmapGuide& guide)
 {
     begin(start, goal);
-    guide.added(start, true);
+    guide.added(start, true, true);
     growUntil([&] { return prm_->milestoneCount() >= minVertices && prm_->connected(prmStart_, prmGoal_); },
               ptc, &guide);
     return sync();
@@ -160,7 +161,10 @@ void RobotRoadmap::growUntil(const std::function<bool()>& done, const ob::Planne
     ob::State* work = si_->allocState();
     while (!ptc() && !done())
         if (guide->sample(work))
-            guide->added(work, prm_->connected(prm_->addState(work), prmStart_));
+        {
+            const auto v = prm_->addState(work);
+            guide->added(work, prm_->joined(v), prm_->connected(v, prmStart_));
+        }
     si_->freeState(work);
 }
 

@@ -91,6 +91,8 @@ public:
     void setMaxFailures(unsigned int failures) { maxFailures_ = failures; }
     unsigned int getMaxFailures() const { return maxFailures_; }
 
+    /// \brief Roadmap samples drawn from a region (all robots) since clear().
+    unsigned long regionSamples() const;
     /// \brief The robots' roadmaps (empty before solve() and after clear()).
     const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps() const { return roadmaps_; }
 

@@ -18,10 +18,10 @@ namespace ompl_cdr
 ///
 /// With probability explore (or when no region is active) a sample is uniform in the robot's subspace;
 /// otherwise a region is picked by its success rate and the sample's position is uniform in its ball (the
-/// rest of the state uniform). A region sample counts as a success when it became a roadmap vertex
-/// connected to the start's component, and as a failure when it was invalid or stayed disconnected.
-/// Connected vertices advance the regions that contain them and explore the skeleton vertices nearby,
-/// exactly as DR-RRT's tree nodes do.
+/// rest of the state uniform). A region sample counts as a success when its roadmap vertex got an edge,
+/// and as a failure when no valid state was found in 10 tries or the vertex stayed isolated (the PRM
+/// counterpart of DR-RRT's failed extension). Vertices with an edge advance the regions that contain them
+/// and explore the skeleton vertices nearby, as DR-RRT's tree nodes do.
 class RegionGuide : public RoadmapGuide
 {
 public:
@@ -30,7 +30,7 @@ public:
     RegionGuide(const RobotRoadmap& roadmap, std::unique_ptr<DynamicRegions> regions, double explore);
 
     bool sample(ompl::base::State* state) override;
-    void added(const ompl::base::State* state, bool connected) override;
+    void added(const ompl::base::State* state, bool joined, bool connected) override;
 
     const DynamicRegions& regions() const { return *regions_; }
     /// \brief Samples drawn from a region.

@@ -22,8 +22,9 @@ public:
     virtual ~RoadmapGuide() = default;
     /// \brief Writes a sample of the robot's subspace into \a state; false if it found no valid one.
     virtual bool sample(ompl::base::State* state) = 0;
-    /// \brief \a state was added to the roadmap; \a connected tells whether it joined the start's component.
-    virtual void added(const ompl::base::State* state, bool connected) = 0;
+    /// \brief \a state was added to the roadmap; \a joined tells whether it got an edge to an earlier vertex,
+    /// \a connected whether it is in the start's component.
+    virtual void added(const ompl::base::State* state, bool joined, bool connected) = 0;
 };
 
 /// \brief One robot's roadmap for the decoupled baselines (DecoupledPRM, MRdRRT): a graph on the robot's
