@@ -261,13 +261,7 @@ void CBSMP::getPlannerData(ob::PlannerData& data) const
 {
     ob::Planner::getPlannerData(data);
     if (solution_)
-    {
-        const auto& states = solution_->getStates();
-        data.addStartVertex(ob::PlannerDataVertex(states.front()));
-        for (std::size_t k = 1; k < states.size(); ++k)
-            data.addEdge(ob::PlannerDataVertex(states[k - 1]), ob::PlannerDataVertex(states[k]));
-        data.addGoalVertex(ob::PlannerDataVertex(states.back()));
-    }
+        addPathToPlannerData(data, *solution_);
     std::size_t vertices = 0, edges = 0;
     for (const auto& roadmap : roadmaps_)
         if (roadmap)
