@@ -216,7 +216,8 @@ Result Search::run()
         {
             result.reason = budget_.reason();
             result.lowerBound = static_cast<double>(nodes_[*open_.begin()]->lowerBound);
-            result.message = "limit hit after " + std::to_string(nodes_.size()) + " nodes";
+            result.message = "limit hit after " + std::to_string(nodes_.size()) + " nodes, " +
+                             std::to_string(budget_.lowLevelExpanded()) + " low-level expansions";
             return finish(result);
         }
         const double bestBound = static_cast<double>(nodes_[*open_.begin()]->lowerBound);
@@ -230,7 +231,8 @@ Result Search::run()
                 result.makespan = std::max<std::uint64_t>(result.makespan, p.cost());
             result.lowerBound = bestBound;
             result.optimal = w_ <= 1.0;
-            result.message = std::to_string(nodes_.size()) + " constraint tree nodes";
+            result.message = std::to_string(nodes_.size()) + " constraint tree nodes, " +
+                             std::to_string(budget_.lowLevelExpanded()) + " low-level expansions";
             return finish(result);
         }
         const auto [first, second] = splitConstraints(node.conflict);

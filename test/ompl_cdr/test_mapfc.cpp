@@ -168,8 +168,8 @@ TEST(MAPFC, ParametersAreDeclared)
 {
     auto p = ProblemFactory::fromFile(shippedScenario("inlet"), 2);
     auto planner = PlannerFactory::instance().create("MAPFC", *p);
-    for (const char* name :
-         {"sparse_delta", "dense_delta", "stretch_factor", "roadmap_failures", "suboptimality", "mapf_time"})
+    for (const char* name : {"sparse_delta", "dense_delta", "stretch_factor", "roadmap_failures",
+                             "suboptimality", "mapf_budget"})
         EXPECT_TRUE(planner->params().hasParam(name)) << name;
     EXPECT_TRUE(planner->params().setParam("suboptimality", "1.5"));
     EXPECT_DOUBLE_EQ(std::dynamic_pointer_cast<MAPFC>(planner)->getSuboptimality(), 1.5);

@@ -45,7 +45,8 @@ MAPFC::MAPFC(const MultiRobotProblem& problem)
                          "1.1:0.1:10.");
     declareParam<unsigned int>("roadmap_failures", this, &MAPFC::setRoadmapFailures,
                                &MAPFC::getRoadmapFailures, "1:1:10000000");
-    declareParam<double>("mapf_time", this, &MAPFC::setMapfTime, &MAPFC::getMapfTime, "0.:0.5:1000.");
+    declareParam<unsigned int>("mapf_budget", this, &MAPFC::setMapfBudget, &MAPFC::getMapfBudget,
+                               "1:1:1000000");
     declareParam<double>("suboptimality", this, &MAPFC::setSuboptimality, &MAPFC::getSuboptimality,
                          "1.:0.1:10.");
     addPlannerProgressProperty("mapf calls INTEGER", [this] { return std::to_string(mapfCalls_); });
@@ -79,13 +80,13 @@ mapf::Result MAPFC::solveDiscrete(const ob::PlannerTerminationCondition& ptc)
 {
     mapf::Limits limits;
     limits.terminate = [&] { return ptc(); };
-    limits.timeSeconds = mapfTime_;
+    limits.maxLowLevelExpansions = std::uint64_t{mapfBudget_} * 1000 * problem_.robotCount();
     const mapf::AnnotatedCbsSolver cbs(mapf::AnnotatedCbsOptions{suboptimality_});
     mapf::Result result = cbs.solve(mapfProblem_, limits);
     result.solver = cbs.name();
     if (result.status == mapf::Status::GaveUp && !ptc)
     {
-        limits.timeSeconds = std::numeric_limits<double>::infinity();
+        limits.maxLowLevelExpansions = std::numeric_limits<std::uint64_t>::max();
         const mapf::AnnotatedPrioritizedSolver pp(mapf::AnnotatedPrioritizedOptions{
             kPriorityRestarts, static_cast<std::uint64_t>(rng_.uniformInt(0, 1 << 30))});
         const std::string first = result.message;

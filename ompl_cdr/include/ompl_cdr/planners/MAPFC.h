@@ -27,11 +27,11 @@ class MultiRobotProblem;
 ///    (RoadmapAnnotator: robot discs at vertices, swept discs along edges; vertex-vertex, vertex-edge,
 ///    edge-edge; one relation per pair of robot sizes).
 /// 3. CBS (suboptimality 1, optimal for the sum of steps) or ECBS (w > 1) over the annotated graph
-///    (mapf::AnnotatedCbsSolver) for up to mapf_time seconds, then prioritized planning with random
-///    restarts on the same annotations (mapf::AnnotatedPrioritizedSolver, 100 orders; if none works the
-///    roadmap is rebuilt with half the sparse delta and step 2 follows again):
-///    CBS cannot get past head-on meetings in single-file corridors in useful time (each split delays one
-///    robot by one step), prioritized planning lets one robot wait for the other at once.
+///    (mapf::AnnotatedCbsSolver) within mapf_budget low-level expansions, then prioritized planning with
+///    random restarts on the same annotations (mapf::AnnotatedPrioritizedSolver, 100 orders; if none works
+///    the roadmap is rebuilt with half the sparse delta and step 2 follows again): CBS cannot get past
+///    head-on meetings in single-file corridors in useful time (each split delays one robot by one step),
+///    prioritized planning lets one robot wait for the other at once.
 /// 4. The discrete plan as a composite path: one state per time step, every robot at its vertex of that
 ///    step, so each composite segment moves every robot along its roadmap edge (or keeps it waiting).
 ///    The path is checked with the space's validity checker and motion validator; if a segment fails (the
@@ -68,10 +68,10 @@ public:
     /// \brief w of ECBS: plans cost at most w × the optimal sum of steps (default 1.2); 1 runs CBS (optimal).
     void setSuboptimality(double w) { suboptimality_ = w; }
     double getSuboptimality() const { return suboptimality_; }
-    /// \brief Wall-clock cap of each CBS/ECBS call (seconds); prioritized planning follows until the
-    /// termination condition.
-    void setMapfTime(double seconds) { mapfTime_ = seconds; }
-    double getMapfTime() const { return mapfTime_; }
+    /// \brief Thousands of low-level expansions per robot each CBS/ECBS call may use (a deterministic cap,
+    /// not a clock); prioritized planning follows.
+    void setMapfBudget(unsigned int thousands) { mapfBudget_ = thousands; }
+    unsigned int getMapfBudget() const { return mapfBudget_; }
 
     /// \brief The roadmap (null before solve()).
     const SparseRoadmap* roadmap() const { return roadmap_.get(); }
@@ -89,7 +89,7 @@ private:
                        const ompl::base::PlannerTerminationCondition& ptc);
     /// Robot classes: one per distinct bounding radius (grown by the checker's margin).
     std::vector<double> classRadii();
-    /// CBS/ECBS for up to mapf_time, then prioritized planning with restarts until \a ptc.
+    /// CBS/ECBS within mapf_budget, then prioritized planning with restarts.
     mapf::Result solveDiscrete(const ompl::base::PlannerTerminationCondition& ptc);
     /// The composite path of the discrete \a paths: one state per time step.
     std::shared_ptr<ompl::geometric::PathGeometric> compose(const std::vector<mapf::Path>& paths,
@@ -103,7 +103,7 @@ private:
     const MultiRobotProblem& problem_;
     SparseRoadmap::Options roadmapOptions_;
     double suboptimality_{1.2};
-    double mapfTime_{2.0};
+    unsigned int mapfBudget_{20};
 
     std::unique_ptr<SparseRoadmap> roadmap_;
     std::shared_ptr<mapf::ConflictAnnotations> annotations_;
