@@ -41,7 +41,7 @@ def find_chromium():
 class Browser:
     """One headless Chromium with one page, spoken to over the DevTools pipe (fd 3 in, fd 4 out)."""
 
-    def __init__(self, executable, width, height, timeout=30.0):
+    def __init__(self, executable, width, height, timeout=60.0):
         self.timeout = timeout
         self.profile = tempfile.mkdtemp(prefix="cdr_viewer_chromium_")
         to_browser_r, self._to_browser = os.pipe()
@@ -210,16 +210,25 @@ def click(browser, element_id):
 
 
 def check_playing(browser):
-    """A click on Play makes time run, a second click stops it (real input events, not the test hook)."""
+    """A click on Play makes time run, a second click stops it (real input events, not the test hook).
+    No fixed sleeps: on a loaded machine frames and clicks may be late by seconds, so it waits (up to the
+    browser timeout) for the page's clock to move, and bounds the time played by the wall time between the
+    clicks, at the default 1x speed."""
     browser.evaluate("viewer.setTime(0)")
+    start = time.monotonic()
     click(browser, "play")
-    time.sleep(0.6)
+    while browser.evaluate("viewer.time()") < 0.2:
+        if time.monotonic() - start > browser.timeout:
+            return ["Play did not make the time run within %.0f s" % browser.timeout]
+        time.sleep(0.05)
     click(browser, "play")
+    elapsed = time.monotonic() - start
     t1 = browser.evaluate("viewer.time()")
     time.sleep(0.3)
     t2 = browser.evaluate("viewer.time()")
-    if not 0.1 < t1 < 5.0 or t2 != t1:  # loose: a loaded machine delays the clicks
-        return ["Play did not play for 0.6 s and stop (time %.3f s, then %.3f s)" % (t1, t2)]
+    if not 0.2 <= t1 <= elapsed + 0.1 or t2 != t1:
+        return ["Play did not play for at most the %.3f s between the clicks and stop (time %.3f s, then %.3f s)"
+                % (elapsed, t1, t2)]
     return []
 
 

@@ -35,8 +35,10 @@ if(Python3_Interpreter_FOUND)
     list(GET case 0 scenario)
     list(GET case 1 robots)
     list(GET case 2 max_bytes)
+    # --time 120: planning warehouse_1m N=128 takes 2-3 s alone but was past 30 s once with the suite and
+    # other builds sharing 2 cores; the planner stops when solved, so the limit only matters under load.
     set(args --bin ${PROJECT_BINARY_DIR}/bin --scenario ${PROJECT_SOURCE_DIR}/scenarios/${scenario}.yaml
-             --work ${PROJECT_BINARY_DIR}/test_viewer)
+             --work ${PROJECT_BINARY_DIR}/test_viewer/${scenario} --time 120)
     if(robots)
       list(APPEND args --robots ${robots})
     endif()
@@ -45,7 +47,7 @@ if(Python3_Interpreter_FOUND)
     endif()
     add_test(NAME viewer_headless_${scenario} COMMAND ${Python3_EXECUTABLE}
                   ${PROJECT_SOURCE_DIR}/scripts/viewer_headless.py check ${args})
-    set_tests_properties(viewer_headless_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+    set_tests_properties(viewer_headless_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 400)
   endforeach()
 endif()
 

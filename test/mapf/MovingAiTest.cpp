@@ -18,9 +18,15 @@ namespace
 {
 const std::string kBenchmark = std::string(OMPL_CDR_SHARED_DIR) + "/mapf-benchmark";
 
+/// Writes \a text to a file of the current test's own folder in the build tree (not /tmp: other build trees
+/// run this test at the same time, and ctest runs the tests of this file as parallel processes).
 std::string writeTemp(const std::string& name, const std::string& text)
 {
-    const fs::path path = fs::temp_directory_path() / ("ompl_cdr_mapf_" + name);
+    const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_mapf_tmp" /
+                         (std::string(test->test_suite_name()) + "." + test->name());
+    fs::create_directories(dir);
+    const fs::path path = dir / name;
     std::ofstream(path) << text;
     return path.string();
 }

@@ -38,10 +38,13 @@ std::string loadError(const std::string& path, std::optional<int> robots = std::
     return "";
 }
 
-/// Writes \a text to a fresh file in the build tree and returns its path.
+/// Writes \a text to a fresh file in the current test's own folder of the build tree and returns its path
+/// (ctest runs the tests of this file as parallel processes).
 std::string writeScenario(const std::string& name, const std::string& text)
 {
-    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_scenario_tmp";
+    const testing::TestInfo* test = testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_scenario_tmp" /
+                         (std::string(test->test_suite_name()) + "." + test->name());
     fs::create_directories(dir);
     const fs::path file = dir / name;
     std::ofstream(file) << text;
