@@ -291,6 +291,11 @@ skeleton::Box box(const Source& source, const Value& v, int dimension, const Lim
 bool segmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                    const Eigen::Vector2d& d)
 {
+    // Disjoint bounding boxes first: most edge pairs of a large polygon, and far cheaper than orient()
+    // (the quadratic simplicity check of a 1000-vertex polygon took 11 s under the fuzzer's sanitizers).
+    if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) || std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+        std::max(a.y(), b.y()) < std::min(c.y(), d.y()) || std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+        return false;
     auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r)
     {
         const double v = (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();

@@ -61,6 +61,19 @@ tool_case(validate_plan_error_style cdr_validate 2 "plan_style.yaml:3:[0-9]+: di
           REPEAT 1 TAIL "scenario: x\\nmakespan: 0\\nrobots: []\\n"
           ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/inlet.yaml|--plan|@INPUT@")
 
+# scripts/fuzz.sh's timeout (yaml-cpp reports null nodes without end) through the plan reader too.
+tool_case(validate_fuzz_yaml_cpp_endless_nulls cdr_validate 2 "malformed YAML: the parser reports more than"
+          INPUT ${hardening_dir}/fuzz_yaml_cpp_endless_nulls.yaml
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/inlet.yaml|--plan|@INPUT@")
+
 # An imported map is held to the same limits (here: robots of 10 um radius, --radius).
 tool_case(plan_map_robot_too_small cdr_plan 2 "office.map: robot '[^']*': its size must be at least 0.001 m"
           ARGS "--map|${PROJECT_SOURCE_DIR}/scenarios/maps/office.map|--scen|${PROJECT_SOURCE_DIR}/scenarios/maps/office.scen|--agents|2|--radius|0.00001|--time|0.5")
+# Imported maps too large to build geometry for: refused from the header (docs/scenarios.md, "Limits"); the
+# merged-box limit is checked by MapImport.MapsBeyondTheLimitsAreRejectedBeforeTheirGeometryIsBuilt.
+tool_case(plan_map_side_9000 cdr_plan 2 "side_9000.map:3: width: 9000 cells, more than the 8192 a map side may have"
+          GENERATE ${scratch}/side_9000.map HEAD "type octile\\nheight 1\\nwidth 9000\\nmap\\n" LINE "." REPEAT 1
+          ARGS "--map|@INPUT@|--scen|${scratch}/none.scen|--agents|1|--time|0.5")
+tool_case(plan_map_cells_8M cdr_plan 2 "cells_8M.map:4: width x height: 2048 x 4096 = 8388608 cells, more than the 4194304"
+          GENERATE ${scratch}/cells_8M.map HEAD "type octile\\nheight 4096\\nwidth 2048\\nmap\\n" LINE "." REPEAT 1
+          ARGS "--map|@INPUT@|--scen|${scratch}/none.scen|--agents|1|--time|0.5")

@@ -14,11 +14,16 @@ namespace ompl_cdr::detail
 {
 namespace
 {
+constexpr std::size_t kEventsPerByte = 4;
+
 /// Tracks the open collections, their keys and their node counts while yaml-cpp streams events.
 class LimitChecker : public YAML::EventHandler
 {
 public:
-    LimitChecker(int maxDepth, std::size_t maxNodes) : maxDepth_(maxDepth), maxNodes_(maxNodes) {}
+    LimitChecker(int maxDepth, std::size_t maxNodes, std::size_t maxEvents)
+        : maxDepth_(maxDepth), maxNodes_(maxNodes), maxEvents_(maxEvents)
+    {
+    }
 
     void OnDocumentStart(const YAML::Mark&) override {}
     void OnDocumentEnd() override {}
@@ -76,13 +81,31 @@ private:
         return p;
     }
 
-    void count(const YAML::Mark& mark, std::size_t n)
+    /// One more event from the parser. Real YAML has at most kEventsPerByte events per byte (a ':' alone
+    /// opens a map with a null key and a null value); yaml-cpp 0.7 emits endless null nodes on some
+    /// malformed input (found by fuzzing: 74 bytes gave a million nodes in 1 s).
+    void event(const YAML::Mark& mark)
     {
-        total_ += n;
+        if (++events_ > maxEvents_)
+            throw YamlLimitError("malformed YAML: the parser reports more than " +
+                                     std::to_string(maxEvents_) +
+                                     " nodes, which a file this size cannot hold",
+                                 mark.line, mark.column, path());
+    }
+
+    void checkTotal(const YAML::Mark& mark) const
+    {
         if (total_ > maxNodes_)
             throw YamlLimitError("more than " + std::to_string(maxNodes_) +
                                      " YAML nodes (a limit that bounds memory; see docs/scenarios.md)",
                                  mark.line, mark.column, path());
+    }
+
+    void count(const YAML::Mark& mark, std::size_t n)
+    {
+        event(mark);
+        total_ += n;
+        checkTotal(mark);
         if (!frames_.empty())
             frames_.back().nodes += n;
     }
@@ -127,9 +150,9 @@ private:
             throw YamlLimitError("nested more than " + std::to_string(maxDepth_) +
                                      " levels deep (the limit for YAML collections)",
                                  mark.line, mark.column, path());
-        total_ += 1;
-        if (total_ > maxNodes_)
-            count(mark, 0);
+        event(mark);
+        ++total_;
+        checkTotal(mark);
         Frame f;
         f.map = map;
         f.anchor = anchor;
@@ -149,7 +172,9 @@ private:
 
     int maxDepth_;
     std::size_t maxNodes_;
+    std::size_t maxEvents_;
     std::size_t total_{0};
+    std::size_t events_{0};
     std::vector<Frame> frames_;
     std::map<YAML::anchor_t, std::size_t> anchorSizes_;
 };
@@ -178,7 +203,7 @@ void checkYamlLimits(const std::string& text, int maxDepth, std::size_t maxNodes
 {
     std::istringstream stream(text);
     YAML::Parser parser(stream);
-    LimitChecker checker(maxDepth, maxNodes);
+    LimitChecker checker(maxDepth, maxNodes, kEventsPerByte * text.size() + 16);
     while (parser.HandleNextDocument(checker))
     {
     }

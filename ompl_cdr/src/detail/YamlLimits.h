@@ -34,7 +34,8 @@ std::string readLimitedFile(const std::string& path, std::uintmax_t maxBytes);
 
 /// \brief Streams \a text through yaml-cpp's event parser (no node tree) and throws YamlLimitError at the
 /// first collection nested deeper than \a maxDepth, when more than \a maxNodes nodes (aliases counted as
-/// the nodes they repeat) would be built, or at the first duplicate key of a mapping. Syntax errors are
-/// left to the real parse (YAML::ParserException passes through).
+/// the nodes they repeat) would be built, when the parser reports more nodes than \a text can hold (yaml-cpp
+/// repeats nodes endlessly on some malformed input), or at the first duplicate key of a mapping. Syntax
+/// errors are left to the real parse (YAML::ParserException passes through).
 void checkYamlLimits(const std::string& text, int maxDepth, std::size_t maxNodes);
 }  // namespace ompl_cdr::detail
