@@ -21,19 +21,23 @@ void stripCarriageReturn(std::string& line)
 }
 
 int parseDimension(const std::string& path, std::size_t lineNo, const std::string& line,
-                   const std::string& key)
+                   const std::string& key, int maxSide)
 {
     std::istringstream in(line);
     std::string word;
     long value = 0;
     in >> word >> value;
-    if (word != key || !in || value <= 0 || value > 100000)
+    if (word != key || !in || value <= 0)
         throw ParseError(path, lineNo, key, "expected '" + key + " <positive integer>', got '" + line + "'");
+    if (value > maxSide)
+        throw ParseError(path, lineNo, key,
+                         std::to_string(value) + " cells, more than the " + std::to_string(maxSide) +
+                             " a map side may have");
     return static_cast<int>(value);
 }
 }  // namespace
 
-GridMap GridMap::readMovingAi(const std::string& path)
+GridMap GridMap::readMovingAi(const std::string& path, const GridLimits& limits)
 {
     std::ifstream in(path);
     if (!in)
@@ -54,9 +58,9 @@ GridMap GridMap::readMovingAi(const std::string& path)
         if (key == "type")
             sawType = true;
         else if (key == "height")
-            height = parseDimension(path, lineNo, line, "height");
+            height = parseDimension(path, lineNo, line, "height", limits.maxSide);
         else if (key == "width")
-            width = parseDimension(path, lineNo, line, "width");
+            width = parseDimension(path, lineNo, line, "width", limits.maxSide);
         else if (key == "map")
             break;
         else
@@ -68,6 +72,12 @@ GridMap GridMap::readMovingAi(const std::string& path)
         throw ParseError(path, 0, "height", "missing 'height' line");
     if (width < 0)
         throw ParseError(path, 0, "width", "missing 'width' line");
+    const std::size_t cells = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (cells > limits.maxCells)
+        throw ParseError(path, lineNo, "width x height",
+                         std::to_string(width) + " x " + std::to_string(height) + " = " +
+                             std::to_string(cells) + " cells, more than the " +
+                             std::to_string(limits.maxCells) + " a map may have");
     std::vector<std::string> rows;
     while (static_cast<int>(rows.size()) < height && std::getline(in, line))
     {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "ompl_cdr/RosMap.h"
+#include "ompl_cdr/ScenarioLimits.h"
 #include "ompl_cdr/ScenarioValidation.h"
 #include "ompl_cdr/mapf/GridMap.h"
 #include "ompl_cdr/mapf/MovingAiScenario.h"
@@ -21,12 +22,25 @@ namespace fs = std::filesystem;
     throw ScenarioError(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + field + ": " + reason);
 }
 
+/// A map or .scen file larger than limits::maxFileBytes is refused before it is read.
+void checkFileSize(const std::string& file)
+{
+    std::error_code error;
+    const std::uintmax_t size = fs::file_size(file, error);
+    if (!error && size > limits::maxFileBytes)
+        fail(file, 0, "file",
+             "the file has " + std::to_string(size) + " bytes; the limit is " +
+                 std::to_string(limits::maxFileBytes) + " (" + std::to_string(limits::maxFileBytes >> 20) +
+                 " MiB)");
+}
+
 OccupancyGrid loadMovingAi(const std::string& file, double cellSize)
 {
+    checkFileSize(file);
     mapf::GridMap map;
     try
     {
-        map = mapf::GridMap::readMovingAi(file);
+        map = mapf::GridMap::readMovingAi(file, mapf::GridLimits{limits::maxMapSide, limits::maxMapCells});
     }
     catch (const mapf::ParseError& e)  // already "file:line: field: reason"
     {
@@ -41,6 +55,7 @@ OccupancyGrid loadMovingAi(const std::string& file, double cellSize)
 
 mapf::MovingAiScenario readScen(const std::string& file)
 {
+    checkFileSize(file);
     try
     {
         return mapf::MovingAiScenario::read(file);
@@ -143,6 +158,17 @@ std::vector<Robot> robotsFromScen(const ScenAgentsOptions& options, const Occupa
     return team.robots;
 }
 
+skeleton::Workspace mapWorkspace(const OccupancyGrid& grid, const MapImportOptions& map)
+{
+    skeleton::Workspace workspace = grid.workspace();
+    if (workspace.boxes.size() > limits::maxMapBoxes)
+        fail(map.file, 0, resolvedMapFormat(map) == MapFormat::Ros ? "image" : "map",
+             "the blocked cells merge into " + std::to_string(workspace.boxes.size()) +
+                 " obstacle boxes, more than the " + std::to_string(limits::maxMapBoxes) +
+                 " an imported map may have");
+    return workspace;
+}
+
 Scenario importMapScenario(const MapImportOptions& map, const std::optional<ScenAgentsOptions>& agents)
 {
     const OccupancyGrid grid = loadOccupancyGrid(map);
@@ -150,7 +176,7 @@ Scenario importMapScenario(const MapImportOptions& map, const std::optional<Scen
     s.name = fs::path(map.file).stem().string();
     s.file = map.file;
     s.dimension = 2;
-    s.workspace = grid.workspace();
+    s.workspace = mapWorkspace(grid, map);
     s.description = "imported map " + map.file;
     if (agents)
     {

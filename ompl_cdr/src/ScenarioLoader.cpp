@@ -558,13 +558,13 @@ void mapSection(const Source& source, const Mapping& top, const Value& v, Parsed
     try
     {
         parsed.grid = loadOccupancyGrid(options);
+        s.workspace = mapWorkspace(*parsed.grid, options);
     }
     catch (const ScenarioError& e)
     {
         source.fail(fileValue.key, fileValue.node.Mark(), e.what());
     }
     s.dimension = 2;
-    s.workspace = parsed.grid->workspace();
 }
 
 /// The `scen:` section: robots from the first agents of a MovingAI .scen on the map.

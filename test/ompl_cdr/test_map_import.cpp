@@ -382,6 +382,76 @@ TEST(MapImport, BadRosMapsAreRejectedNamingFileAndField)
     EXPECT_NE(e.find("colour.ppm:1: format: a P6 Netpbm file"), std::string::npos) << e;
 }
 
+TEST(MapImport, MapsBeyondTheLimitsAreRejectedBeforeTheirGeometryIsBuilt)
+{
+    auto movingAiError = [](const std::string& name, const std::string& text)
+    {
+        MapImportOptions map;
+        map.file = write(name, text);
+        return errorOf([&] { importMapScenario(map, std::nullopt); });
+    };
+    // Headers alone: the size is refused before a row is read.
+    std::string e = movingAiError("wide.map", "type octile\nheight 1\nwidth 9000\nmap\n");
+    EXPECT_NE(e.find("wide.map:3: width: 9000 cells, more than the 8192 a map side may have"),
+              std::string::npos)
+        << e;
+    e = movingAiError("big.map", "type octile\nheight 4096\nwidth 2048\nmap\n");
+    EXPECT_NE(e.find("big.map:4: width x height: 2048 x 4096 = 8388608 cells, more than the 4194304"),
+              std::string::npos)
+        << e;
+    // A checkerboard: every blocked cell is its own box, 51200 > 50000.
+    const int side = 320;
+    std::string board =
+        "type octile\nheight " + std::to_string(side) + "\nwidth " + std::to_string(side) + "\nmap\n";
+    for (int r = 0; r < side; ++r)
+    {
+        for (int c = 0; c < side; ++c)
+            board += (r + c) % 2 ? '@' : '.';
+        board += '\n';
+    }
+    e = movingAiError("board.map", board);
+    EXPECT_NE(
+        e.find("board.map: map: the blocked cells merge into 51200 obstacle boxes, more than the 50000"),
+        std::string::npos)
+        << e;
+    // The same through a scenario file's map section: the scenario names the key, the map file the field.
+    const std::string scenario = write("board.yaml", "name: board\nmap:\n  file: board.map\n");
+    e = errorOf([&] { loadScenario(scenario); });
+    EXPECT_NE(e.find("board.yaml:3:9: map.file: "), std::string::npos) << e;
+    EXPECT_NE(e.find("merge into 51200 obstacle boxes"), std::string::npos) << e;
+    // A file larger than 64 MiB is refused unread (a sparse file: no disk is used).
+    MapImportOptions huge;
+    huge.file = write("huge.map", "");
+    fs::resize_file(huge.file, (std::uintmax_t{64} << 20) + 1);
+    e = errorOf([&] { importMapScenario(huge, std::nullopt); });
+    EXPECT_NE(e.find("huge.map: file: the file has 67108865 bytes; the limit is 67108864"), std::string::npos)
+        << e;
+
+    // ROS images: side and cell count from the header, before the pixels are allocated.
+    auto rosError = [](const std::string& name, const std::string& header)
+    {
+        write(name + ".pgm", header);
+        return errorOf([&] { loadRosMap(rosYaml(name + ".yaml", name + ".pgm")); });
+    };
+    e = rosError("wide", "P5\n9000 1\n255\n");
+    EXPECT_NE(e.find("wide.pgm:2: size: 9000 x 1 pixels: a side is more than the 8192"), std::string::npos)
+        << e;
+    e = rosError("big", "P5\n2100 2100\n255\n");
+    EXPECT_NE(e.find("big.pgm:2: size: 2100 x 2100 pixels, more than the 4194304 cells"), std::string::npos)
+        << e;
+    std::vector<std::vector<int>> checker(side, std::vector<int>(side, 254));
+    for (int r = 0; r < side; ++r)
+        for (int c = (r + 1) % 2; c < side; c += 2)
+            checker[r][c] = 0;
+    const std::string png = writePng("board.png", checker);
+    MapImportOptions rosBoard;
+    rosBoard.file = rosYaml("board_png.yaml", png);
+    e = errorOf([&] { importMapScenario(rosBoard, std::nullopt); });
+    EXPECT_NE(e.find("board_png.yaml: image: the blocked cells merge into 51200 obstacle boxes"),
+              std::string::npos)
+        << e;
+}
+
 TEST(MapImport, ScenarioYamlWithMapAndScen)
 {
     tinyMap();

@@ -38,6 +38,10 @@ MapFormat resolvedMapFormat(const MapImportOptions& options);
 /// Throws ScenarioError naming the file and the line or field.
 OccupancyGrid loadOccupancyGrid(const MapImportOptions& options);
 
+/// \brief The workspace of \a grid read from \a map: its bounds, the blocked cells merged into boxes.
+/// Throws ScenarioError naming the file when there are more than limits::maxMapBoxes boxes.
+skeleton::Workspace mapWorkspace(const OccupancyGrid& grid, const MapImportOptions& map);
+
 /// \brief Robots from the first \a agents entries of a MovingAI .scen file: starts and goals at cell centres.
 struct ScenAgentsOptions
 {

@@ -54,7 +54,14 @@ inline constexpr std::size_t maxObstacles = 50000;
 /// Vertices of one polygon (the simplicity check and the ear-clipping triangulation are quadratic).
 inline constexpr std::size_t maxPolygonVertices = 1000;
 
-/// Bytes of a scenario or plan file, checked before parsing.
+/// Cells per side of an imported map (MovingAI width and height, ROS image width and height).
+inline constexpr int maxMapSide = 8192;
+/// Cells of an imported map (2048 x 2048): checked on the header, before the cells are read.
+inline constexpr std::size_t maxMapCells = std::size_t{1} << 22;
+/// Obstacle boxes an imported map's blocked cells merge into (as many as a fixed file may list).
+inline constexpr std::size_t maxMapBoxes = maxObstacles;
+
+/// Bytes of a scenario or plan file, checked before parsing; of a map file or map image, before reading.
 inline constexpr std::uintmax_t maxFileBytes = std::uintmax_t{64} << 20;
 /// Nesting depth of YAML collections (a scenario needs 6; yaml-cpp's parser recurses per level).
 inline constexpr int maxYamlDepth = 32;

@@ -4,35 +4,38 @@
 
 #include <cctype>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <memory>
 
 #include "ompl_cdr/Scenario.h"
+#include "ompl_cdr/ScenarioLimits.h"
 
 namespace ompl_cdr::detail
 {
 namespace
 {
-// Larger images are refused before anything is allocated (a 20 km square floor at 5 cm is 1.6e11 cells).
-constexpr long long kMaxPixels = 200'000'000LL;
-
 [[noreturn]] void fail(const std::string& path, std::size_t line, const std::string& field,
                        const std::string& reason)
 {
     throw ScenarioError(path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + field + ": " + reason);
 }
 
+/// Larger images are refused before their pixels are allocated (a map's limits, docs/scenarios.md).
 void checkSize(const std::string& path, std::size_t line, long long width, long long height)
 {
+    const std::string size = std::to_string(width) + " x " + std::to_string(height);
     if (width <= 0 || height <= 0)
+        fail(path, line, "size", "width and height must be positive, got " + size);
+    if (width > limits::maxMapSide || height > limits::maxMapSide)
         fail(path, line, "size",
-             "width and height must be positive, got " + std::to_string(width) + " x " +
-                 std::to_string(height));
-    if (width * height > kMaxPixels)
-        fail(path, line, "size",
-             std::to_string(width) + " x " + std::to_string(height) + " pixels is more than the " +
-                 std::to_string(kMaxPixels) + " this reader accepts");
+             size + " pixels: a side is more than the " + std::to_string(limits::maxMapSide) +
+                 " cells a map side may have");
+    if (static_cast<std::size_t>(width * height) > limits::maxMapCells)
+        fail(
+            path, line, "size",
+            size + " pixels, more than the " + std::to_string(limits::maxMapCells) + " cells a map may have");
 }
 
 /// The whitespace-separated numbers of a PGM, skipping '#' comments, with the line each starts on.
@@ -177,8 +180,7 @@ GrayImage readPng(const std::string& path)
     png_read_info(r->png, r->info);
     const png_uint_32 width = png_get_image_width(r->png, r->info);
     const png_uint_32 height = png_get_image_height(r->png, r->info);
-    if (static_cast<long long>(width) * height > kMaxPixels)
-        png_error(r->png, "image too large");
+    checkSize(path, 0, width, height);
     // Raw 8-bit samples as map_server reads them: palettes and low bit depths expanded, no gamma.
     png_set_expand(r->png);
     png_set_strip_16(r->png);
@@ -196,7 +198,6 @@ GrayImage readPng(const std::string& path)
     GrayImage image;
     image.width = static_cast<int>(width);
     image.height = static_cast<int>(height);
-    checkSize(path, 0, image.width, image.height);
     image.value.resize(static_cast<std::size_t>(width) * height);
     image.alpha.assign(image.value.size(), 255);
     const bool hasAlpha = channels == 2 || channels == 4;
@@ -222,6 +223,13 @@ GrayImage readGrayImage(const std::string& path)
     std::ifstream in(path, std::ios::binary);
     if (!in)
         fail(path, 0, "image", "cannot open the file");
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path, error);
+    if (!error && size > limits::maxFileBytes)
+        fail(path, 0, "file",
+             "the file has " + std::to_string(size) + " bytes; the limit is " +
+                 std::to_string(limits::maxFileBytes) + " (" + std::to_string(limits::maxFileBytes >> 20) +
+                 " MiB)");
     const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '2'))
         return readPgm(path, bytes);

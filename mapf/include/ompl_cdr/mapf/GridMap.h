@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 #include <utility>
@@ -9,14 +11,21 @@
 
 namespace ompl_cdr::mapf
 {
+/// \brief The largest map GridMap::readMovingAi() reads, checked on the header before any row is read.
+struct GridLimits
+{
+    int maxSide{100000};                                            ///< cells per side
+    std::size_t maxCells{std::numeric_limits<std::size_t>::max()};  ///< width x height
+};
+
 /// \brief A MovingAI benchmark map: a grid of passable ('.', 'G', 'S') and blocked cells, seen as a
 /// 4-connected graph with unit capacities and lengths (standard MAPF). x is the column, y the row.
 class GridMap
 {
 public:
     /// \brief Reads a .map file ("type octile", "height H", "width W", "map", then H rows of W chars).
-    /// Throws ParseError naming the file, line and field.
-    static GridMap readMovingAi(const std::string& path);
+    /// Throws ParseError naming the file, line and field, also for a map larger than \a limits.
+    static GridMap readMovingAi(const std::string& path, const GridLimits& limits = GridLimits{});
     /// \brief A map from rows of characters (all rows the same length).
     static GridMap fromRows(const std::vector<std::string>& rows);
 
