@@ -22,6 +22,7 @@
 #include "ompl_cdr/JsonObject.h"
 #include "ompl_cdr/LowerBound.h"
 #include "ompl_cdr/PlanShortener.h"
+#include "ompl_cdr/PlanValidator.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
@@ -184,6 +185,8 @@ int main(int argc, char** argv)
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
             bool valid = false;
+            // After the run: retiming within its budget, the validator within 1 s after that budget.
+            const auto runEnd = std::chrono::steady_clock::now();
             run["makespan_lb REAL"] = JsonObject::number(bound.makespan);
             run["soc_lb REAL"] = JsonObject::number(bound.sumOfCosts);
             const auto& pdef = planner->getProblemDefinition();
@@ -208,11 +211,20 @@ int main(int argc, char** argv)
                 }
                 run["makespan REAL"] = JsonObject::number(plan.makespan);
                 run["soc REAL"] = JsonObject::number(plan.sumOfCosts());
-                const auto violation = problem->validator().firstViolation(plan);
-                valid = !violation;
-                if (violation)
+                try
+                {
+                    const auto violation = problem->validator().firstViolation(
+                        plan, tools::deadline(runEnd, Retimer::kBudgetSeconds + 1.0));
+                    valid = !violation;
+                    if (violation)
+                        std::cerr << "cdr_benchmark: " << planner->getName()
+                                  << " produced an invalid plan: " << violation->describe() << "\n";
+                }
+                catch (const PlanValidator::Stopped&)
+                {
                     std::cerr << "cdr_benchmark: " << planner->getName()
-                              << " produced an invalid plan: " << violation->describe() << "\n";
+                              << "'s plan was not validated in time; counted as not validated\n";
+                }
             }
             validated += valid ? 1 : 0;
             run["validated BOOLEAN"] = valid ? "1" : "0";

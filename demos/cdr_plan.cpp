@@ -16,6 +16,7 @@
 #include "ompl_cdr/PlanIO.h"
 #include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/PlanSvg.h"
+#include "ompl_cdr/PlanValidator.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
@@ -31,6 +32,11 @@ std::string defaultPlanner()
 {
     return PlannerFactory::instance().has("CDRRRT") ? "CDRRRT" : "RRTConnect";
 }
+
+// What follows planning must end within --time + 1 s: the validator stops at --time + kValidationSlack,
+// the lower bound at --time + kLowerBoundSlack; writing the files takes milliseconds.
+constexpr double kValidationSlack = 0.7;
+constexpr double kLowerBoundSlack = 0.85;
 
 std::string fixed2(double v)
 {
@@ -134,7 +140,7 @@ int main(int argc, char** argv)
         .add("scenario_file", scenarioFile)
         .add("robots", problem->robotCount());
     out.add("planner", plannerName).add("seed", seed).add("time_limit_s", timeLimit);
-    bool solved = false, valid = false;
+    bool solved = false, valid = false, unvalidated = false;
     std::optional<double> makespan, rawMakespan, retimeTime;
     std::size_t precedences = 0;
     std::optional<std::string> violation;
@@ -201,10 +207,18 @@ int main(int argc, char** argv)
             for (const RobotPlan& r : plan.robots)
                 precedences += r.precedences.size();
             makespan = plan.makespan;
-            const auto v = problem->validator().firstViolation(plan);
-            valid = !v;
-            if (v)
-                violation = v->describe();
+            try
+            {
+                const auto v = problem->validator().firstViolation(
+                    plan, tools::deadline(toolStart, timeLimit + kValidationSlack));
+                valid = !v;
+                if (v)
+                    violation = v->describe();
+            }
+            catch (const PlanValidator::Stopped&)
+            {
+                unvalidated = true;  // never reported valid, never written as a plan file
+            }
         }
     }
     catch (const std::exception& e)
@@ -214,6 +228,7 @@ int main(int argc, char** argv)
     }
 
     std::optional<std::string> planFile, svgFile, htmlFile;
+    const std::string notValid = unvalidated ? ", NOT VALIDATED plan" : ", INVALID plan";
     try
     {
         if (solved && valid && cli.has("out"))
@@ -226,7 +241,7 @@ int main(int argc, char** argv)
             PlanSvgOptions svg;
             svg.title = scenario.name + ", " + std::to_string(problem->robotCount()) + " robots, " +
                         plannerName +
-                        (solved ? (valid ? ", makespan " + fixed2(plan.makespan) + " s" : ", INVALID plan")
+                        (solved ? (valid ? ", makespan " + fixed2(plan.makespan) + " s" : notValid)
                                 : ", no solution");
             // An invalid plan is drawn so it can be inspected, but never written as a plan file.
             writePlanSvg(scenario, solved ? plan : Plan{scenario.name, scenario.dimension, {}, 0.0},
@@ -234,8 +249,8 @@ int main(int argc, char** argv)
             svgFile = cli.get("svg");
         }
         if (solved)  // an invalid plan too, so it can be watched
-            htmlFile = tools::writeViewer(
-                cli, scenario, plan, scenario.name + ", " + plannerName + (valid ? "" : ", INVALID plan"));
+            htmlFile = tools::writeViewer(cli, scenario, plan,
+                                          scenario.name + ", " + plannerName + (valid ? "" : notValid));
         else if (cli.has("html"))
             std::cerr << "cdr_plan: no plan, so no " << cli.get("html") << "\n";
     }
@@ -248,21 +263,30 @@ int main(int argc, char** argv)
     std::cout << scenario.name << " (" << problem->robotCount() << " robots), " << plannerName << ": ";
     if (!solved)
         std::cout << "no exact solution in " << planningTime << " s";
+    else if (unvalidated)
+        std::cout << "solution NOT VALIDATED: the validator did not finish within the time limit";
     else if (!valid)
         std::cout << "solution REJECTED by the validator: " << *violation;
     else
         std::cout << "solved in " << planningTime << " s, makespan " << plan.makespan << " s, " << pathStates
                   << " states";
     std::cout << "\n";
-    if (solved && !valid)
+    if (unvalidated)
+        std::cerr << "cdr_plan: the validator did not finish by --time + " << kValidationSlack
+                  << " s; the plan is not reported as valid and not written\n";
+    else if (solved && !valid)
         std::cerr << "cdr_plan: the planner's solution is invalid: " << *violation << "\n";
 
     out.add("solved", solved).add("valid", solved && valid).add("planning_time_s", planningTime);
+    if (unvalidated)
+        out.add("validation", "stopped at the time limit");
     out.addOptional("makespan_s", makespan).add("states", graphStates).add("path_states", pathStates);
     out.addOptional("lockstep_makespan_s", rawMakespan).addOptional("retime_time_s", retimeTime);
     out.add("precedences", static_cast<unsigned long>(precedences));
     LowerBound::Options boundOptions;
-    boundOptions.timeLimit = lowerBoundTime;
+    // Within --time + 1 s: the bound gets what is left (then straight lines, which take no time).
+    boundOptions.timeLimit = std::max(
+        0.0, std::min(lowerBoundTime, timeLimit + kLowerBoundSlack - tools::secondsSince(toolStart)));
     const LowerBound bound = LowerBound::compute(scenario, boundOptions);
     out.add("makespan_lower_bound_s", bound.makespan).add("soc_lower_bound_s", bound.sumOfCosts);
     if (solved)

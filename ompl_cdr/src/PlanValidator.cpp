@@ -474,6 +474,16 @@ struct PlanValidator::Steps
     const Options& options;
     const Impl& m;
     std::size_t n;
+    const std::function<bool()>& stop;
+
+    void stopIfAsked() const
+    {
+        if (stop && stop())
+            throw Stopped();
+    }
+
+    /// Every kStopStride-th sample asks the stop condition (a sampled move may have ~10^6 instants).
+    static constexpr std::size_t kStopStride = 1024;
 
     /// Dimension, robot names, times; fills \a tracks (scenario order).
     std::optional<PlanViolation> structure(const Plan& plan, Tracks& tracks) const
@@ -600,6 +610,7 @@ struct PlanValidator::Steps
             const double ta = times[iv], tb = times[iv + 1];
             if (notAfter && ta > *notAfter)
                 break;
+            stopIfAsked();
             for (std::size_t i = 0; i < n; ++i)
                 moves[i] = moveOver(*tracks[i], i, ta, tb);
             EarliestInInterval earliest(ta, tb - ta);
@@ -667,6 +678,8 @@ struct PlanValidator::Steps
                 const double frac = static_cast<double>(s) / k;
                 if (earliest.before(frac))
                     break;
+                if (s % kStopStride == kStopStride - 1)
+                    stopIfAsked();
                 const Pose p = poseAt(mv, frac);
                 if (m.outOfBounds(i, p))
                     earliest.consider(frac, Kind::OutOfBounds, {b.name}, "leaves the workspace");
@@ -686,6 +699,7 @@ struct PlanValidator::Steps
             const Body& bi = m.bodies[i];
             const Vec3 loI = mi.from.cwiseMin(mi.to).array() - bi.bounding;
             const Vec3 hiI = mi.from.cwiseMax(mi.to).array() + bi.bounding;
+            stopIfAsked();
             for (std::size_t j = i + 1; j < n; ++j)
             {
                 const Move& mj = moves[j];
@@ -707,6 +721,8 @@ struct PlanValidator::Steps
                     const double frac = static_cast<double>(s) / k;
                     if (earliest.before(frac))
                         break;
+                    if (s % kStopStride == kStopStride - 1)
+                        stopIfAsked();
                     if (m.touch(i, poseAt(mi, frac), j, poseAt(mj, frac)))
                         earliest.consider(frac, Kind::RobotContact, {bi.name, bj.name}, "robots touch");
                 }
@@ -737,7 +753,13 @@ struct PlanValidator::Steps
 
 std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan) const
 {
-    const Steps steps{scenario_, options_, *impl_, scenario_.robots.size()};
+    return firstViolation(plan, nullptr);
+}
+
+std::optional<PlanViolation> PlanValidator::firstViolation(const Plan& plan,
+                                                           const std::function<bool()>& stop) const
+{
+    const Steps steps{scenario_, options_, *impl_, scenario_.robots.size(), stop};
     Tracks tracks;
     if (auto v = steps.structure(plan, tracks))
         return v;

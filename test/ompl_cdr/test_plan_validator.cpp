@@ -264,3 +264,30 @@ TEST(FoundationPlanValidator, ThreeDimensionalContacts)
     EXPECT_GT(violation.time, 6.5);
     EXPECT_LT(violation.time, 7.8);
 }
+
+TEST(FoundationPlanValidator, AStopConditionEndsTheCheckWithoutAVerdict)
+{
+    const Scenario s = roomWithBox();
+    PlanValidator v(s);
+    const Plan good = goodPlan(s);
+    EXPECT_FALSE(v.firstViolation(good, [] { return false; }));
+    EXPECT_THROW(v.firstViolation(good, [] { return true; }), PlanValidator::Stopped);
+    // Asked again and again during the continuous check: stopped at the third question.
+    int asked = 0;
+    EXPECT_THROW(v.firstViolation(good, [&asked] { return ++asked == 3; }), PlanValidator::Stopped);
+    EXPECT_EQ(asked, 3);
+    // A long sampled move (a box robot, 80 000 instants) is stopped within it, not only between moves.
+    Scenario wide = room2(1000, 10);
+    wide.robots.push_back(robot("box", box(0.5, 0.1), pose2(1, 5), pose2(999, 5)));
+    PlanValidator vw(wide);
+    const Plan crossing = planOf(wide, {trajectory("box", {pose2(1, 5), pose2(999, 5)})});
+    asked = 0;
+    EXPECT_THROW(vw.firstViolation(crossing, [&asked] { return ++asked == 10; }), PlanValidator::Stopped);
+    EXPECT_FALSE(vw.firstViolation(crossing, [] { return false; }));
+    // What is found before the continuous check (here: a robot missing) is still reported.
+    Plan missing = good;
+    missing.robots.pop_back();
+    const auto violation = v.firstViolation(missing, [] { return true; });
+    ASSERT_TRUE(violation);
+    EXPECT_EQ(violation->kind, Kind::Malformed);
+}

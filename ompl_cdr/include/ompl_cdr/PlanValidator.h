@@ -1,7 +1,9 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -58,12 +60,22 @@ public:
         double speedTolerance{1e-6};     ///< relative slack on speed limits (round-off of timing)
     };
 
+    /// \brief Thrown by firstViolation(plan, stop) when \a stop holds before the check is complete.
+    class Stopped : public std::runtime_error
+    {
+    public:
+        Stopped() : std::runtime_error("the plan validator was stopped (time limit) before it finished") {}
+    };
+
     explicit PlanValidator(Scenario scenario);
     PlanValidator(Scenario scenario, Options options);
     ~PlanValidator();
 
     /// \brief The first violation of \a plan, or nothing if the plan is valid.
     std::optional<PlanViolation> firstViolation(const Plan& plan) const;
+    /// \brief The same, asking \a stop between steps of the continuous check (tools pass their deadline);
+    /// throws Stopped if it returns true, so an unfinished check never passes for a valid plan.
+    std::optional<PlanViolation> firstViolation(const Plan& plan, const std::function<bool()>& stop) const;
     /// \brief True if \a plan has no violation.
     bool isValid(const Plan& plan) const { return !firstViolation(plan); }
 

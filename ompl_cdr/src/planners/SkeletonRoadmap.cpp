@@ -445,6 +445,8 @@ void SkeletonRoadmap::addSidePockets(Build& b)
     const double r = b.maxDiameter / 2.0;
     for (std::size_t v = 0; v < b.skeletonVertices; ++v)
     {
+        // Quadratic in the vertices (a 2 km hall: seconds), so the time limit is asked per vertex.
+        skeleton::checkTermination(options.terminate, "the roadmap's side pockets");
         const Eigen::Vector3d centre = positions_[v];
         if (options.clearance(centre) < spacing_ + r)
             continue;
@@ -512,6 +514,8 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     const Eigen::Vector3i count(static_cast<int>(cells(0)), static_cast<int>(cells(1)),
                                 static_cast<int>(cells(2)));
     for (int ix = 0; ix < count.x(); ++ix)
+    {
+        skeleton::checkTermination(options.terminate, "the roadmap's waiting vertices");
         for (int iy = 0; iy < count.y(); ++iy)
             for (int iz = 0; iz < count.z(); ++iz)
             {
@@ -526,6 +530,7 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
                 hash.addPoint(p, first + waiting.size());
                 waiting.push_back(p);
             }
+    }
 
     // Edges first (ids: existing vertices, then first + k); waiting vertices without one are dropped.
     const auto position = [&](std::size_t v) -> const Eigen::Vector3d&
@@ -533,6 +538,7 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     std::vector<std::pair<std::size_t, std::size_t>> edges;
     for (std::size_t w = b.pocketsFirst; w < first + waiting.size(); ++w)
     {
+        skeleton::checkTermination(options.terminate, "the roadmap's waiting vertices");
         const Eigen::Vector3d& p = position(w);
         std::vector<std::pair<double, std::size_t>> near;
         hash.forPointsNear(p - 2.0 * reach, p + 2.0 * reach,
