@@ -202,9 +202,10 @@ int main(int argc, char** argv)
                 else if (retime)
                 {
                     const auto begin = std::chrono::steady_clock::now();
-                    const auto pastBudget = tools::deadline(begin, Retimer::kBudgetSeconds);
+                    // Bounded by the retimer's work budget (Retimer::kPairTestBudget), not by seconds,
+                    // so the same seed gives the same row however busy the machine is.
                     if (auto retimed = PlanShortener::retimeAndShorten(
-                            *problem, plan, static_cast<std::uint32_t>(seed), pastBudget))
+                            *problem, plan, static_cast<std::uint32_t>(seed), [] { return false; }))
                         plan = std::move(*retimed);
                     run["retime_time REAL"] = JsonObject::number(
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count());

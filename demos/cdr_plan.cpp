@@ -197,10 +197,8 @@ int main(int argc, char** argv)
             {
                 const auto begin = std::chrono::steady_clock::now();
                 const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
-                const auto pastBudget = tools::deadline(begin, Retimer::kBudgetSeconds);
-                if (auto retimed = PlanShortener::retimeAndShorten(
-                        *problem, plan, static_cast<std::uint32_t>(seed),
-                        [pastLimit, pastBudget] { return pastLimit() || pastBudget(); }))
+                if (auto retimed = PlanShortener::retimeAndShorten(*problem, plan,
+                                                                   static_cast<std::uint32_t>(seed), pastLimit))
                     plan = std::move(*retimed);
                 retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             }

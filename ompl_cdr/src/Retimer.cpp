@@ -20,6 +20,8 @@ Retimer::Retimer(MultiRobotSpacePtr space, MakespanMetric metric, std::vector<do
 {
     if (radii_.size() != space_->robotCount() || metric_.robotCount() != space_->robotCount())
         throw std::invalid_argument("Retimer: one radius and one speed per robot of the space");
+    if (!options_.pairTestsLeft)
+        options_.pairTestsLeft = std::make_shared<std::uint64_t>(kPairTestBudget);
 }
 
 Retimer Retimer::forProblem(const MultiRobotProblem& problem)

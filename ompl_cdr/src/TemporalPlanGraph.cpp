@@ -227,6 +227,8 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                             Piece& b = g.pieces_[q];
                             if (q <= p || b.robot == a.robot)
                                 continue;
+                            if (options.pairTestsLeft && (*options.pairTestsLeft)-- == 0)
+                                return std::nullopt;
                             const double reach = radii[a.robot] + radii[b.robot] + options.clearance;
                             if (segmentDistance(a.from.position, a.to.position, b.from.position,
                                                 b.to.position) >= reach)

@@ -2,6 +2,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -30,10 +31,13 @@ public:
     /// \brief The retimer of \a problem's robots (bounding radii of its collision checker).
     static Retimer forProblem(const MultiRobotProblem& problem);
 
-    /// \brief Seconds a caller should give retiming at most: the pair search grows with how often robots
-    /// pass the same places (track N = 256 needs over a minute), so large teams keep their lockstep plan.
-    static constexpr double kBudgetSeconds = 2.0;
-    /// \brief Retiming gives up (retime() returns nothing) once \a stop returns true.
+    /// \brief Pair tests one retimer (and its copies) may spend in all its graph builds: the pair search
+    /// grows with how often robots pass the same places (track N = 256 needs over a minute), so large teams
+    /// keep their lockstep plan. A count, not seconds, so that the same seed gives the same plan on a busy
+    /// machine.
+    static constexpr std::uint64_t kPairTestBudget = 30'000'000;
+    /// \brief Retiming gives up (retime() returns nothing) once \a stop returns true (e.g. at a time
+    /// limit) or the retimer's kPairTestBudget is spent.
     void setStopCondition(std::function<bool()> stop) { options_.stop = std::move(stop); }
     /// \brief The lockstep plan of \a path (as Plan::fromPath, robots named after the subspaces).
     Plan lockstepPlan(const ompl::geometric::PathGeometric& path) const;

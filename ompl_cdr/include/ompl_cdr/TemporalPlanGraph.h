@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -18,9 +19,10 @@ namespace ompl_cdr
 /// the earlier one ends before the later one starts. Two such pieces that overlapped in time are ordered so
 /// that the one waiting stands clear of the other's sweep; where that is impossible, or where one would
 /// trail the other by a long piece, both moves are cut finer, and an unorderable pair's moves also at each
-/// other's piece times (a robot tailing another closely is orderable only piece by piece in step). Any execution that respects the edges is
-/// collision-free, whatever the delays: at any instant two robots are either on pieces that never come close,
-/// or in a pair of poses that the original plan already had at one time.
+/// other's piece times (a robot tailing another closely is orderable only piece by piece in step). Any
+/// execution that respects the edges is collision-free, whatever the delays: at any instant two robots are
+/// either on pieces that never come close, or in a pair of poses that the original plan already had at one
+/// time.
 class TemporalPlanGraph
 {
 public:
@@ -29,9 +31,13 @@ public:
         double maxStep{0.0};     ///< metres a robot moves per piece at most (<= 0: twice the smallest radius)
         int refinements{6};      ///< times a move with an unorderable pair may be cut in two
         double clearance{1e-4};  ///< metres added to the collision distance (covers the planner's margin)
-        /// When it returns true the build gives up (nothing): the pair search grows with how often robots
-        /// pass the same places, which large teams on long plans make slow.
+        /// When it returns true the build gives up (nothing), e.g. at the planner's time limit.
         std::function<bool()> stop;
+        /// Pair tests left for this and every build sharing the pointer; the build gives up (nothing) when
+        /// they run out. The pair search grows with how often robots pass the same places, which large
+        /// teams on long plans make slow; counting tests instead of seconds keeps a seed's result
+        /// independent of the machine's load. Null: unlimited.
+        std::shared_ptr<std::uint64_t> pairTestsLeft;
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.

@@ -1088,11 +1088,9 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
     if (!space || !objective)
         return;
     Retimer retimer(space, objective->metric(), radii_);
-    // Past the time limit or the budget the lockstep path stands: retiming improves, it is not required.
-    const auto giveUp =
-        std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                               std::chrono::duration<double>(Retimer::kBudgetSeconds));
-    const auto stop = [&ptc, giveUp] { return ptc.eval() || std::chrono::steady_clock::now() > giveUp; };
+    // Past the time limit or the retimer's work budget the lockstep path stands: retiming improves, it is
+    // not required.
+    const auto stop = [&ptc] { return ptc.eval(); };
     retimer.setStopCondition(stop);
     auto plan = retimer.retime(path);
     if (!plan)
