@@ -34,6 +34,9 @@ namespace ot = ompl::tools;
 
 namespace
 {
+/// Seconds the validator may take per run before the plan counts as not validated.
+constexpr double kValidationSeconds = 3.0;
+
 /// Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric macros are right.
 std::string omplVersion()
 {
@@ -185,8 +188,6 @@ int main(int argc, char** argv)
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
             bool valid = false;
-            // After the run: retiming within its budget, the validator within 1 s after that budget.
-            const auto runEnd = std::chrono::steady_clock::now();
             run["makespan_lb REAL"] = JsonObject::number(bound.makespan);
             run["soc_lb REAL"] = JsonObject::number(bound.sumOfCosts);
             const auto& pdef = planner->getProblemDefinition();
@@ -214,8 +215,9 @@ int main(int argc, char** argv)
                 run["soc REAL"] = JsonObject::number(plan.sumOfCosts());
                 try
                 {
+                    // Seconds from now, not from the run's end: retiming before this is bounded by work.
                     const auto violation = problem->validator().firstViolation(
-                        plan, tools::deadline(runEnd, Retimer::kBudgetSeconds + 1.0));
+                        plan, tools::deadline(std::chrono::steady_clock::now(), kValidationSeconds));
                     valid = !violation;
                     if (violation)
                         std::cerr << "cdr_benchmark: " << planner->getName()
