@@ -262,12 +262,7 @@ void CBSMP::getPlannerData(ob::PlannerData& data) const
     ob::Planner::getPlannerData(data);
     if (solution_)
         addPathToPlannerData(data, *solution_);
-    std::size_t vertices = 0, edges = 0;
-    for (const auto& roadmap : roadmaps_)
-        if (roadmap)
-            vertices += roadmap->size(), edges += roadmap->edgeCount();
-    data.properties["roadmap vertices INTEGER"] = std::to_string(vertices);
-    data.properties["roadmap edges INTEGER"] = std::to_string(edges);
+    addRoadmapSizes(data, roadmaps_);
     data.properties["roadmap growths INTEGER"] = std::to_string(growths_);
     data.properties["region samples INTEGER"] = std::to_string(regionSamples());
     data.properties["cbs searches INTEGER"] = std::to_string(searches_);

@@ -175,12 +175,7 @@ void DecoupledPRM::getPlannerData(ob::PlannerData& data) const
     ob::Planner::getPlannerData(data);
     if (solution_)
         addPathToPlannerData(data, *solution_);
-    std::size_t vertices = 0, edges = 0;
-    for (const auto& roadmap : roadmaps_)
-        if (roadmap)
-            vertices += roadmap->size(), edges += roadmap->edgeCount();
-    data.properties["roadmap vertices INTEGER"] = std::to_string(vertices);
-    data.properties["roadmap edges INTEGER"] = std::to_string(edges);
+    addRoadmapSizes(data, roadmaps_);
     data.properties["priority orders INTEGER"] = std::to_string(attempts_);
     data.properties["search expansions INTEGER"] = std::to_string(search_ ? search_->expansions() : 0);
 }

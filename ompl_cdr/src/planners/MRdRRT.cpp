@@ -289,12 +289,8 @@ void MRdRRT::getPlannerData(ob::PlannerData& data) const
         else
             data.addEdge(ob::PlannerDataVertex(motion->parent->state), ob::PlannerDataVertex(motion->state));
     }
-    std::size_t vertices = 0, edges = 0;
-    for (const auto& roadmap : roadmaps_)
-        vertices += roadmap->size(), edges += roadmap->edgeCount();
+    addRoadmapSizes(data, roadmaps_);
     data.properties["iterations INTEGER"] = std::to_string(iterations_);
-    data.properties["roadmap vertices INTEGER"] = std::to_string(vertices);
-    data.properties["roadmap edges INTEGER"] = std::to_string(edges);
     data.properties["connector attempts INTEGER"] = std::to_string(connectAttempts_);
 }
 }  // namespace ompl_cdr

@@ -2,6 +2,8 @@
 
 #include <ompl/util/Console.h>
 
+#include "ompl_cdr/planners/RobotRoadmap.h"
+
 namespace ob = ompl::base;
 
 namespace ompl_cdr
@@ -40,5 +42,15 @@ void addPathToPlannerData(ob::PlannerData& data, const ompl::geometric::PathGeom
     for (std::size_t k = 1; k < n; ++k)
         data.addEdge(ob::PlannerDataVertex(path.getState(k - 1)), ob::PlannerDataVertex(path.getState(k)));
     data.addGoalVertex(ob::PlannerDataVertex(path.getState(n - 1)));
+}
+
+void addRoadmapSizes(ob::PlannerData& data, const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps)
+{
+    std::size_t vertices = 0, edges = 0;
+    for (const auto& roadmap : roadmaps)
+        if (roadmap)
+            vertices += roadmap->size(), edges += roadmap->edgeCount();
+    data.properties["roadmap vertices INTEGER"] = std::to_string(vertices);
+    data.properties["roadmap edges INTEGER"] = std::to_string(edges);
 }
 }  // namespace ompl_cdr

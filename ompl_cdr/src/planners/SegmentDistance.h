@@ -1,12 +1,21 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <limits>
 #include <vector>
 
 namespace ompl_cdr
 {
+/// \brief How far a robot of bounding radius \a boundingRadius travels from pose \a a to \a b: its centre's
+/// distance plus the arc its bounding sphere's surface sweeps in the rotation.
+inline double poseTravel(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double boundingRadius)
+{
+    return (a.translation() - b.translation()).norm() +
+           Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * boundingRadius;
+}
+
 /// \brief Distance from \a p to the segment [a, b].
 inline double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
                                    const Eigen::Vector3d& b)

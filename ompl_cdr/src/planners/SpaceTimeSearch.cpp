@@ -8,6 +8,7 @@
 #include <tuple>
 #include <unordered_set>
 
+#include "SegmentDistance.h"
 #include "ompl_cdr/CollisionChecker.h"
 
 namespace ob = ompl::base;
@@ -20,12 +21,6 @@ namespace
 constexpr double kTimeEpsilon = 1e-9;
 /// A wait until a constraint's window closes ends this much after it (windows are closed intervals).
 constexpr double kReleaseMargin = 1e-6;
-
-double travel(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double boundingRadius)
-{
-    return (a.translation() - b.translation()).norm() +
-           Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * boundingRadius;
-}
 }  // namespace
 
 SpaceTimeSearch::SpaceTimeSearch(const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps,
@@ -80,8 +75,8 @@ bool SpaceTimeSearch::pairFreeWithin(unsigned int robot, std::size_t u, std::siz
     {
         const Eigen::Isometry3d a0 = mineAt(cuts[k]), a1 = mineAt(cuts[k + 1]);
         const Eigen::Isometry3d b0 = theirsAt(cuts[k]), b1 = theirsAt(cuts[k + 1]);
-        const double moveA = travel(a0, a1, checker.boundingRadius(robot));
-        const double moveB = travel(b0, b1, checker.boundingRadius(other.robot));
+        const double moveA = poseTravel(a0, a1, checker.boundingRadius(robot));
+        const double moveB = poseTravel(b0, b1, checker.boundingRadius(other.robot));
         // Too far apart to meet within this piece, whatever the shapes.
         if ((a0.translation() - b0.translation()).norm() - moveA - moveB > reach)
             continue;

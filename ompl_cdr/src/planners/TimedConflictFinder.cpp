@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "SegmentDistance.h"
 #include "ompl_cdr/CollisionChecker.h"
 
 namespace ompl_cdr
@@ -15,12 +16,6 @@ constexpr double kEpsilon = 1e-9;
 /// Conflict windows are widened by this much on both sides, so a window is never empty.
 constexpr double kWindowMargin = 1e-6;
 constexpr double kForever = std::numeric_limits<double>::infinity();
-
-double travel(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double boundingRadius)
-{
-    return (a.translation() - b.translation()).norm() +
-           Eigen::AngleAxisd(a.linear().transpose() * b.linear()).angle() * boundingRadius;
-}
 }  // namespace
 
 TimedConflictFinder::TimedConflictFinder(const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps,
@@ -68,8 +63,8 @@ std::pair<double, double> TimedConflictFinder::collisionWithin(const TimedPath& 
     const bool round = ra.round() && rb.round();
     const CollisionChecker& checker = round ? *checker_ : *inflated_;
     const double reach = checker.boundingRadius(a.robot) + checker.boundingRadius(b.robot) + kWindowMargin;
-    const double moveA = travel(a0, a1, checker.boundingRadius(a.robot));
-    const double moveB = travel(b0, b1, checker.boundingRadius(b.robot));
+    const double moveA = poseTravel(a0, a1, checker.boundingRadius(a.robot));
+    const double moveB = poseTravel(b0, b1, checker.boundingRadius(b.robot));
     const std::pair<double, double> none{1.0, 0.0};
     if ((a0.translation() - b0.translation()).norm() - moveA - moveB > reach)
         return none;

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <memory>
 #include <optional>
+#include <vector>
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerData.h>
@@ -9,6 +11,8 @@
 
 namespace ompl_cdr
 {
+class RobotRoadmap;
+
 /// \brief The query a roadmap baseline's solve() starts from (DecoupledPRM, MRdRRT): the start state and a
 /// goal that can be sampled (one configuration per robot), or the status solve() returns at once.
 struct RoadmapQuery
@@ -28,4 +32,9 @@ struct RoadmapQuery
 /// \brief Adds \a path to \a data as a chain of vertices from a start vertex to a goal vertex (what the
 /// roadmap baselines' getPlannerData() reports of their solution).
 void addPathToPlannerData(ompl::base::PlannerData& data, const ompl::geometric::PathGeometric& path);
+
+/// \brief Sets \a data's properties `roadmap vertices` and `roadmap edges`: the sums over \a roadmaps (null
+/// entries, roadmaps not built yet, count nothing).
+void addRoadmapSizes(ompl::base::PlannerData& data,
+                     const std::vector<std::unique_ptr<RobotRoadmap>>& roadmaps);
 }  // namespace ompl_cdr
