@@ -10,6 +10,12 @@
 
 namespace ompl_cdr::test
 {
+/// The file of the shipped scenario \a name (scenarios/NAME.yaml in the source tree).
+inline std::string shippedScenario(const std::string& name)
+{
+    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
 inline RobotGeometry disc(double r)
 {
     RobotGeometry g;

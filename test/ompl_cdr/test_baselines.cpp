@@ -64,11 +64,6 @@ void solveAndValidate(const MultiRobotProblemPtr& p, const std::string& planner,
     p->setup()->getPlanner()->getPlannerData(data);
     EXPECT_GT(data.numVertices(), 1u);
 }
-
-std::string shipped(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
 }  // namespace
 
 // A (no way to dodge) crosses the corridor left to right; B, starting at x = 4 on A's way, must duck into
@@ -124,9 +119,9 @@ TEST(DecoupledPRM, SolvesInletAndHallwayCross)
 {
     for (const char* name : {"inlet", "hallway_cross"})
     {
-        if (!std::filesystem::exists(shipped(name)))
-            GTEST_SKIP() << shipped(name) << " not found";
-        solveAndValidate(ProblemFactory::fromFile(shipped(name), 2), "DecoupledPRM", 20.0);
+        if (!std::filesystem::exists(test::shippedScenario(name)))
+            GTEST_SKIP() << test::shippedScenario(name) << " not found";
+        solveAndValidate(ProblemFactory::fromFile(test::shippedScenario(name), 2), "DecoupledPRM", 20.0);
     }
 }
 
@@ -162,8 +157,8 @@ TEST(MRdRRT, SolvesInletAndHallwayCross)
 {
     for (const char* name : {"inlet", "hallway_cross"})
     {
-        if (!std::filesystem::exists(shipped(name)))
-            GTEST_SKIP() << shipped(name) << " not found";
-        solveAndValidate(ProblemFactory::fromFile(shipped(name), 2), "MRdRRT", 20.0);
+        if (!std::filesystem::exists(test::shippedScenario(name)))
+            GTEST_SKIP() << test::shippedScenario(name) << " not found";
+        solveAndValidate(ProblemFactory::fromFile(test::shippedScenario(name), 2), "MRdRRT", 20.0);
     }
 }

@@ -57,11 +57,6 @@ bool waits(const TimedPath& path)
             return true;
     return false;
 }
-
-std::string shipped(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
 }  // namespace
 
 // A goes west to east, B south to north, both through the centre at the same time. CBS finds the
@@ -120,10 +115,10 @@ TEST(RoadmapCbs, ResolvesACrossingByATimeConstraint)
 // it had (CBS constraints refer to them) while adding new ones.
 TEST(CBSMP, DrPrmRoadmapsGrowKeepingTheirVertices)
 {
-    if (!std::filesystem::exists(shipped("inlet")))
-        GTEST_SKIP() << shipped("inlet") << " not found";
+    if (!std::filesystem::exists(test::shippedScenario("inlet")))
+        GTEST_SKIP() << test::shippedScenario("inlet") << " not found";
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    auto p = ProblemFactory::fromFile(shipped("inlet"), 2);
+    auto p = ProblemFactory::fromFile(test::shippedScenario("inlet"), 2);
     auto planner = std::dynamic_pointer_cast<CBSMP>(PlannerFactory::instance().create("CBSMP", *p));
     ASSERT_TRUE(planner);
     p->setup()->setPlanner(planner);
@@ -147,15 +142,15 @@ TEST(CBSMP, SolvesInletAndHallwayCrossWithValidPlansSameSeedSamePlan)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     for (const char* name : {"inlet", "hallway_cross"})
     {
-        if (!std::filesystem::exists(shipped(name)))
-            GTEST_SKIP() << shipped(name) << " not found";
+        if (!std::filesystem::exists(test::shippedScenario(name)))
+            GTEST_SKIP() << test::shippedScenario(name) << " not found";
         std::vector<double> makespans;
         for (int run = 0; run < 2; ++run)
         {
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // re-seeding after RNG use logs an error
             ompl::RNG::setSeed(7);
             ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-            auto p = ProblemFactory::fromFile(shipped(name), 2);
+            auto p = ProblemFactory::fromFile(test::shippedScenario(name), 2);
             p->setup()->setPlanner(PlannerFactory::instance().create("CBSMP", *p));
             ASSERT_EQ(p->setup()->solve(20.0), ob::PlannerStatus::EXACT_SOLUTION) << name;
             const auto& path = p->setup()->getSolutionPath();

@@ -21,10 +21,6 @@ namespace ob = ompl::base;
 
 namespace
 {
-std::string shippedScenario(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
 
 /// MAPFC's plan for \a p, checked by the motion validator and the independent validator.
 std::shared_ptr<MAPFC> planAndValidate(const MultiRobotProblemPtr& p, double seconds)
@@ -76,9 +72,9 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> closestPoints(const Eigen::Vector3d&
 // elements, in contact according to FCL; pairs that are not annotated keep them apart even there.
 TEST(MAPFC, AnnotationsAreSymmetricAndMatchTheRobotsGeometry)
 {
-    if (!std::filesystem::exists(shippedScenario("inlet")))
-        GTEST_SKIP() << shippedScenario("inlet") << " not found";
-    auto p = ProblemFactory::fromFile(shippedScenario("inlet"), 2);
+    if (!std::filesystem::exists(test::shippedScenario("inlet")))
+        GTEST_SKIP() << test::shippedScenario("inlet") << " not found";
+    auto p = ProblemFactory::fromFile(test::shippedScenario("inlet"), 2);
     auto planner = planAndValidate(p, 20.0);
     const mapf::AnnotatedProblem& problem = planner->mapfProblem();
     ASSERT_TRUE(problem.annotations);
@@ -134,10 +130,10 @@ TEST(MAPFC, SolvesInletAndHallwayCrossWithValidatedPlans)
 {
     for (const std::string name : {"inlet", "hallway_cross"})
     {
-        if (!std::filesystem::exists(shippedScenario(name)))
-            GTEST_SKIP() << shippedScenario(name) << " not found";
+        if (!std::filesystem::exists(test::shippedScenario(name)))
+            GTEST_SKIP() << test::shippedScenario(name) << " not found";
         SCOPED_TRACE(name);
-        auto p = ProblemFactory::fromFile(shippedScenario(name), 2);
+        auto p = ProblemFactory::fromFile(test::shippedScenario(name), 2);
         auto planner = planAndValidate(p, 30.0);
         // The discrete plan has no annotated conflict, and each robot ends at its own goal vertex.
         const auto& plan = planner->discretePlan();
@@ -166,7 +162,7 @@ TEST(MAPFC, SolvesInletAndHallwayCrossWithValidatedPlans)
 
 TEST(MAPFC, ParametersAreDeclared)
 {
-    auto p = ProblemFactory::fromFile(shippedScenario("inlet"), 2);
+    auto p = ProblemFactory::fromFile(test::shippedScenario("inlet"), 2);
     auto planner = PlannerFactory::instance().create("MAPFC", *p);
     for (const char* name : {"sparse_delta", "dense_delta", "stretch_factor", "roadmap_failures",
                              "suboptimality", "mapf_budget"})

@@ -51,11 +51,6 @@ double shortenedMakespan(const Scenario& s)
     EXPECT_FALSE(v) << v->describe();
     return shortened->makespan;
 }
-
-std::string scenarioFile(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
 }  // namespace
 
 TEST(PlanShortener, CutsAFreeDetour)
@@ -86,7 +81,7 @@ TEST(PlanShortener, KeepsClearOfObstacles)
 
 TEST(PlanShortener, CdrrrtPlansNoLongerAndValidAndSecondSolveReturnsTheSame)
 {
-    if (!std::filesystem::exists(scenarioFile("open_cross")))
+    if (!std::filesystem::exists(test::shippedScenario("open_cross")))
         GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     for (const std::string name : {"open_cross", "track"})
@@ -94,7 +89,7 @@ TEST(PlanShortener, CdrrrtPlansNoLongerAndValidAndSecondSolveReturnsTheSame)
         double makespan[2] = {0.0, 0.0};
         for (int shortcut = 0; shortcut <= 1; ++shortcut)
         {
-            auto problem = ProblemFactory::fromFile(scenarioFile(name), 6);
+            auto problem = ProblemFactory::fromFile(test::shippedScenario(name), 6);
             auto planner = CDRRRT::forProblem(*problem);
             planner->setSeed(3);
             planner->setRobotShortcut(shortcut == 1);
