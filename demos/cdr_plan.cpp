@@ -141,7 +141,7 @@ int main(int argc, char** argv)
         .add("robots", problem->robotCount());
     out.add("planner", plannerName).add("seed", seed).add("time_limit_s", timeLimit);
     bool solved = false, valid = false, unvalidated = false;
-    std::optional<double> makespan, rawMakespan, retimeTime;
+    std::optional<double> makespan, rawMakespan, retimeTime, anytimeTime, anytimeFirst;
     std::size_t precedences = 0;
     std::optional<std::string> violation;
     std::optional<std::string> error;
@@ -192,6 +192,8 @@ int main(int argc, char** argv)
                     own.robots[i].name = plan.robots[i].name;
                 plan = std::move(own);
                 retimeTime = cdr->retimeSeconds();
+                if (cdr->getAnytimeBudget() > 0)
+                    anytimeTime = cdr->anytimeSeconds(), anytimeFirst = cdr->firstMakespan();
             }
             else if (cli.flag("retime") || (cdr && cdr->getRetime()))
             {
@@ -280,6 +282,7 @@ int main(int argc, char** argv)
         out.add("validation", "stopped at the time limit");
     out.addOptional("makespan_s", makespan).add("states", graphStates).add("path_states", pathStates);
     out.addOptional("lockstep_makespan_s", rawMakespan).addOptional("retime_time_s", retimeTime);
+    out.addOptional("anytime_time_s", anytimeTime).addOptional("first_makespan_s", anytimeFirst);
     out.add("precedences", static_cast<unsigned long>(precedences));
     LowerBound::Options boundOptions;
     // Within --time + 1 s: the bound gets what is left (then straight lines, which take no time).

@@ -93,6 +93,7 @@ TEST(PlanShortener, CdrrrtPlansNoLongerAndValidAndSecondSolveReturnsTheSame)
             auto planner = CDRRRT::forProblem(*problem);
             planner->setSeed(3);
             planner->setRobotShortcut(shortcut == 1);
+            planner->setAnytimeBudget(0);  // the shortener's own effect (the anytime step may even it out)
             problem->setup()->setPlanner(planner);
             ASSERT_EQ(problem->setup()->solve(20.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
             ASSERT_TRUE(planner->retimedPlan()) << name;

@@ -13,6 +13,7 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/tools/config/SelfConfig.h>
 
+#include "ompl_cdr/MakespanImprover.h"
 #include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
@@ -144,6 +145,8 @@ void CDRRRT::declareParameters()
     declareParam<bool>("shortcut", this, &CDRRRT::setShortcut, &CDRRRT::getShortcut, "0,1");
     declareParam<bool>("retime", this, &CDRRRT::setRetime, &CDRRRT::getRetime, "0,1");
     declareParam<bool>("robot_shortcut", this, &CDRRRT::setRobotShortcut, &CDRRRT::getRobotShortcut, "0,1");
+    declareParam<unsigned int>("anytime_budget", this, &CDRRRT::setAnytimeBudget, &CDRRRT::getAnytimeBudget,
+                               "0:10:10000");
 
     addPlannerProgressProperty("iterations INTEGER", [this] { return std::to_string(iterations_.load()); });
     addPlannerProgressProperty("composite edges INTEGER",
@@ -281,6 +284,9 @@ void CDRRRT::clear()
     solutionPath_.reset();
     retimedPlan_.reset();
     retimeSeconds_ = 0.0;
+    anytimeSeconds_ = 0.0;
+    makespanBeforeAnytime_ = 0.0;
+    anytimeReplans_ = anytimeAccepted_ = 0;
     startRoot_ = nullptr;
     goalRoot_ = nullptr;
     startTreeTurn_ = true;
@@ -1020,6 +1026,12 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
             retimePath(*solutionPath_, ptc);
             retimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         }
+        if (retimedPlan_ && anytimeBudget_ > 0)
+        {
+            const auto begin = std::chrono::steady_clock::now();
+            improveMakespan(*solutionPath_, ptc);
+            anytimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
@@ -1102,6 +1114,30 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
     path = retimer.toPath(*retimedPlan_, si_);
 }
 
+void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
+{
+    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
+    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
+    makespanBeforeAnytime_ = retimedPlan_->makespan;
+    if (!space || !objective || !checker_)
+        return;
+    MakespanImprover::Options options;
+    options.expansions = 1000ull * anytimeBudget_;
+    options.stop = [&ptc] { return ptc.eval(); };
+    // A retimer of its own: the improvement's retimings do not eat into the first retiming's budget.
+    const MakespanImprover improver(Retimer(space, objective->metric(), radii_), checker_, detourPoints_, options);
+    MakespanImprover::Report report;
+    retimedPlan_ = improver.improve(*retimedPlan_, report);
+    anytimeReplans_ = report.replans;
+    anytimeAccepted_ = report.accepted;
+    OMPL_INFORM("%s: anytime makespan %.3f -> %.3f s (%u of %u re-planned critical robots arrive earlier, %lu "
+                "expansions)",
+                getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
+                static_cast<unsigned long>(report.expansions));
+    if (report.accepted > 0)
+        path = Retimer(space, objective->metric(), radii_).toPath(*retimedPlan_, si_);
+}
+
 void CDRRRT::getPlannerData(ob::PlannerData& data) const
 {
     ob::Planner::getPlannerData(data);
@@ -1135,6 +1171,12 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
     data.properties["mapf calls INTEGER"] = std::to_string(mapfCalls());
     data.properties["mapf time REAL"] = std::to_string(mapfSeconds());
     data.properties["retime time REAL"] = std::to_string(retimeSeconds_);
+    data.properties["anytime time REAL"] = std::to_string(anytimeSeconds_);
+    data.properties["anytime makespan before REAL"] = std::to_string(makespanBeforeAnytime_);
+    data.properties["anytime makespan after REAL"] =
+        std::to_string(retimedPlan_ ? retimedPlan_->makespan : makespanBeforeAnytime_);
+    data.properties["anytime replans INTEGER"] = std::to_string(anytimeReplans_);
+    data.properties["anytime accepted INTEGER"] = std::to_string(anytimeAccepted_);
     data.properties["goal tree states INTEGER"] = std::to_string(goalTree_ ? goalTree_->size() : 0);
     data.properties["mapf solver STRING"] =
         composite_ && !composite_->guidanceSolver().empty() ? composite_->guidanceSolver() : "none";

@@ -168,11 +168,21 @@ public:
     /// default, needs retime).
     void setRobotShortcut(bool shortcut) { robotShortcut_ = shortcut; }
     bool getRobotShortcut() const { return robotShortcut_; }
+    /// \brief Anytime makespan improvement after the first solution (MakespanImprover: the robot arriving
+    /// last is re-planned alone in space-time among the others, then the plan retimed, repeatedly), in
+    /// thousands of search expansions in all (a work limit, so the seed fixes the result); 0: off. Needs
+    /// retime and the collision checker of sphere-like robots.
+    void setAnytimeBudget(unsigned int kiloExpansions) { anytimeBudget_ = kiloExpansions; }
+    unsigned int getAnytimeBudget() const { return anytimeBudget_; }
     /// \brief The timed plan, with its precedences, whose event times the solution path goes through
     /// (robots named after the subspaces); nothing unless the current solution was retimed.
     const std::optional<Plan>& retimedPlan() const { return retimedPlan_; }
     /// \brief Seconds the current solution's retiming and shortening took (inside solve()).
     double retimeSeconds() const { return retimeSeconds_; }
+    /// \brief Seconds the current solution's anytime improvement took (inside solve(), after retiming).
+    double anytimeSeconds() const { return anytimeSeconds_; }
+    /// \brief Makespan of the current solution's retimed plan before the anytime improvement.
+    double firstMakespan() const { return makespanBeforeAnytime_; }
     /// \brief Paper's capacities (several robots share a wide spot) instead of one robot per vertex/edge.
     void setShareWidth(bool share) { shareWidth_ = share; }
     bool getShareWidth() const { return shareWidth_; }
@@ -285,6 +295,8 @@ private:
     /// Retimes \a path (a state at every event time of the retimed, then shortened plan, kept in
     /// retimedPlan_) if that shortens its makespan.
     void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
+    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) and puts its event times into \a path.
+    void improveMakespan(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
@@ -326,6 +338,11 @@ private:
     bool robotShortcut_{true};
     std::optional<Plan> retimedPlan_;
     double retimeSeconds_{0.0};
+    unsigned int anytimeBudget_{20};
+    double anytimeSeconds_{0.0};
+    double makespanBeforeAnytime_{0.0};
+    unsigned int anytimeReplans_{0};
+    unsigned int anytimeAccepted_{0};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).

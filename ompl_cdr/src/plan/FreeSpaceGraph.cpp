@@ -1,0 +1,187 @@
+#include "ompl_cdr/FreeSpaceGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace ompl_cdr
+{
+namespace
+{
+/// Lattice neighbours joined: up to the (2, 1) knight moves in 2D (16 directions), the 26 cube neighbours
+/// in 3D, so a lattice path is at most a few percent longer than the straight line in the open.
+double linkFactor(int dimension)
+{
+    return dimension == 2 ? 2.25 : 1.75;
+}
+
+/// Lattice coordinates on one axis: from the first point >= lo on the lattice through \a anchor.
+std::vector<double> axisPoints(double lo, double hi, double anchor, double spacing)
+{
+    std::vector<double> xs;
+    for (double x = anchor - spacing * std::floor((anchor - lo) / spacing); x <= hi + 1e-12; x += spacing)
+        xs.push_back(x);
+    return xs;
+}
+}  // namespace
+
+FreeSpaceGraph::FreeSpaceGraph(CollisionCheckerPtr checker, std::size_t robot,
+                               const Eigen::AlignedBox3d& bounds, int dimension, double spacing,
+                               const Eigen::Vector3d& anchor, const std::vector<Eigen::Vector3d>& guides,
+                               std::size_t maxLattice, const std::function<bool()>& stop)
+    : checker_(std::move(checker)), robot_(robot), dimension_(dimension), spacing_(spacing)
+{
+    const Eigen::Vector3d extent = bounds.sizes();
+    const int axes = dimension_;
+    auto latticeSize = [&](double h)
+    {
+        double n = 1.0;
+        for (int a = 0; a < axes; ++a)
+            n *= std::floor(extent[a] / h) + 1.0;
+        return n;
+    };
+    while (latticeSize(spacing_) > static_cast<double>(maxLattice))
+        spacing_ *= std::pow(latticeSize(spacing_) / static_cast<double>(maxLattice), 1.0 / axes) + 1e-3;
+    linkRadius_ = linkFactor(dimension_) * spacing_;
+
+    const std::vector<double> xs = axisPoints(bounds.min().x(), bounds.max().x(), anchor.x(), spacing_);
+    const std::vector<double> ys = axisPoints(bounds.min().y(), bounds.max().y(), anchor.y(), spacing_);
+    const std::vector<double> zs = axes == 3
+                                       ? axisPoints(bounds.min().z(), bounds.max().z(), anchor.z(), spacing_)
+                                       : std::vector<double>{0.0};
+    std::vector<Eigen::Vector3d> points;
+    for (double z : zs)
+        for (double y : ys)
+            for (double x : xs)
+                points.emplace_back(x, y, z);
+    for (std::size_t k = 0; k < points.size(); ++k)
+    {
+        if (k % 256 == 0 && stop && stop())
+            return;
+        addVertex(points[k]);
+    }
+    // Guides where the lattice has no vertex near: dense polylines would multiply the edges for nothing.
+    for (const Eigen::Vector3d& g : guides)
+    {
+        bool near = false;
+        forNear(g, [&](std::size_t u) { near = near || (positions_[u] - g).norm() < 0.5 * spacing_; });
+        if (!near)
+            addVertex(g);
+    }
+    complete_ = true;
+}
+
+std::int64_t FreeSpaceGraph::cellKey(const Eigen::Vector3d& p) const
+{
+    // 21 bits per axis (the lattice is capped far below 2^21 cells per axis).
+    std::int64_t key = 0;
+    for (int a = 0; a < 3; ++a)
+        key = (key << 21) |
+              ((static_cast<std::int64_t>(std::floor(p[a] / linkRadius_)) + (1 << 20)) & 0x1fffff);
+    return key;
+}
+
+std::optional<std::size_t> FreeSpaceGraph::addVertex(const Eigen::Vector3d& p)
+{
+    if (!checker_->sweptFree(robot_, p, p))
+        return std::nullopt;
+    const std::size_t v = positions_.size();
+    positions_.push_back(p);
+    edges_.emplace_back();
+    link(v);
+    cells_[cellKey(p)].push_back(v);
+    return v;
+}
+
+template <typename Visit>
+void FreeSpaceGraph::forNear(const Eigen::Vector3d& p, Visit visit) const
+{
+    const int zr = dimension_ == 3 ? 1 : 0;
+    for (int dz = -zr; dz <= zr; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+            {
+                const auto it = cells_.find(cellKey(p + linkRadius_ * Eigen::Vector3d(dx, dy, dz)));
+                if (it != cells_.end())
+                    for (std::size_t u : it->second)
+                        visit(u);
+            }
+}
+
+void FreeSpaceGraph::link(std::size_t v)
+{
+    const Eigen::Vector3d p = positions_[v];
+    forNear(p,
+            [&](std::size_t u)
+            {
+                const double length = (positions_[u] - p).norm();
+                if (length > linkRadius_ || length < 1e-12)
+                    return;
+                const std::size_t id = status_.size();
+                status_.push_back(0);
+                edges_[v].push_back({u, length, id});
+                edges_[u].push_back({v, length, id});
+            });
+}
+
+bool FreeSpaceGraph::free(const Edge& e) const
+{
+    std::int8_t& status = status_[e.id];
+    if (status == 0)
+    {
+        // The edge's two ends: the vertex whose list holds e is the other end of e.to's twin.
+        const auto& back = edges_[e.to];
+        const auto twin =
+            std::find_if(back.begin(), back.end(), [&e](const Edge& b) { return b.id == e.id; });
+        status = checker_->sweptFree(robot_, positions_[e.to], positions_[twin->to]) ? 1 : 2;
+    }
+    return status == 1;
+}
+
+void FreeSpaceGraph::truncate(std::size_t count)
+{
+    std::size_t firstEdge = status_.size();
+    for (std::size_t v = count; v < positions_.size(); ++v)
+    {
+        for (const Edge& e : edges_[v])
+            firstEdge = std::min(firstEdge, e.id);
+        auto& cell = cells_[cellKey(positions_[v])];
+        cell.erase(std::remove(cell.begin(), cell.end(), v), cell.end());
+        for (const Edge& e : edges_[v])
+            if (e.to < count)
+            {
+                auto& back = edges_[e.to];
+                back.erase(std::remove_if(back.begin(), back.end(),
+                                          [count](const Edge& b) { return b.to >= count; }),
+                           back.end());
+            }
+    }
+    positions_.resize(std::min(count, positions_.size()));
+    edges_.resize(positions_.size());
+    status_.resize(firstEdge);
+}
+
+std::vector<double> FreeSpaceGraph::distancesTo(std::size_t goal) const
+{
+    std::vector<double> distance(positions_.size(), std::numeric_limits<double>::infinity());
+    using Entry = std::pair<double, std::size_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    distance[goal] = 0.0;
+    open.push({0.0, goal});
+    while (!open.empty())
+    {
+        const auto [d, v] = open.top();
+        open.pop();
+        if (d > distance[v])
+            continue;
+        for (const Edge& e : edges_[v])
+            if (status_[e.id] != 2 && d + e.length < distance[e.to])
+            {
+                distance[e.to] = d + e.length;
+                open.push({distance[e.to], e.to});
+            }
+    }
+    return distance;
+}
+}  // namespace ompl_cdr
