@@ -2,9 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 
+#include "detail/BoxDistances.h"
+#include "detail/Corridors.h"
+#include "detail/CrossingSchedule.h"
+#include "detail/FreeSpaceCells.h"
 #include "detail/VisibilityGraph.h"
 #include "ompl_cdr/MultiRobotSpace.h"
 
@@ -13,59 +20,329 @@ namespace ompl_cdr
 namespace
 {
 using Clock = std::chrono::steady_clock;
+using detail::CellBox;
+using Field = detail::BoxDistances::Field;
 
-/// Shortest-path length of a disc of \a radius from \a start to within \a tolerance of \a goal; \a graph
-/// may be null (straight line).
-double pathLowerBound(const Scenario& scenario, const detail::VisibilityGraph* graph, double radius,
-                      const Robot& robot, Clock::time_point deadline, bool& viaGraph)
+// At most this many corridors are tried (longest first), with this many schedule prefixes each.
+constexpr std::size_t kMaxCorridors = 64;
+constexpr std::size_t kScheduleNodes = 200000;
+
+/// Everything computed once per robot radius.
+struct RadiusModel
 {
-    const Eigen::Vector3d& s = robot.start.position;
-    const Eigen::Vector3d& g = robot.goal.position;
-    const double tolerance = scenario.goalTolerance;
-    const double straight = (g - s).head(scenario.dimension).norm();
-    viaGraph = false;
+    std::unique_ptr<detail::VisibilityGraph> graph;   ///< 2D: exact shortest paths
+    std::unique_ptr<detail::FreeSpaceCells> cells;    ///< a superset of the free centres
+    std::unique_ptr<detail::BoxDistances> distances;  ///< path-length lower bounds over the cells
+};
+
+/// A corridor as seen by one radius: the centres' part of it and which side every free cell outside it is.
+struct CorridorView
+{
+    CellBox inside;                     ///< the centres' region in the corridor
+    std::vector<int> component;         ///< per cell, outside the corridor
+    std::set<int> lowMouth, highMouth;  ///< components at the low and the high end face
+    bool cut{false};                    ///< no component touches both ends
+};
+
+class BoundComputation
+{
+public:
+    BoundComputation(const Scenario& scenario, const LowerBound::Options& options, Clock::time_point deadline)
+        : s_(scenario), options_(options), deadline_(deadline)
+    {
+    }
+
+    LowerBound run();
+
+private:
+    RadiusModel& model(double radius);
+    double pathLength(std::size_t robot, std::string& method);
+    std::optional<CorridorView> view(const detail::Corridor& corridor, double radius);
+    std::optional<detail::CrossingJob> crossingJob(std::size_t robot, const detail::Corridor& corridor,
+                                                   const CorridorView& view) const;
+    double corridorBound(const detail::Corridor& corridor, std::size_t& jobCount);
+    double lowerDistance(const std::optional<Field>& field, double radius, const CellBox& from,
+                         const CellBox& to) const;
+    CellBox start(std::size_t robot) const;
+    CellBox goal(std::size_t robot) const;
+
+    const Scenario& s_;
+    const LowerBound::Options& options_;
+    Clock::time_point deadline_;
+    std::vector<detail::Corridor> corridors_;
+    std::map<double, RadiusModel> models_;
+    std::vector<double> radius_;
+    std::vector<std::optional<Field>> fromStart_, fromGoal_;
+};
+
+CellBox BoundComputation::start(std::size_t robot) const
+{
+    Eigen::Vector3d p = s_.robots[robot].start.position;
+    p.tail(3 - s_.dimension).setZero();
+    return CellBox::point(p);
+}
+
+CellBox BoundComputation::goal(std::size_t robot) const
+{
+    // The cube around the goal that holds the tolerance ball: the robot ends somewhere in it.
+    Eigen::Vector3d p = s_.robots[robot].goal.position, t = Eigen::Vector3d::Constant(s_.goalTolerance);
+    p.tail(3 - s_.dimension).setZero();
+    t.tail(3 - s_.dimension).setZero();
+    return {p - t, p + t};
+}
+
+RadiusModel& BoundComputation::model(double radius)
+{
+    RadiusModel& m = models_[radius];
+    if (m.cells || Clock::now() > deadline_)
+        return m;
+    const int dim = s_.dimension;
+    if (dim == 2)
+        m.graph =
+            std::make_unique<detail::VisibilityGraph>(s_.workspace, radius, options_.arcStep, deadline_);
+    if (dim == 2 && corridors_.empty())
+        return m;
+    // Every corridor's centre region must be a union of cells.
+    std::array<std::vector<double>, 3> cuts;
+    const double grown = detail::FreeSpaceCells::grownRadius(radius);
+    for (const detail::Corridor& c : corridors_)
+        for (int k = 0; k < dim; ++k)
+        {
+            const double inset = k == c.axis ? 0.0 : grown;
+            cuts[k].push_back(c.box.lo[k] + inset);
+            cuts[k].push_back(c.box.hi[k] - inset);
+        }
+    m.cells = std::make_unique<detail::FreeSpaceCells>(s_.workspace, dim, radius, cuts, deadline_);
+    if (m.cells->complete())
+        m.distances = std::make_unique<detail::BoxDistances>(*m.cells, deadline_);
+    return m;
+}
+
+double BoundComputation::lowerDistance(const std::optional<Field>& field, double radius, const CellBox& from,
+                                       const CellBox& to) const
+{
+    double d = from.distance(to);
+    const RadiusModel& m = models_.at(radius);
+    if (field && m.distances && m.distances->complete())
+    {
+        const double viaCells = m.distances->to(*field, to);
+        if (std::isfinite(viaCells))
+            d = std::max(d, viaCells);
+    }
+    return d;
+}
+
+double BoundComputation::pathLength(std::size_t robot, std::string& method)
+{
+    const Robot& r = s_.robots[robot];
+    const RadiusModel& m = models_.at(radius_[robot]);
+    const double tolerance = s_.goalTolerance;
+    const double straight = (r.goal.position - r.start.position).head(s_.dimension).norm();
+    double length = std::max(0.0, straight - tolerance);
+    method = "straight_line";
     // d(start, p) >= d(start, goal) - d(p, goal) for any p within the tolerance, and d(p, goal) is the
     // straight |p - goal| <= tolerance where the goal's clearance covers the tolerance disc.
-    if (!graph || scenario.workspace.clearance(g) < radius + tolerance)
-        return std::max(0.0, straight - tolerance);
-    const auto d = graph->distance(s.head<2>(), g.head<2>(), deadline);
-    if (!d)
-        return std::max(0.0, straight - tolerance);
-    viaGraph = true;
-    return std::max(0.0, std::max(*d, straight) - tolerance);
+    if (m.graph && m.graph->complete() &&
+        s_.workspace.clearance(r.goal.position) >= radius_[robot] + tolerance)
+        if (const auto d =
+                m.graph->distance(r.start.position.head<2>(), r.goal.position.head<2>(), deadline_))
+        {
+            length = std::max(length, std::max(*d, straight) - tolerance);
+            method = "visibility";
+        }
+    if (s_.dimension == 3 && fromStart_[robot])
+    {
+        const double d = lowerDistance(fromStart_[robot], radius_[robot], start(robot), goal(robot));
+        if (d > length)
+        {
+            length = d;
+            method = "cells";
+        }
+    }
+    return length;
+}
+
+std::optional<CorridorView> BoundComputation::view(const detail::Corridor& corridor, double radius)
+{
+    const RadiusModel& m = models_.at(radius);
+    if (!m.cells || !m.cells->complete())
+        return std::nullopt;
+    CorridorView v;
+    v.inside = corridor.box;
+    const double grown = detail::FreeSpaceCells::grownRadius(radius);
+    for (int k = 0; k < s_.dimension; ++k)
+        if (k != corridor.axis)
+        {
+            v.inside.lo[k] += grown;
+            v.inside.hi[k] -= grown;
+            if (v.inside.lo[k] > v.inside.hi[k])
+                return std::nullopt;  // the robot does not fit
+        }
+    v.component = m.cells->components(&v.inside, deadline_);
+    if (v.component.empty())
+        return std::nullopt;
+    const int a = corridor.axis;
+    for (const bool high : {false, true})
+    {
+        CellBox face = v.inside;
+        (high ? face.lo[a] : face.hi[a]) = high ? v.inside.hi[a] : v.inside.lo[a];
+        for (std::size_t c : m.cells->cellsMeeting(face))
+            if (v.component[c] >= 0)
+                (high ? v.highMouth : v.lowMouth).insert(v.component[c]);
+    }
+    v.cut =
+        std::none_of(v.lowMouth.begin(), v.lowMouth.end(), [&](int c) { return v.highMouth.count(c) > 0; });
+    return v;
+}
+
+std::optional<detail::CrossingJob> BoundComputation::crossingJob(std::size_t robot,
+                                                                 const detail::Corridor& corridor,
+                                                                 const CorridorView& v) const
+{
+    const RadiusModel& m = models_.at(radius_[robot]);
+    auto labels = [&](const CellBox& region, std::set<int>& out)
+    {
+        for (std::size_t c : m.cells->cellsMeeting(region))
+        {
+            if (v.component[c] < 0)
+                return false;  // the region reaches into the corridor
+            out.insert(v.component[c]);
+        }
+        return !out.empty();
+    };
+    std::set<int> from, to;
+    if (!labels(start(robot), from) || !labels(goal(robot), to))
+        return std::nullopt;
+    auto meets = [](const std::set<int>& x, const std::set<int>& y)
+    { return std::any_of(x.begin(), x.end(), [&](int c) { return y.count(c) > 0; }); };
+    if (meets(from, to))
+        return std::nullopt;  // start and goal may be joined outside the corridor
+    int direction = 0;
+    if (!meets(from, v.highMouth) && !meets(to, v.lowMouth))
+        direction = 1;
+    else if (!meets(from, v.lowMouth) && !meets(to, v.highMouth))
+        direction = -1;
+    else
+        return std::nullopt;
+    const int a = corridor.axis;
+    CellBox low = v.inside, high = v.inside;
+    low.hi[a] = v.inside.lo[a];
+    high.lo[a] = v.inside.hi[a];
+    const CellBox& entry = direction > 0 ? low : high;
+    const CellBox& exit = direction > 0 ? high : low;
+    const double speed = s_.robots[robot].maxSpeed;
+    detail::CrossingJob job;
+    job.direction = direction;
+    job.speed = speed;
+    job.release = lowerDistance(fromStart_[robot], radius_[robot], start(robot), entry) / speed;
+    job.crossing = corridor.length() / speed;
+    job.tail = lowerDistance(fromGoal_[robot], radius_[robot], goal(robot), exit) / speed;
+    return job;
+}
+
+double BoundComputation::corridorBound(const detail::Corridor& corridor, std::size_t& jobCount)
+{
+    std::map<double, std::optional<CorridorView>> views;
+    std::vector<std::pair<double, detail::CrossingJob>> candidates;  // (radius, job)
+    for (std::size_t i = 0; i < s_.robots.size(); ++i)
+    {
+        auto it = views.find(radius_[i]);
+        if (it == views.end())
+            it = views.emplace(radius_[i], view(corridor, radius_[i])).first;
+        if (!it->second || !it->second->cut)
+            continue;
+        if (const auto job = crossingJob(i, corridor, *it->second))
+            candidates.push_back({radius_[i], *job});
+    }
+    // Centres side by side in a cross-section: at most the section's width less both grown radii apart
+    // per axis. Single-file if that is below the sum of the radii; the gap along the corridor is the rest.
+    auto squaredGap = [&](double ra, double rb)
+    {
+        double across = 0.0;
+        for (int k = 0; k < s_.dimension; ++k)
+            if (k != corridor.axis)
+            {
+                const double side = corridor.box.hi[k] - corridor.box.lo[k] -
+                                    detail::FreeSpaceCells::grownRadius(ra) -
+                                    detail::FreeSpaceCells::grownRadius(rb);
+                across += side * side;
+            }
+        return (ra + rb) * (ra + rb) - across;
+    };
+    // The larger a pair's radii, the less room: keep the largest robots while the smallest of them are
+    // single-file among themselves.
+    std::stable_sort(candidates.begin(), candidates.end(),
+                     [](const auto& x, const auto& y) { return x.first > y.first; });
+    std::vector<detail::CrossingJob> jobs;
+    std::vector<double> radii;
+    for (const auto& [r, job] : candidates)
+    {
+        if (squaredGap(r, r) <= 0.0)
+            break;
+        jobs.push_back(job);
+        radii.push_back(r);
+    }
+    jobCount = jobs.size();
+    if (jobs.empty())
+        return 0.0;
+    std::vector<std::vector<double>> spacing(jobs.size(), std::vector<double>(jobs.size()));
+    for (std::size_t i = 0; i < jobs.size(); ++i)
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+            spacing[i][j] = std::min(corridor.length(), std::sqrt(squaredGap(radii[i], radii[j])));
+    return detail::crossingBound(jobs, spacing, kScheduleNodes, deadline_).makespan;
+}
+
+LowerBound BoundComputation::run()
+{
+    const auto begin = Clock::now();
+    LowerBound bound;
+    double largest = 0.0;
+    for (const Robot& robot : s_.robots)
+    {
+        radius_.push_back(robotInscribedRadius(robot.geometry, s_.dimension));
+        largest = std::max(largest, radius_.back());
+    }
+    // Two robots fit side by side in a section of width at least twice the sum of their radii.
+    corridors_ = detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
+    fromStart_.resize(s_.robots.size());
+    fromGoal_.resize(s_.robots.size());
+    for (std::size_t i = 0; i < s_.robots.size(); ++i)
+    {
+        const RadiusModel& m = model(radius_[i]);
+        if (m.distances && m.distances->complete())
+        {
+            fromStart_[i] = m.distances->from(start(i), deadline_);
+            fromGoal_[i] = m.distances->from(goal(i), deadline_);
+        }
+        std::string method;
+        const double seconds = pathLength(i, method) / s_.robots[i].maxSpeed;
+        bound.robotSeconds.push_back(seconds);
+        bound.method.push_back(method);
+        bound.makespan = std::max(bound.makespan, seconds);
+        bound.sumOfCosts += seconds;
+    }
+    for (const detail::Corridor& corridor : corridors_)
+    {
+        if (Clock::now() > deadline_)
+            break;
+        std::size_t jobs = 0;
+        const double b = corridorBound(corridor, jobs);
+        if (b > bound.corridorMakespan)
+        {
+            bound.corridorMakespan = b;
+            bound.corridorRobots = jobs;
+        }
+    }
+    bound.makespan = std::max(bound.makespan, bound.corridorMakespan);
+    bound.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
+    return bound;
 }
 }  // namespace
 
 LowerBound LowerBound::compute(const Scenario& scenario, const Options& options)
 {
-    const auto begin = Clock::now();
-    const auto deadline = begin + std::chrono::duration_cast<Clock::duration>(
-                                      std::chrono::duration<double>(std::max(0.0, options.timeLimit)));
-    LowerBound bound;
-    // One graph per distinct radius (teams usually share one).
-    std::map<double, std::unique_ptr<detail::VisibilityGraph>> graphs;
-    for (const Robot& robot : scenario.robots)
-    {
-        const double radius = robotInscribedRadius(robot.geometry, scenario.dimension);
-        const detail::VisibilityGraph* graph = nullptr;
-        if (scenario.dimension == 2 && Clock::now() < deadline)
-        {
-            auto& slot = graphs[radius];
-            if (!slot)
-                slot = std::make_unique<detail::VisibilityGraph>(scenario.workspace, radius, options.arcStep,
-                                                                 deadline);
-            if (slot->complete())
-                graph = slot.get();
-        }
-        bool viaGraph = false;
-        const double length = pathLowerBound(scenario, graph, radius, robot, deadline, viaGraph);
-        const double seconds = length / robot.maxSpeed;
-        bound.robotSeconds.push_back(seconds);
-        bound.method.push_back(viaGraph ? "visibility" : "straight_line");
-        bound.makespan = std::max(bound.makespan, seconds);
-        bound.sumOfCosts += seconds;
-    }
-    bound.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
-    return bound;
+    const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                             std::chrono::duration<double>(std::max(0.0, options.timeLimit)));
+    return BoundComputation(scenario, options, deadline).run();
 }
 }  // namespace ompl_cdr

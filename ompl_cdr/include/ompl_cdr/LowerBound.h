@@ -13,8 +13,14 @@ namespace ompl_cdr
 /// tolerance of its goal, divided by its top speed (turning time is ignored, which only lowers it). The
 /// robot is replaced by the largest disc (3D: ball) it contains, so a plan the validator accepts can
 /// never be faster. 2D: a visibility graph over the obstacles grown by that radius, corners replaced by
-/// polygons inscribed in the arcs (a subset of the true configuration-space obstacles). 3D, or when the
-/// graph cannot be finished in time: the straight-line distance.
+/// polygons inscribed in the arcs (a subset of the true configuration-space obstacles). 3D: a search over
+/// the cells of a superset of the free space (box obstacles grown by boxes inscribed in the ball). When
+/// neither can be finished in time: the straight-line distance.
+///
+/// Team: a straight corridor too narrow for two robots to pass, which every path of some robots must cross
+/// from end to end, is crossed in one direction at a time; the least makespan of that schedule (release:
+/// reaching the entry, tail: from the exit to the goal) bounds the makespan too. docs/foundation.md gives
+/// the argument and its assumptions.
 struct LowerBound
 {
     struct Options
@@ -24,8 +30,10 @@ struct LowerBound
     };
 
     std::vector<double> robotSeconds;  ///< per robot, in the scenario's order
-    std::vector<std::string> method;   ///< per robot: "visibility" or "straight_line"
-    double makespan{0.0};              ///< max over robots
+    std::vector<std::string> method;   ///< per robot: "visibility", "cells" or "straight_line"
+    double makespan{0.0};              ///< max over robots and the corridor bound
+    double corridorMakespan{0.0};      ///< the best single-file corridor bound (0: none applies)
+    std::size_t corridorRobots{0};     ///< robots in that corridor's schedule
     double sumOfCosts{0.0};            ///< sum over robots
     double seconds{0.0};               ///< time taken to compute it
 
