@@ -55,11 +55,13 @@ public:
     LowerBound run();
 
 private:
-    RadiusModel& model(double radius);
+    RadiusModel& model(double radius, bool withCells);
+    /// The path-length field from a robot's start (or goal region), made on first use.
+    const std::optional<Field>& field(std::size_t robot, bool fromGoal);
     double pathLength(std::size_t robot, std::string& method);
     std::optional<CorridorView> view(const detail::Corridor& corridor, double radius);
     std::optional<detail::CrossingJob> crossingJob(std::size_t robot, const detail::Corridor& corridor,
-                                                   const CorridorView& view) const;
+                                                   const CorridorView& view);
     double corridorBound(const detail::Corridor& corridor, std::size_t& jobCount);
     double lowerDistance(const std::optional<Field>& field, double radius, const CellBox& from,
                          const CellBox& to) const;
@@ -72,7 +74,12 @@ private:
     std::vector<detail::Corridor> corridors_;
     std::map<double, RadiusModel> models_;
     std::vector<double> radius_;
-    std::vector<std::optional<Field>> fromStart_, fromGoal_;
+    struct LazyField
+    {
+        bool made{false};
+        std::optional<Field> value;
+    };
+    std::vector<LazyField> fromStart_, fromGoal_;
 };
 
 CellBox BoundComputation::start(std::size_t robot) const
@@ -91,16 +98,14 @@ CellBox BoundComputation::goal(std::size_t robot) const
     return {p - t, p + t};
 }
 
-RadiusModel& BoundComputation::model(double radius)
+RadiusModel& BoundComputation::model(double radius, bool withCells)
 {
     RadiusModel& m = models_[radius];
-    if (m.cells || Clock::now() > deadline_)
-        return m;
     const int dim = s_.dimension;
-    if (dim == 2)
+    if (dim == 2 && !m.graph && Clock::now() < deadline_)
         m.graph =
             std::make_unique<detail::VisibilityGraph>(s_.workspace, radius, options_.arcStep, deadline_);
-    if (dim == 2 && corridors_.empty())
+    if (!withCells || m.cells || Clock::now() > deadline_)
         return m;
     // Every corridor's centre region must be a union of cells.
     std::array<std::vector<double>, 3> cuts;
@@ -116,6 +121,19 @@ RadiusModel& BoundComputation::model(double radius)
     if (m.cells->complete())
         m.distances = std::make_unique<detail::BoxDistances>(*m.cells, deadline_);
     return m;
+}
+
+const std::optional<Field>& BoundComputation::field(std::size_t robot, bool fromGoal)
+{
+    LazyField& slot = (fromGoal ? fromGoal_ : fromStart_)[robot];
+    if (!slot.made)
+    {
+        slot.made = true;
+        const RadiusModel& m = model(radius_[robot], true);
+        if (m.distances && m.distances->complete())
+            slot.value = m.distances->from(fromGoal ? goal(robot) : start(robot), deadline_);
+    }
+    return slot.value;
 }
 
 double BoundComputation::lowerDistance(const std::optional<Field>& field, double radius, const CellBox& from,
@@ -150,9 +168,9 @@ double BoundComputation::pathLength(std::size_t robot, std::string& method)
             length = std::max(length, std::max(*d, straight) - tolerance);
             method = "visibility";
         }
-    if (s_.dimension == 3 && fromStart_[robot])
+    if (s_.dimension == 3 && field(robot, false))
     {
-        const double d = lowerDistance(fromStart_[robot], radius_[robot], start(robot), goal(robot));
+        const double d = lowerDistance(field(robot, false), radius_[robot], start(robot), goal(robot));
         if (d > length)
         {
             length = d;
@@ -164,7 +182,7 @@ double BoundComputation::pathLength(std::size_t robot, std::string& method)
 
 std::optional<CorridorView> BoundComputation::view(const detail::Corridor& corridor, double radius)
 {
-    const RadiusModel& m = models_.at(radius);
+    const RadiusModel& m = model(radius, true);
     if (!m.cells || !m.cells->complete())
         return std::nullopt;
     CorridorView v;
@@ -197,7 +215,7 @@ std::optional<CorridorView> BoundComputation::view(const detail::Corridor& corri
 
 std::optional<detail::CrossingJob> BoundComputation::crossingJob(std::size_t robot,
                                                                  const detail::Corridor& corridor,
-                                                                 const CorridorView& v) const
+                                                                 const CorridorView& v)
 {
     const RadiusModel& m = models_.at(radius_[robot]);
     auto labels = [&](const CellBox& region, std::set<int>& out)
@@ -234,9 +252,9 @@ std::optional<detail::CrossingJob> BoundComputation::crossingJob(std::size_t rob
     detail::CrossingJob job;
     job.direction = direction;
     job.speed = speed;
-    job.release = lowerDistance(fromStart_[robot], radius_[robot], start(robot), entry) / speed;
+    job.release = lowerDistance(field(robot, false), radius_[robot], start(robot), entry) / speed;
     job.crossing = corridor.length() / speed;
-    job.tail = lowerDistance(fromGoal_[robot], radius_[robot], goal(robot), exit) / speed;
+    job.tail = lowerDistance(field(robot, true), radius_[robot], goal(robot), exit) / speed;
     return job;
 }
 
@@ -302,18 +320,17 @@ LowerBound BoundComputation::run()
         radius_.push_back(robotInscribedRadius(robot.geometry, s_.dimension));
         largest = std::max(largest, radius_.back());
     }
-    // Two robots fit side by side in a section of width at least twice the sum of their radii.
-    corridors_ = detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
     fromStart_.resize(s_.robots.size());
     fromGoal_.resize(s_.robots.size());
+    // 2D: the exact per-robot bounds come first; the corridors (which shape the cells) are only known after.
+    // Two robots fit side by side in a section at least twice the sum of their radii wide.
+    const bool planar = s_.dimension == 2;
+    if (!planar)
+        corridors_ =
+            detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
     for (std::size_t i = 0; i < s_.robots.size(); ++i)
     {
-        const RadiusModel& m = model(radius_[i]);
-        if (m.distances && m.distances->complete())
-        {
-            fromStart_[i] = m.distances->from(start(i), deadline_);
-            fromGoal_[i] = m.distances->from(goal(i), deadline_);
-        }
+        model(radius_[i], !planar);
         std::string method;
         const double seconds = pathLength(i, method) / s_.robots[i].maxSpeed;
         bound.robotSeconds.push_back(seconds);
@@ -321,6 +338,9 @@ LowerBound BoundComputation::run()
         bound.makespan = std::max(bound.makespan, seconds);
         bound.sumOfCosts += seconds;
     }
+    if (planar && Clock::now() < deadline_)
+        corridors_ =
+            detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
     for (const detail::Corridor& corridor : corridors_)
     {
         if (Clock::now() > deadline_)

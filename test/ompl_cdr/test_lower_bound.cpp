@@ -1,4 +1,5 @@
-// Makespan lower bounds: exact against a hand-computed detour, never above a plan the validator accepts.
+// Makespan lower bounds: exact against hand-computed detours and tunnel schedules, never above a plan the
+// validator accepts (2D, 3D, single-file tunnels).
 
 #include <gtest/gtest.h>
 
@@ -6,12 +7,14 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "FoundationTestUtil.h"
 #include "ompl_cdr/LowerBound.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
 using namespace ompl_cdr::test;
@@ -68,14 +71,33 @@ TEST(LowerBound, NonConvexPolygonAndGoalTolerance)
     EXPECT_DOUBLE_EQ(bound.sumOfCosts, bound.robotSeconds[0] + bound.robotSeconds[1]);
 }
 
-TEST(LowerBound, ThreeDimensionsUseTheStraightLine)
+TEST(LowerBound, ThreeDimensionsGoRoundAWallThroughItsHole)
+{
+    // A wall x in [4, 5] filling the room but for the hole y, z in [8, 9], as four face-sharing boxes.
+    Scenario s = room3(10);
+    s.workspace.boxes = {aabb({4, 0, 0}, {5, 8, 10}), aabb({4, 9, 0}, {5, 10, 10}),
+                         aabb({4, 8, 0}, {5, 9, 8}), aabb({4, 8, 9}, {5, 9, 10})};
+    s.goalTolerance = 0.05;
+    s.robots.push_back(robot("A", sphere(0.3), pose3(2, 2, 2), pose3(7, 2, 2)));
+    const LowerBound bound = LowerBound::compute(s);
+    EXPECT_EQ(bound.method[0], "cells");
+    // Feasible: to (3.7, 8.5, 8.5), through the hole's middle to (5.3, 8.5, 8.5), back down: 20.30 m. Every
+    // path reaches the hole's faces x = 4 and x = 5 at y, z >= 8.3: at least 2 |(2, 6.3, 6.3)| + 1 = 19.26 m.
+    const double feasible = 2.0 * Eigen::Vector3d(1.7, 6.5, 6.5).norm() + 1.6;
+    EXPECT_LE(bound.makespan, feasible - s.goalTolerance);
+    EXPECT_GE(bound.makespan, 0.9 * (2.0 * Eigen::Vector3d(2, 6.3, 6.3).norm() + 1.0));
+    // Never below the straight line (the bound before the cells).
+    EXPECT_GE(bound.makespan, 5.0 - s.goalTolerance);
+}
+
+TEST(LowerBound, ThreeDimensionsOpenRoomIsTheStraightLine)
 {
     Scenario s = room3(10);
     s.goalTolerance = 0.05;
     s.robots.push_back(robot("A", sphere(0.3), pose3(1, 1, 1), pose3(4, 5, 1)));
     const LowerBound bound = LowerBound::compute(s);
-    EXPECT_NEAR(bound.makespan, 5.0 - 0.05, 1e-12);
-    EXPECT_EQ(bound.method[0], "straight_line");
+    EXPECT_NEAR(bound.makespan, 5.0 - 0.05, 1e-9);
+    EXPECT_EQ(bound.corridorMakespan, 0.0);
 }
 
 TEST(LowerBound, NeverAboveAValidPlanOnRandomWorlds)
@@ -129,4 +151,172 @@ TEST(LowerBound, NeverAboveAValidPlanOnRandomWorlds)
             EXPECT_LE(bound.robotSeconds[i], plan.arrivalTime(i) + 1e-9) << s.name << " robot " << i;
     }
     EXPECT_GE(checked, 6);
+}
+
+namespace
+{
+/// Two bays joined by a tunnel x in [-L/2, L/2], |y| <= width / 2; \a bypass opens a second way round below.
+Scenario tunnelWorld(double length, double width, double bayDepth, double bayHeight, bool bypass = false)
+{
+    const double h = 0.5 * length;
+    Scenario s = room2(1, 1);
+    s.name = "tunnel";
+    s.workspace.bounds = aabb({-h - bayDepth, -0.5 * bayHeight, 0}, {h + bayDepth, 0.5 * bayHeight, 0});
+    s.workspace.boxes = {
+        aabb({-h, 0.5 * width, 0}, {h, 0.5 * bayHeight, 0}),
+        aabb({-h, bypass ? -0.5 * bayHeight + 1.0 : -0.5 * bayHeight, 0}, {h, -0.5 * width, 0})};
+    s.goalTolerance = 0.0;
+    return s;
+}
+}  // namespace
+
+TEST(LowerBound, SingleFileTunnelCrossedOneDirectionAtATime)
+{
+    // Discs of r = 0.15 in a 0.5 m tunnel: centres within 0.1 of the axis, so they cannot pass. A and B swap
+    // bays: the one that goes second enters after the first has left, so the best is 1.6 + 8 + 8 + 1.6.
+    Scenario s = tunnelWorld(8.0, 0.5, 2.4, 4.0);
+    s.robots.push_back(robot("A", disc(0.15), pose2(-5.6, 0), pose2(5.6, 0)));
+    s.robots.push_back(robot("B", disc(0.15), pose2(5.6, 0), pose2(-5.6, 0)));
+    const LowerBound bound = LowerBound::compute(s);
+    EXPECT_NEAR(bound.robotSeconds[0], 11.2, 1e-9);
+    EXPECT_NEAR(bound.corridorMakespan, 19.2, 1e-6);
+    EXPECT_EQ(bound.corridorRobots, 2u);
+    EXPECT_DOUBLE_EQ(bound.makespan, bound.corridorMakespan);
+    EXPECT_NEAR(bound.sumOfCosts, 2 * 11.2, 1e-9);  // per robot, as before
+}
+
+TEST(LowerBound, SingleFileTunnelOneDirectionKeepsItsSpacing)
+{
+    // Two robots the same way: the second enters no sooner than the first has gone the least gap of two
+    // centres in the tunnel, sqrt(0.3^2 - 0.2^2), and leaves that much after it.
+    Scenario s = tunnelWorld(8.0, 0.5, 2.4, 4.0);
+    s.robots.push_back(robot("A", disc(0.15), pose2(-5.6, 0.8), pose2(5.6, 0.8)));
+    s.robots.push_back(robot("B", disc(0.15), pose2(-5.6, -0.8), pose2(5.6, -0.8)));
+    const LowerBound bound = LowerBound::compute(s);
+    const double approach = std::hypot(1.6, 0.7), gap = std::sqrt(0.09 - 0.04);
+    EXPECT_GE(bound.robotSeconds[0], 2 * approach + 8.0);  // round the tunnel's corners
+    EXPECT_LE(bound.robotSeconds[0], 2 * approach + 8.0 + 0.01);
+    EXPECT_NEAR(bound.corridorMakespan, 2 * approach + 8.0 + gap, 1e-4);
+    EXPECT_GT(bound.makespan, bound.robotSeconds[0] + 0.2);
+}
+
+TEST(LowerBound, TunnelsRobotsCanPassInOrGoRoundGiveThePerRobotBound)
+{
+    for (const bool bypass : {false, true})
+    {
+        // Wide: centres within 0.2 of the axis, 0.4 > 0.3 apart side by side. Narrow with a bypass: no cut.
+        Scenario s = tunnelWorld(8.0, bypass ? 0.5 : 0.7, 2.4, 4.0, bypass);
+        s.robots.push_back(robot("A", disc(0.15), pose2(-5.6, 0), pose2(5.6, 0)));
+        s.robots.push_back(robot("B", disc(0.15), pose2(5.6, 0), pose2(-5.6, 0)));
+        const LowerBound bound = LowerBound::compute(s);
+        EXPECT_EQ(bound.corridorMakespan, 0.0) << (bypass ? "bypass" : "wide");
+        EXPECT_NEAR(bound.makespan, 11.2, 1e-9) << (bypass ? "bypass" : "wide");
+    }
+}
+
+namespace
+{
+/// Plans \a s with \a planner for \a seconds; the plan if it is solved and valid.
+std::optional<Plan> validPlan(const Scenario& s, const std::string& planner, double seconds)
+{
+    auto problem = ProblemFactory::create(s);
+    if (planner == "CDRRRT")
+    {
+        auto cdr = CDRRRT::forProblem(*problem);
+        cdr->setSeed(5);
+        problem->setup()->setPlanner(cdr);
+        if (problem->setup()->solve(seconds) != ompl::base::PlannerStatus::EXACT_SOLUTION ||
+            !cdr->retimedPlan())
+            return std::nullopt;
+        Plan plan = *cdr->retimedPlan();
+        plan.scenario = s.name;
+        for (std::size_t i = 0; i < plan.robots.size(); ++i)
+            plan.robots[i].name = s.robots[i].name;
+        if (!problem->validator().isValid(plan))
+            return std::nullopt;
+        return plan;
+    }
+    problem->setup()->setPlanner(PlannerFactory::instance().create(planner, *problem));
+    if (problem->setup()->solve(seconds) != ompl::base::PlannerStatus::EXACT_SOLUTION)
+        return std::nullopt;
+    problem->setup()->simplifySolution();
+    Plan plan = problem->makePlan(problem->setup()->getSolutionPath());
+    if (!problem->validator().isValid(plan))
+        return std::nullopt;
+    return plan;
+}
+
+void expectBelow(const LowerBound& bound, const Plan& plan, const std::string& name)
+{
+    EXPECT_LE(bound.makespan, plan.makespan + 1e-9) << name;
+    EXPECT_LE(bound.sumOfCosts, plan.sumOfCosts() + 1e-9) << name;
+    for (std::size_t i = 0; i < bound.robotSeconds.size(); ++i)
+        EXPECT_LE(bound.robotSeconds[i], plan.arrivalTime(i) + 1e-9) << name << " robot " << i;
+}
+}  // namespace
+
+TEST(LowerBound, NeverAboveAValidPlanOnRandom3DWorlds)
+{
+    // Walls across the room with a random hole each: the bound sees the detour, a short plan must too.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0, detours = 0;
+    for (int world = 0; world < 8; ++world)
+    {
+        Scenario s = room3(6);
+        s.name = "random3_" + std::to_string(world);
+        const double x = 2.0 + 1.5 * u(rng), hy = 0.8 + 3.4 * u(rng), hz = 0.8 + 3.4 * u(rng), side = 1.2;
+        s.workspace.boxes = {aabb({x, 0, 0}, {x + 0.5, hy, 6}), aabb({x, hy + side, 0}, {x + 0.5, 6, 6}),
+                             aabb({x, hy, 0}, {x + 0.5, hy + side, hz}),
+                             aabb({x, hy, hz + side}, {x + 0.5, hy + side, 6})};
+        const int team = 1 + world % 2;
+        for (int i = 0; i < team; ++i)
+        {
+            const double y = 1.0 + 4.0 * u(rng), z = 1.0 + 4.0 * u(rng);
+            s.robots.push_back(robot("r" + std::to_string(i), sphere(0.25), pose3(0.8 + 0.8 * i, y, z),
+                                     pose3(5.2 - 0.8 * i, 6.0 - y, 6.0 - z), 0.5 + u(rng)));
+        }
+        const LowerBound bound = LowerBound::compute(s);
+        for (std::size_t i = 0; i < s.robots.size(); ++i)
+            detours += bound.robotSeconds[i] * s.robots[i].maxSpeed >
+                       (s.robots[i].goal.position - s.robots[i].start.position).norm() + 0.1;
+        const auto plan = validPlan(s, "RRTConnect", 2.0);
+        if (!plan)
+            continue;
+        ++checked;
+        expectBelow(bound, *plan, s.name);
+    }
+    EXPECT_GE(checked, 5);
+    EXPECT_GE(detours, 4);
+}
+
+TEST(LowerBound, NeverAboveAValidPlanThroughRandomTunnels)
+{
+    // Single-file tunnels of random length and width, robots from both bays: the corridor bound (about
+    // twice the per-robot one) must stay below what CDR-RRT's retimed plans achieve.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    for (int world = 0; world < 4; ++world)
+    {
+        const double length = 1.5 + 2.0 * u(rng), width = 0.42 + 0.12 * u(rng);
+        Scenario s = tunnelWorld(length, width, 2.0, 3.0);
+        s.name = "tunnel_" + std::to_string(world);
+        s.goalTolerance = 0.05;
+        const double h = 0.5 * length;
+        s.robots.push_back(robot("A", disc(0.15), pose2(-h - 1.2, -0.6 + 1.2 * u(rng)), pose2(h + 1.2, 0.7)));
+        s.robots.push_back(robot("B", disc(0.15), pose2(h + 1.2, -0.6 + 1.2 * u(rng)), pose2(-h - 1.2, 0.7)));
+        if (world % 2)
+            s.robots.push_back(robot("C", disc(0.15), pose2(-h - 1.4, -1.0), pose2(h + 1.2, -0.7)));
+        const LowerBound bound = LowerBound::compute(s);
+        EXPECT_GT(bound.corridorMakespan, bound.robotSeconds[0] + 0.9 * length) << s.name;
+        const auto plan = validPlan(s, "CDRRRT", 10.0);
+        if (!plan)
+            continue;
+        ++checked;
+        expectBelow(bound, *plan, s.name);
+    }
+    EXPECT_GE(checked, 3);
 }

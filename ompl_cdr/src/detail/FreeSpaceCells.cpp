@@ -11,6 +11,8 @@ namespace
 // Cut coordinates closer than this are one (they come from the same box faces, so this only merges
 // round-off); it is far below the shrink of the inscribed boxes (radius - grownRadius(radius)).
 constexpr double kMergeTolerance = 1e-9;
+// Beyond this many cells (memory: a few bytes each) the superset is not built: complete() stays false.
+constexpr std::size_t kMaxCells = std::size_t{1} << 23;
 
 /// Half-extents of boxes inscribed in a disc (3D: ball) of FreeSpaceCells::grownRadius(\a radius).
 std::vector<Eigen::Vector3d> inscribedBoxes(int dimension, double radius)
@@ -113,6 +115,8 @@ FreeSpaceCells::FreeSpaceCells(const skeleton::Workspace& workspace, int dimensi
             c.push_back(c.front());  // a flat axis (2D z): one cell of zero width
         count_[k] = c.size() - 1;
     }
+    if (count_[0] * count_[1] > kMaxCells / count_[2])
+        return;
     build(grown, deadline);
 }
 
