@@ -217,24 +217,16 @@ std::vector<std::size_t> FreeSpaceCells::cellsMeeting(const CellBox& region) con
     return out;
 }
 
-std::vector<std::size_t> FreeSpaceCells::cellsAt(const Eigen::Vector3d& p) const
-{
-    Eigen::Vector3d q = p;
-    for (int k = dimension_; k < 3; ++k)
-        q[k] = 0.0;
-    return cellsMeeting(CellBox::point(q));
-}
-
-std::vector<FreeSpaceCells::Index> FreeSpaceCells::forwardOffsets() const
+std::vector<FreeSpaceCells::Index> FreeSpaceCells::neighbourSteps(bool forward) const
 {
     std::vector<Index> out;
     for (int z = -1; z <= 1; ++z)
         for (int y = -1; y <= 1; ++y)
             for (int x = -1; x <= 1; ++x)
             {
-                const Index o{x, y, z};
-                if ((z > 0 || (z == 0 && (y > 0 || (y == 0 && x > 0)))) && (dimension_ == 3 || z == 0))
-                    out.push_back(o);
+                const bool later = z > 0 || (z == 0 && (y > 0 || (y == 0 && x > 0)));
+                if ((x || y || z) && (!forward || later) && (dimension_ == 3 || z == 0))
+                    out.push_back({x, y, z});
             }
     return out;
 }
@@ -255,12 +247,7 @@ std::vector<int> FreeSpaceCells::components(const CellBox* removed, Clock::time_
     std::vector<char> ok(free_.size());
     for (std::size_t c = 0; c < free_.size(); ++c)
         ok[c] = usable(c);
-    std::vector<Index> offsets;
-    for (int z = -1; z <= 1; ++z)
-        for (int y = -1; y <= 1; ++y)
-            for (int x = -1; x <= 1; ++x)
-                if ((x || y || z) && (dimension_ == 3 || z == 0))
-                    offsets.push_back({x, y, z});
+    const std::vector<Index> steps = neighbourSteps(false);
     int next = 0;
     std::deque<std::size_t> queue;
     std::size_t visited = 0;
@@ -277,11 +264,10 @@ std::vector<int> FreeSpaceCells::components(const CellBox* removed, Clock::time_
             const std::size_t c = queue.front();
             queue.pop_front();
             const Index i = index(c);
-            for (const Index& o : offsets)
+            for (const Index& o : steps)
             {
                 const Index j{i[0] + o[0], i[1] + o[1], i[2] + o[2]};
-                if (j[0] < 0 || j[1] < 0 || j[2] < 0 || j[0] >= static_cast<int>(count_[0]) ||
-                    j[1] >= static_cast<int>(count_[1]) || j[2] >= static_cast<int>(count_[2]))
+                if (!inGrid(j))
                     continue;
                 const std::size_t d = cell(j);
                 if (ok[d] && label[d] < 0)

@@ -45,17 +45,13 @@ public:
                    const std::array<std::vector<double>, 3>& extraCuts, Clock::time_point deadline);
 
     bool complete() const { return complete_; }
-    int dimension() const { return dimension_; }
     std::size_t cellCount() const { return free_.size(); }
-    bool isFree(std::size_t cell) const { return free_[cell] != 0; }
     CellBox box(std::size_t cell) const;
     Index index(std::size_t cell) const;
     std::size_t cell(const Index& i) const
     {
         return (static_cast<std::size_t>(i[2]) * count_[1] + i[1]) * count_[0] + i[0];
     }
-    /// \brief The free cells that contain \a p (several where \a p is on a cell boundary).
-    std::vector<std::size_t> cellsAt(const Eigen::Vector3d& p) const;
     /// \brief The free cells that meet \a region.
     std::vector<std::size_t> cellsMeeting(const CellBox& region) const;
 
@@ -75,7 +71,16 @@ public:
     void forNeighbourPairs(Visit&& visit) const;
 
 private:
-    std::vector<Index> forwardOffsets() const;
+    /// Index steps to the cells that share a point with a cell; \a forward: only half of them (one of each
+    /// opposite pair).
+    std::vector<Index> neighbourSteps(bool forward) const;
+    bool inGrid(const Index& i) const
+    {
+        for (int k = 0; k < 3; ++k)
+            if (i[k] < 0 || i[k] >= static_cast<int>(count_[k]))
+                return false;
+        return true;
+    }
     void build(const std::vector<CellBox>& grown, Clock::time_point deadline);
 
     int dimension_;
@@ -88,17 +93,14 @@ private:
 template <class Visit>
 void FreeSpaceCells::forNeighbourPairs(Visit&& visit) const
 {
-    const std::vector<Index> offsets = forwardOffsets();
+    const std::vector<Index> steps = neighbourSteps(true);
     for (std::size_t c = 0; c < free_.size(); ++c)
     {
         const Index i = index(c);
-        for (const Index& o : offsets)
+        for (const Index& o : steps)
         {
             const Index j{i[0] + o[0], i[1] + o[1], i[2] + o[2]};
-            bool inside = true;
-            for (int k = 0; k < 3; ++k)
-                inside = inside && j[k] >= 0 && j[k] < static_cast<int>(count_[k]);
-            if (inside)
+            if (inGrid(j))
                 visit(c, cell(j));
         }
     }
