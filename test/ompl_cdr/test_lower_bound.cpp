@@ -278,6 +278,10 @@ TEST(LowerBound, NeverAboveAValidPlanOnRandom3DWorlds)
                                      pose3(5.2 - 0.8 * i, 6.0 - y, 6.0 - z), 0.5 + u(rng)));
         }
         const LowerBound bound = LowerBound::compute(s);
+        for (std::size_t i = 0; i < s.robots.size(); ++i)  // never below the straight line (the old bound)
+            EXPECT_GE(
+                bound.robotSeconds[i] * s.robots[i].maxSpeed,
+                (s.robots[i].goal.position - s.robots[i].start.position).norm() - s.goalTolerance - 1e-9);
         for (std::size_t i = 0; i < s.robots.size(); ++i)
             detours += bound.robotSeconds[i] * s.robots[i].maxSpeed >
                        (s.robots[i].goal.position - s.robots[i].start.position).norm() + 0.1;
@@ -312,6 +316,8 @@ TEST(LowerBound, NeverAboveAValidPlanThroughRandomTunnels)
             s.robots.push_back(robot("C", disc(0.15), pose2(-h - 1.4, -1.0), pose2(h + 1.2, -0.7)));
         const LowerBound bound = LowerBound::compute(s);
         EXPECT_GT(bound.corridorMakespan, bound.robotSeconds[0] + 0.9 * length) << s.name;
+        for (double seconds : bound.robotSeconds)  // the per-robot bound (the old one) is kept
+            EXPECT_GE(bound.makespan, seconds);
         const auto plan = validPlan(s, "CDRRRT", 10.0);
         if (!plan)
             continue;
