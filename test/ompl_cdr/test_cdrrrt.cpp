@@ -22,17 +22,14 @@
 #include "ompl_cdr/planners/CompositeSkeleton.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
+#include "FoundationTestUtil.h"
+
 namespace
 {
 using ompl_cdr::CDRRRT;
 using ompl_cdr::CompositeRegion;
 using ompl_cdr::CompositeSkeleton;
 using ompl_cdr::SkeletonRoadmap;
-
-std::string scenarioPath(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
 
 struct PlanRun
 {
@@ -48,7 +45,7 @@ PlanRun plan(const std::string& scenario, std::optional<int> robots, std::uint32
              double explore = -1.0, std::uint64_t maxIterations = 0)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    auto problem = ompl_cdr::ProblemFactory::fromFile(scenarioPath(scenario), robots);
+    auto problem = ompl_cdr::ProblemFactory::fromFile(ompl_cdr::test::shippedScenario(scenario), robots);
     auto planner = CDRRRT::forProblem(*problem);
     planner->setSeed(seed);
     if (explore >= 0.0)
@@ -85,8 +82,8 @@ PlanRun plan(const std::string& scenario, std::optional<int> robots, std::uint32
 
 bool haveScenarios()
 {
-    return std::filesystem::exists(scenarioPath("inlet")) &&
-           std::filesystem::exists(scenarioPath("hallway_cross"));
+    return std::filesystem::exists(ompl_cdr::test::shippedScenario("inlet")) &&
+           std::filesystem::exists(ompl_cdr::test::shippedScenario("hallway_cross"));
 }
 }  // namespace
 
@@ -233,7 +230,7 @@ struct ScenarioRoadmap
 
 ScenarioRoadmap scenarioRoadmap(const std::string& name, int robots, double r)
 {
-    const ompl_cdr::Scenario scenario = ompl_cdr::loadScenario(scenarioPath(name), robots);
+    const ompl_cdr::Scenario scenario = ompl_cdr::loadScenario(ompl_cdr::test::shippedScenario(name), robots);
     ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
     skeletonOptions.minWidth = 2.0 * r;
     const auto skel = ompl_cdr::workspaceSkeleton(scenario, skeletonOptions);

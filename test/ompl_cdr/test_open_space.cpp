@@ -21,6 +21,8 @@
 #include "ompl_cdr/planners/CompositeSkeleton.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
+#include "FoundationTestUtil.h"
+
 namespace
 {
 using ompl_cdr::CDRRRT;
@@ -28,14 +30,9 @@ using ompl_cdr::CompositeSkeleton;
 using ompl_cdr::SkeletonRoadmap;
 using ompl_cdr::mapf::VertexId;
 
-std::string scenarioPath(const std::string& name)
-{
-    return std::string(OMPL_CDR_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
-}
-
 bool haveScenario(const std::string& name)
 {
-    return std::filesystem::exists(scenarioPath(name));
+    return std::filesystem::exists(ompl_cdr::test::shippedScenario(name));
 }
 
 /// The roadmap CDR-RRT builds for a shipped scenario (with or without waiting vertices).
@@ -49,7 +46,7 @@ struct Junction
 Junction junction(const std::string& name, bool waiting)
 {
     Junction j;
-    j.scenario = ompl_cdr::loadScenario(scenarioPath(name), std::nullopt);
+    j.scenario = ompl_cdr::loadScenario(ompl_cdr::test::shippedScenario(name), std::nullopt);
     std::vector<Eigen::Vector3d> starts, goals;
     for (const auto& robot : j.scenario.robots)
     {
@@ -199,7 +196,8 @@ struct PlanResult
 PlanResult plan(const std::string& scenario, std::uint32_t seed, double seconds)
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    auto problem = ompl_cdr::ProblemFactory::fromFile(scenarioPath(scenario), std::nullopt);
+    auto problem =
+        ompl_cdr::ProblemFactory::fromFile(ompl_cdr::test::shippedScenario(scenario), std::nullopt);
     auto planner = CDRRRT::forProblem(*problem);
     planner->setSeed(seed);
     auto& ss = *problem->setup();

@@ -5,7 +5,6 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
-#include <filesystem>
 #include <string>
 
 #include "ompl_cdr/PlannerFactory.h"
@@ -14,19 +13,13 @@
 #include "ompl_cdr/WorkspaceSkeleton.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
 
-using namespace ompl_cdr;
+#include "FoundationTestUtil.h"
 
-namespace
-{
-std::string shipped(const std::string& name)
-{
-    return (std::filesystem::path(OMPL_CDR_SOURCE_DIR) / "scenarios" / (name + ".yaml")).string();
-}
-}  // namespace
+using namespace ompl_cdr;
 
 TEST(TimeLimits, WorkspaceSkeletonStopsWhenAsked)
 {
-    const Scenario s = loadScenario(shipped("warehouse_1m"), 8);
+    const Scenario s = loadScenario(test::shippedScenario("warehouse_1m"), 8);
     WorkspaceSkeletonOptions options;
     options.terminate = [] { return true; };
     EXPECT_THROW(workspaceSkeleton(s, options), skeleton::SkeletonTerminated);
@@ -36,7 +29,7 @@ TEST(TimeLimits, WorkspaceSkeletonStopsWhenAsked)
 
 TEST(TimeLimits, SkeletonRoadmapStopsWhenAsked)
 {
-    const Scenario s = loadScenario(shipped("track"), 4);
+    const Scenario s = loadScenario(test::shippedScenario("track"), 4);
     const skeleton::Skeleton skel = workspaceSkeleton(s);
     std::vector<Eigen::Vector3d> starts, goals;
     for (const Robot& r : s.robots)
@@ -54,9 +47,10 @@ TEST(TimeLimits, PlannerConstructionStopsAtTheProblemsPreparationLimit)
 {
     ProblemOptions options;
     options.stopPreparation = [] { return true; };
-    const auto team = ProblemFactory::fromFile(shipped("hallway_cross"), 2, options);
+    const auto team = ProblemFactory::fromFile(test::shippedScenario("hallway_cross"), 2, options);
     EXPECT_THROW(PlannerFactory::instance().create("CDRRRT", *team), skeleton::SkeletonTerminated);
-    const auto single = ProblemFactory::fromFile(shipped("hallway_1robot"), std::nullopt, options);
+    const auto single =
+        ProblemFactory::fromFile(test::shippedScenario("hallway_1robot"), std::nullopt, options);
     EXPECT_THROW(PlannerFactory::instance().create("DRRRT", *single), skeleton::SkeletonTerminated);
 }
 
@@ -65,7 +59,7 @@ TEST(TimeLimits, CdrRrtReturnsWhenTheTerminationConditionHoldsDuringTheRoadmap)
     // A condition that is already true: solve() returns at once (the roadmap stops at its first check)
     // without a solution, rather than building the whole 256-robot roadmap first.
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    const auto problem = ProblemFactory::fromFile(shipped("warehouse_1m"), 256);
+    const auto problem = ProblemFactory::fromFile(test::shippedScenario("warehouse_1m"), 256);
     auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
     planner->setProblemDefinition(problem->setup()->getProblemDefinition());
     planner->setup();
