@@ -4,12 +4,15 @@
 
 #include <ompl/base/Planner.h>
 
+#include "ompl_cdr/MultiRobotMotionValidator.h"
+
 namespace ompl_cdr::tools
 {
 /// \brief What Benchmark runs in place of a planner whose remaining runs may be skipped
 /// (cdr_benchmark --stop-after): solve() forwards to the wrapped planner until stop(), then returns TIMEOUT
 /// at once. Name, specs, parameters and progress properties are the wrapped planner's, so the log reads as
-/// if Benchmark ran that planner.
+/// if Benchmark ran that planner. The motion checks stop at Benchmark's time limit too
+/// (MultiRobotMotionValidator::ScopedStop), so that stock planners return on time.
 class StoppablePlanner : public ompl::base::Planner
 {
 public:
@@ -43,6 +46,7 @@ public:
         skipped_ = stopped_;
         if (stopped_)
             return ompl::base::PlannerStatus::TIMEOUT;
+        const MultiRobotMotionValidator::ScopedStop stopChecks(planner_->getSpaceInformation(), ptc);
         return planner_->solve(ptc);
     }
 

@@ -36,6 +36,10 @@ namespace
 {
 /// Seconds the validator may take per run before the plan counts as not validated.
 constexpr double kValidationSeconds = 3.0;
+/// Seconds past a run's time limit until which Benchmark's own path checks may run.
+constexpr double kOmplChecksSeconds = 0.5;
+/// Seconds Benchmark's setup report may spend checking motions.
+constexpr double kSetupChecksSeconds = 0.1;
 
 /// Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric macros are right.
 std::string omplVersion()
@@ -184,9 +188,21 @@ int main(int argc, char** argv)
         benchmark.addExperimentParameter("retime", "BOOLEAN", "1");
     unsigned int validated = 0, solvedRuns = 0, stoppedRuns = 0;
     tools::ProgressLine progress("cdr_benchmark", runs * static_cast<unsigned int>(planners.size()), "runs");
+    // Benchmark checks each solution path twice (once at 4x the resolution), and simplifies it with
+    // --simplify, without a time limit: a run's motion checks stop kOmplChecksSeconds past its time limit
+    // (the planner's own ones at the limit, StoppablePlanner). A path cut there reads "correct solution" 0;
+    // column motion_checks_stopped says so, and the validator's column stays the verdict.
+    benchmark.setPreRunEvent(
+        [&](const ompl::base::PlannerPtr&)
+        {
+            problem->motionValidator()->setStopCondition(ompl::base::PlannerTerminationCondition(
+                tools::deadline(std::chrono::steady_clock::now(), timeLimit + kOmplChecksSeconds)));
+        });
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
+            run["motion_checks_stopped BOOLEAN"] = problem->motionValidator()->stopRequested() ? "1" : "0";
+            problem->motionValidator()->setStopCondition(std::nullopt);
             bool valid = false;
             run["makespan_lb REAL"] = JsonObject::number(bound.makespan);
             run["soc_lb REAL"] = JsonObject::number(bound.sumOfCosts);
@@ -247,6 +263,11 @@ int main(int argc, char** argv)
 
     // Progress comes from ProgressLine (runs done, elapsed, ETA on stderr), not Benchmark's bar.
     ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, false, false, cli.flag("simplify"));
+    // Before the runs, Benchmark logs the space's "average length of a valid motion" from 100 random
+    // motions, each checked from its start to the first invalid state: 9 s in a 10 km hall. Its checks stop
+    // after kSetupChecksSeconds (the logged figure is then too short); the runs set their own stops.
+    problem->motionValidator()->setStopCondition(ompl::base::PlannerTerminationCondition(
+        tools::deadline(std::chrono::steady_clock::now(), kSetupChecksSeconds)));
     benchmark.benchmark(request);
     progress.finish();
 

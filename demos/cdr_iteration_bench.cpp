@@ -141,7 +141,7 @@ int main(int argc, char** argv)
         const auto start = std::chrono::steady_clock::now();
         ompl::base::PlannerStatus status;
         if (timeLimit > 0.0)
-            status = ss.solve(timeLimit);
+            status = problem->solve(timeLimit);
         else
         {
             const ompl::base::PlannerTerminationCondition ptc(

@@ -168,7 +168,7 @@ int main(int argc, char** argv)
         }
         ss.setPlanner(planner);
         // The skeleton was built within the limit too: planning gets what is left of it.
-        ss.solve(std::max(0.0, timeLimit - tools::secondsSince(toolStart)));
+        problem->solve(std::max(0.0, timeLimit - tools::secondsSince(toolStart)));
         planningTime = ss.getLastPlanComputationTime();
         solved = ss.haveExactSolutionPath();
         ompl::base::PlannerData data(problem->spaceInformation());
@@ -177,7 +177,13 @@ int main(int argc, char** argv)
         if (solved)
         {
             if (cli.flag("simplify"))
-                ss.simplifySolution();
+            {
+                // Until --time + 0.3 s, its motion checks included (long segments take long to check).
+                const ompl::base::PlannerTerminationCondition stop(
+                    tools::deadline(toolStart, timeLimit + 0.3));
+                const MultiRobotMotionValidator::ScopedStop stopChecks(problem->spaceInformation(), stop);
+                ss.simplifySolution(stop);
+            }
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
             plan = problem->makePlan(path);
@@ -199,8 +205,8 @@ int main(int argc, char** argv)
             {
                 const auto begin = std::chrono::steady_clock::now();
                 const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
-                if (auto retimed = PlanShortener::retimeAndShorten(*problem, plan,
-                                                                   static_cast<std::uint32_t>(seed), pastLimit))
+                if (auto retimed = PlanShortener::retimeAndShorten(
+                        *problem, plan, static_cast<std::uint32_t>(seed), pastLimit))
                     plan = std::move(*retimed);
                 retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             }

@@ -5,7 +5,9 @@
 #   scripts/check_hardening.sh [BIN_DIR]      (default build/bin; --time 0.5 everywhere)
 # Inputs: every file of test/data/hardening/ through cdr_plan (CDRRRT), the issue's fuzz finds through RRT,
 # cdr_skeleton and cdr_benchmark, and generated ones too large to keep (repeated keys of 200 MB, 40 MB and
-# 10 MB, 10^5 nested levels), written to a temporary folder and removed afterwards.
+# 10 MB, 10^5 nested levels), written to a temporary folder and removed afterwards. Then a valid input with
+# long motions (test/data/long_motions/long_hall.yaml) through every planner and cdr_benchmark, where exit 0
+# (solved) counts as well.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 bin=${1:-build/bin}
@@ -13,6 +15,7 @@ limit=0.5
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 failures=0
+codes="1 2"  # the exit codes that keep the promise
 
 run() {  # run TOOL ARGS...: one line "exit wall_s rss_MiB tool input"
   local tool=$1 input=$2
@@ -21,7 +24,7 @@ run() {  # run TOOL ARGS...: one line "exit wall_s rss_MiB tool input"
   read -r code wall rss < <(tail -1 "$scratch/time")
   grep -q "terminated by signal" "$scratch/time" && code=signal
   local mib=$((rss / 1024)) verdict=ok
-  if [[ "$code" != 2 && "$code" != 1 ]] || awk -v w="$wall" -v l=$limit 'BEGIN { exit !(w > l + 1) }' ||
+  if [[ " $codes " != *" $code "* ]] || awk -v w="$wall" -v l=$limit 'BEGIN { exit !(w > l + 1) }' ||
     ((mib >= 512)); then
     verdict=FAIL
     failures=$((failures + 1))
@@ -61,6 +64,16 @@ done
 } >"$scratch/nested.yaml"
 run cdr_plan "10^5 nested levels" --scenario "$scratch/nested.yaml" --time $limit
 run cdr_validate "10^5 nested levels (plan)" --scenario scenarios/inlet.yaml --plan "$scratch/nested.yaml"
+
+codes="0 1"
+hall=test/data/long_motions/long_hall.yaml
+# Every planner of PlannerFactory, as cdr_plan --help lists them.
+planners=$("$bin/cdr_plan" --help | sed -n 's/.*--planner NAME *planner: \(.*\) (default.*/\1/p' | tr -d ,)
+for planner in $planners; do
+  run cdr_plan "$hall ($planner)" --scenario $hall --time $limit --planner "$planner"
+done
+run cdr_benchmark "$hall (RRT, RRTConnect, MRdRRT)" --scenario $hall --time $limit --runs 1 \
+  --planners RRT,RRTConnect,MRdRRT --out "$scratch/bench.log"
 
 echo "$failures failure(s)"
 ((failures == 0))

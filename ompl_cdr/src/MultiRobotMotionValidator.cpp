@@ -12,6 +12,13 @@ namespace ob = ompl::base;
 
 namespace ompl_cdr
 {
+namespace
+{
+/// States (or exact segments) checked between two looks at the stop condition: a look costs a clock read,
+/// a state n collision queries.
+constexpr unsigned int kStopCheckInterval = 16;
+}  // namespace
+
 MultiRobotMotionValidator::MultiRobotMotionValidator(const ob::SpaceInformationPtr& si,
                                                      MultiRobotSpacePtr space, CollisionCheckerPtr checker,
                                                      double resolution, Mode mode)
@@ -84,10 +91,33 @@ bool MultiRobotMotionValidator::exactSegmentValid(const ob::State* s1, const ob:
     return checker_->isMotionValid(from, to);
 }
 
+void MultiRobotMotionValidator::setStopCondition(std::optional<ob::PlannerTerminationCondition> stop)
+{
+    stop_ = std::move(stop);
+}
+
+MultiRobotMotionValidator::ScopedStop::ScopedStop(const ob::SpaceInformationPtr& si,
+                                                  const ob::PlannerTerminationCondition& stop)
+    : validator_(dynamic_cast<MultiRobotMotionValidator*>(si->getMotionValidator().get()))
+{
+    if (validator_ == nullptr)
+        return;
+    previous_ = validator_->stop_;
+    validator_->setStopCondition(stop);
+}
+
+MultiRobotMotionValidator::ScopedStop::~ScopedStop()
+{
+    if (validator_ != nullptr)
+        validator_->setStopCondition(previous_);
+}
+
 bool MultiRobotMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const
 {
     bool ok;
-    if (exact_)
+    if (stopRequested())
+        ok = false;
+    else if (exact_)
         ok = exactSegmentValid(s1, s2, 0.0, 1.0);
     else
     {
@@ -99,8 +129,13 @@ bool MultiRobotMotionValidator::checkMotion(const ob::State* s1, const ob::State
             ob::State* work = si_->allocState();
             std::queue<std::pair<unsigned int, unsigned int>> pending;
             pending.emplace(1, steps - 1);
-            while (ok && !pending.empty())
+            for (unsigned int checked = 1; ok && !pending.empty(); ++checked)
             {
+                if (checked % kStopCheckInterval == 0 && stopRequested())
+                {
+                    ok = false;
+                    break;
+                }
                 const auto [lo, hi] = pending.front();
                 pending.pop();
                 const unsigned int mid = (lo + hi) / 2;
@@ -135,11 +170,13 @@ bool MultiRobotMotionValidator::checkMotion(const ob::State* s1, const ob::State
     else
         steps = stepCount(s1, s2);
     ob::State* work = exact_ ? nullptr : si_->allocState();
-    unsigned int failed = 0;  // first failing step, 0 = none
+    unsigned int failed = 0;  // first failing (or, once stopped, first unchecked) step, 0 = none
     for (unsigned int k = 1; k <= steps && failed == 0; ++k)
     {
         bool ok;
-        if (exact_)
+        if (k % kStopCheckInterval == 1 && stopRequested())
+            ok = false;
+        else if (exact_)
             ok =
                 exactSegmentValid(s1, s2, static_cast<double>(k - 1) / steps, static_cast<double>(k) / steps);
         else

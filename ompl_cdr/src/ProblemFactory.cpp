@@ -1,6 +1,7 @@
 #include "ompl_cdr/ProblemFactory.h"
 
 #include <ompl/base/ScopedState.h>
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 
@@ -43,6 +44,16 @@ MultiRobotProblem::MultiRobotProblem(const Scenario& scenario, const ProblemOpti
         setup_->setOptimizationObjective(objective);
     }
     validator_ = std::make_unique<PlanValidator>(scenario_, validatorOptions());
+}
+
+ob::PlannerStatus MultiRobotProblem::solve(double seconds) const
+{
+    // The condition Planner::solve(double) makes: limits of a second or more are watched by a thread.
+    const ob::PlannerTerminationCondition ptc =
+        seconds < 1.0 ? ob::timedPlannerTerminationCondition(seconds)
+                      : ob::timedPlannerTerminationCondition(seconds, std::min(seconds / 100.0, 0.1));
+    const MultiRobotMotionValidator::ScopedStop stop(spaceInformation(), ptc);
+    return setup_->solve(ptc);
 }
 
 Plan MultiRobotProblem::makePlan(const og::PathGeometric& path) const

@@ -3,10 +3,15 @@
 set(tool_case_script ${CMAKE_CURRENT_SOURCE_DIR}/ToolCase.cmake)
 set(hardening_dir ${PROJECT_SOURCE_DIR}/test/data/hardening)
 
-# tool_case(NAME TOOL EXIT MESSAGE ARGS a|b|c [INPUT file] [GENERATE file HEAD h LINE l REPEAT n TAIL t SEPARATOR s])
+# tool_case(NAME TOOL EXIT MESSAGE ARGS a|b|c [SECONDS s] [INPUT file] [GENERATE file HEAD h LINE l REPEAT n TAIL t
+#           SEPARATOR s]); EXIT may be a|b (either), MESSAGE "" (any stderr), SECONDS defaults to 30.
 function(tool_case name tool exit message)
-  cmake_parse_arguments(C "" "ARGS;INPUT;GENERATE;HEAD;LINE;REPEAT;TAIL;SEPARATOR" "" ${ARGN})
-  set(defs -DTOOL=$<TARGET_FILE:${tool}> "-DARGS=${C_ARGS}" -DEXIT=${exit} "-DMESSAGE=${message}" -DSECONDS=30)
+  cmake_parse_arguments(C "" "ARGS;SECONDS;INPUT;GENERATE;HEAD;LINE;REPEAT;TAIL;SEPARATOR" "" ${ARGN})
+  if(NOT DEFINED C_SECONDS)
+    set(C_SECONDS 30)
+  endif()
+  set(defs -DTOOL=$<TARGET_FILE:${tool}> "-DARGS=${C_ARGS}" "-DEXIT=${exit}" "-DMESSAGE=${message}"
+           -DSECONDS=${C_SECONDS})
   foreach(var INPUT GENERATE HEAD LINE REPEAT TAIL SEPARATOR)
     if(DEFINED C_${var})
       list(APPEND defs "-D${var}=${C_${var}}")
@@ -77,3 +82,15 @@ tool_case(plan_map_side_9000 cdr_plan 2 "side_9000.map:3: width: 9000 cells, mor
 tool_case(plan_map_cells_8M cdr_plan 2 "cells_8M.map:4: width x height: 2048 x 4096 = 8388608 cells, more than the 4194304"
           GENERATE ${scratch}/cells_8M.map HEAD "type octile\\nheight 4096\\nwidth 2048\\nmap\\n" LINE "." REPEAT 1
           ARGS "--map|@INPUT@|--scen|${scratch}/none.scen|--agents|1|--time|0.5")
+
+# Long motions: stock OMPL planners ask their time limit between iterations only, and one RRTConnect connect
+# loop over this 10 km hall checked motions for 44 s under --time 0.5 (Release) before the motion checks
+# stopped at the limit (MultiRobotMotionValidator::setStopCondition). Now about 0.6 s; 10 s leaves room for
+# the sanitizers and a loaded machine. cdr_benchmark: Benchmark's setup report and path checks as well.
+set(long_hall ${PROJECT_SOURCE_DIR}/test/data/long_motions/long_hall.yaml)
+foreach(planner RRT RRTConnect PRM DRRRT CDRRRT DecoupledPRM MRdRRT MAPFC CBSMP)
+  tool_case(plan_long_hall_${planner} cdr_plan "0|1" "" INPUT ${long_hall} SECONDS 10
+            ARGS "--scenario|@INPUT@|--time|0.5|--planner|${planner}")
+endforeach()
+tool_case(benchmark_long_hall cdr_benchmark 0 "" INPUT ${long_hall} SECONDS 10
+          ARGS "--scenario|@INPUT@|--time|0.5|--runs|1|--planners|RRT,RRTConnect,MRdRRT|--out|${scratch}/long_hall.log")

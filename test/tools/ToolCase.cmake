@@ -1,6 +1,6 @@
 # One bad-input case for a tool (ctest -R tool_): runs TOOL with ARGS (a ;-list, @INPUT@ replaced by the
-# input file) and checks that it ends by itself within SECONDS with exit code EXIT (not a signal) and that
-# stderr matches the regular expression MESSAGE.
+# input file) and checks that it ends by itself within SECONDS with exit code EXIT (not a signal; a|b: either)
+# and that stderr matches the regular expression MESSAGE (empty: anything).
 # With GENERATE, the input is first written to that file: HEAD, then LINE repeated REPEAT times (each
 # followed by SEPARATOR, default a newline), then TAIL; this is how inputs too large to keep in the tree are
 # made. ARGS are separated by '|'.
@@ -28,11 +28,12 @@ execute_process(COMMAND ${TOOL} ${args} RESULT_VARIABLE code OUTPUT_VARIABLE out
 if(DEFINED GENERATE)
   file(REMOVE "${GENERATE}")
 endif()
-if(NOT "${code}" STREQUAL "${EXIT}")
+string(REPLACE "|" ";" exits "${EXIT}")
+if(NOT "${code}" IN_LIST exits)
   message(FATAL_ERROR "expected exit code ${EXIT}, got '${code}' (a signal or timeout is not a number)\n"
                       "stderr: ${err}\nstdout: ${out}")
 endif()
-if(NOT "${err}" MATCHES "${MESSAGE}")
+if(NOT "${MESSAGE}" STREQUAL "" AND NOT "${err}" MATCHES "${MESSAGE}")
   message(FATAL_ERROR "stderr does not match '${MESSAGE}':\n${err}")
 endif()
 message(STATUS "exit ${code}: ${err}")

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <optional>
 
 #include "ompl_cdr/CollisionChecker.h"
 #include "ompl_cdr/MultiRobotSpace.h"
@@ -18,6 +20,8 @@ namespace ompl_cdr
 ///   robots grown by the bound on what discrete checking can miss: resolution^2 / (8 r) for a disc or
 ///   sphere of radius r, resolution / 2 for any other shape. The resolution shrinks by the state space's
 ///   valid-segment-count factor (Benchmark's "strict" re-check raises it).
+///
+/// A stop condition (setStopCondition, ScopedStop) ends checks early with "invalid", never "valid".
 class MultiRobotMotionValidator : public ompl::base::MotionValidator
 {
 public:
@@ -45,6 +49,32 @@ public:
     /// that are not sphere-like, rotation angle times bounding radius).
     double robotTravel(const ompl::base::State* s1, const ompl::base::State* s2, unsigned int robot) const;
 
+    /// \brief Once \a stop is true, every motion check (also one under way) ends and reports the motion
+    /// invalid, which is conservative. A stock OMPL planner asks its termination condition only between
+    /// iterations, and one iteration (RRTConnect's connect loop, PRM's neighbour connections) may check
+    /// kilometres of motion; with the planner's condition here it returns on time. std::nullopt: never stop.
+    void setStopCondition(std::optional<ompl::base::PlannerTerminationCondition> stop);
+
+    /// \brief For its lifetime, the motion checks of \a si (if its validator is a MultiRobotMotionValidator)
+    /// stop at \a stop; the previous condition is restored afterwards. Install it around a solve().
+    class ScopedStop
+    {
+    public:
+        ScopedStop(const ompl::base::SpaceInformationPtr& si,
+                   const ompl::base::PlannerTerminationCondition& stop);
+        ~ScopedStop();
+        ScopedStop(const ScopedStop&) = delete;
+        ScopedStop& operator=(const ScopedStop&) = delete;
+
+    private:
+        MultiRobotMotionValidator* validator_;
+        std::optional<ompl::base::PlannerTerminationCondition> previous_;
+    };
+
+    /// \brief True when a stop condition is installed and holds (the baselines' single-robot roadmap checks
+    /// stop with it too).
+    bool stopRequested() const { return stop_ && (*stop_)(); }
+
 private:
     double effectiveResolution() const;
     unsigned int stepCount(const ompl::base::State* s1, const ompl::base::State* s2) const;
@@ -57,5 +87,6 @@ private:
     CollisionCheckerPtr inflated_;
     double resolution_;
     bool exact_;
+    std::optional<ompl::base::PlannerTerminationCondition> stop_;
 };
 }  // namespace ompl_cdr

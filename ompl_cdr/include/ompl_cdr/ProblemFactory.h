@@ -61,6 +61,10 @@ public:
     /// \brief Number of robots.
     unsigned int robotCount() const { return space_->robotCount(); }
 
+    /// \brief setup()->solve(seconds), with the motion checks stopping at the same limit
+    /// (MultiRobotMotionValidator::ScopedStop), so that any planner, stock OMPL ones too, returns on time.
+    ompl::base::PlannerStatus solve(double seconds) const;
+
     /// \brief Times \a path into a plan (robots in lockstep at their top speeds).
     Plan makePlan(const ompl::geometric::PathGeometric& path) const;
     /// \brief Validator options matching this problem (resolution, angular speed, goal angle tolerance).

@@ -61,6 +61,12 @@ public:
         bool valid = true;
         for (unsigned int k = 0; valid && k <= steps; ++k)
         {
+            // A kilometre-long edge is 20 000 poses: stop with the composite checks (conservatively).
+            if (k % 16 == 0 && validator.stopRequested())
+            {
+                valid = false;
+                break;
+            }
             si_->getStateSpace()->interpolate(s1, s2, steps == 0 ? 0.0 : double(k) / steps, work);
             valid = checker.robotValid(robot, roadmap_.transform(work));
         }

@@ -1,7 +1,7 @@
 #include "ompl_cdr/planners/SparseRoadmap.h"
 
 #include <algorithm>
-#include <numeric>
+#include <functional>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -204,17 +204,24 @@ std::optional<mapf::VertexId> SparseRoadmap::addTerminal(const ob::State* state,
         return std::nullopt;
     }
     const mapf::VertexId added = addVertex(state);
-    // Connect to every vertex it sees within the sparse delta; without one, to the nearest it sees.
-    std::vector<mapf::VertexId> byDistance(added);
-    std::iota(byDistance.begin(), byDistance.end(), 0u);
-    std::sort(byDistance.begin(), byDistance.end(),
-              [&](mapf::VertexId a, mapf::VertexId b)
-              { return (positions_[a] - p).squaredNorm() < (positions_[b] - p).squaredNorm(); });
-    for (mapf::VertexId v : byDistance)
+    // Connect to every vertex it sees within the sparse delta; without one, to the nearest it sees. Only
+    // the vertices within the delta are sorted: a long hall's spanner has tens of thousands.
+    std::vector<std::pair<double, mapf::VertexId>> byDistance(added);
+    for (mapf::VertexId v = 0; v < added; ++v)
+        byDistance[v] = {(positions_[v] - p).norm(), v};
+    const auto beyond = std::partition(byDistance.begin(), byDistance.end(),
+                                       [&](const auto& entry) { return entry.first <= sparseDelta_; });
+    std::sort(byDistance.begin(), beyond);
+    for (auto it = byDistance.begin(); it != beyond; ++it)
+        if (motionFree(p, positions_[it->second]))
+            graph_->addEdge(added, it->second, 1.0, it->first);
+    // The rest nearest first from a heap: usually the first few are enough.
+    if (graph_->neighbors(added).empty())
+        std::make_heap(beyond, byDistance.end(), std::greater<>());
+    for (auto end = byDistance.end(); end != beyond && graph_->neighbors(added).empty(); --end)
     {
-        const double d = (positions_[v] - p).norm();
-        if (d > sparseDelta_ && graph_->neighbors(added).size() > 0)
-            break;
+        std::pop_heap(beyond, end, std::greater<>());
+        const auto [d, v] = *(end - 1);
         if (motionFree(p, positions_[v]))
             graph_->addEdge(added, v, 1.0, d);
     }
