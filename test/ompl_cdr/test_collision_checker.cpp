@@ -241,3 +241,53 @@ TEST(FoundationCollisionChecker, DiscreteModeChecksRotation)
     // both ends fit, but on the way the box reaches x = 5.375 > 5.3
     EXPECT_FALSE(p->spaceInformation()->checkMotion(a.get(), b.get()));
 }
+
+TEST(FoundationCollisionChecker, AStopConditionMakesMotionChecksInvalidWhileItsScopeLasts)
+{
+    // A free 8 m motion; once the stop condition holds, every check (also one under way) says invalid,
+    // never valid; scopes nest and restore what was installed before.
+    for (auto mode : {MultiRobotMotionValidator::Mode::Auto, MultiRobotMotionValidator::Mode::Discrete})
+    {
+        Scenario s = room2(10, 10);
+        s.robots.push_back(robot("a", disc(0.2), pose2(1, 1), pose2(9, 1)));
+        s.robots.push_back(robot("b", disc(0.2), pose2(1, 9), pose2(9, 9)));
+        ProblemOptions o;
+        o.motionCheck = mode;
+        auto p = ProblemFactory::create(s, o);
+        const auto& si = p->spaceInformation();
+        ompl::base::ScopedState<> a(p->space()), b(p->space());
+        p->space()->setStartState(a.get(), s);
+        p->space()->setGoalState(b.get(), s);
+        ASSERT_TRUE(si->checkMotion(a.get(), b.get()));
+        const ompl::base::PlannerTerminationCondition always([] { return true; });
+        const ompl::base::PlannerTerminationCondition never([] { return false; });
+        {
+            const MultiRobotMotionValidator::ScopedStop stop(si, always);
+            EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+            {
+                const MultiRobotMotionValidator::ScopedStop inner(si, never);
+                EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+            }
+            EXPECT_FALSE(si->checkMotion(a.get(), b.get()));
+        }
+        EXPECT_TRUE(si->checkMotion(a.get(), b.get()));
+
+        // Stopped part of the way (the third look, 32 of 160 steps in): the last valid state is one
+        // that was checked, before the end.
+        int looks = 0;
+        const MultiRobotMotionValidator::ScopedStop stop(
+            si, ompl::base::PlannerTerminationCondition([&] { return ++looks > 2; }));
+        std::pair<ompl::base::State*, double> last{si->allocState(), -1.0};
+        EXPECT_FALSE(si->checkMotion(a.get(), b.get(), last));
+        EXPECT_GT(last.second, 0.0);
+        EXPECT_LT(last.second, 0.5);
+        EXPECT_TRUE(si->isValid(last.first));
+        si->freeState(last.first);
+        if (mode == MultiRobotMotionValidator::Mode::Discrete)
+        {
+            looks = 0;
+            EXPECT_FALSE(si->checkMotion(a.get(), b.get()));  // stopped inside the bisection
+            EXPECT_EQ(looks, 3);
+        }
+    }
+}
