@@ -37,7 +37,7 @@ namespace
 /// Seconds the validator may take per run before the plan counts as not validated.
 constexpr double kValidationSeconds = 3.0;
 /// Seconds past a run's time limit until which Benchmark's own path checks may run.
-constexpr double kOmplChecksSeconds = 0.5;
+constexpr double kOmplChecksSeconds = 0.3;
 /// Seconds Benchmark's setup report may spend checking motions.
 constexpr double kSetupChecksSeconds = 0.1;
 

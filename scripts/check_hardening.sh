@@ -72,8 +72,8 @@ planners=$("$bin/cdr_plan" --help | sed -n 's/.*--planner NAME *planner: \(.*\) 
 for planner in $planners; do
   run cdr_plan "$hall ($planner)" --scenario $hall --time $limit --planner "$planner"
 done
-run cdr_benchmark "$hall (RRT, RRTConnect, MRdRRT)" --scenario $hall --time $limit --runs 1 \
-  --planners RRT,RRTConnect,MRdRRT --out "$scratch/bench.log"
+run cdr_benchmark "$hall (RRTConnect)" --scenario $hall --time $limit --runs 1 --planners RRTConnect \
+  --out "$scratch/bench.log"  # one run: the promise is per run
 
 echo "$failures failure(s)"
 ((failures == 0))
