@@ -37,6 +37,24 @@ std::string defaultPlanner()
 // the lower bound at --time + kLowerBoundSlack; writing the files takes milliseconds.
 constexpr double kValidationSlack = 0.7;
 constexpr double kLowerBoundSlack = 0.85;
+// --simplify ends at --time + kSimplifySlack, its motion checks too.
+constexpr double kSimplifySlack = 0.3;
+// OMPL's simplify() includes collapseCloseVertices, cubic in the path's states and deaf to the termination
+// condition (an RRTConnect path of 3974 states through a 2 km hall kept it busy for minutes). Longer paths
+// are first cut down by reduceVertices and shortcutPath alone (one motion check per step).
+constexpr std::size_t kFullSimplifyStates = 200;
+
+void simplify(ompl::geometric::SimpleSetup& ss, const ompl::base::PlannerTerminationCondition& stop)
+{
+    const MultiRobotMotionValidator::ScopedStop stopChecks(ss.getSpaceInformation(), stop);
+    auto& path = ss.getSolutionPath();
+    const auto& simplifier = ss.getPathSimplifier();
+    while (path.getStateCount() > kFullSimplifyStates && !stop &&
+           (simplifier->reduceVertices(path) || simplifier->shortcutPath(path)))
+        ;
+    if (path.getStateCount() <= kFullSimplifyStates)
+        ss.simplifySolution(stop);
+}
 
 std::string fixed2(double v)
 {
@@ -177,13 +195,8 @@ int main(int argc, char** argv)
         if (solved)
         {
             if (cli.flag("simplify"))
-            {
-                // Until --time + 0.3 s, its motion checks included (long segments take long to check).
-                const ompl::base::PlannerTerminationCondition stop(
-                    tools::deadline(toolStart, timeLimit + 0.3));
-                const MultiRobotMotionValidator::ScopedStop stopChecks(problem->spaceInformation(), stop);
-                ss.simplifySolution(stop);
-            }
+                simplify(ss, ompl::base::PlannerTerminationCondition(
+                                 tools::deadline(toolStart, timeLimit + kSimplifySlack)));
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
             plan = problem->makePlan(path);
