@@ -54,9 +54,10 @@ public:
     /// \brief Removes the vertices from id \a count on, and their edges.
     void truncate(std::size_t count);
 
-    /// \brief Metres from every vertex to \a goal along the edges not known to be blocked (infinite where
-    /// it is not reachable): never more than along the free edges, so an admissible heuristic.
-    std::vector<double> distancesTo(std::size_t goal) const;
+    /// \brief Metres from every vertex to \a goal along free edges (checked on the way), exact up to
+    /// \a horizon metres; the vertices not settled by then get the first distance beyond it (a lower
+    /// bound, so the result is an admissible heuristic everywhere), infinity those that cannot be reached.
+    std::vector<double> distancesTo(std::size_t goal, double horizon) const;
 
 private:
     std::int64_t cellKey(const Eigen::Vector3d& p) const;

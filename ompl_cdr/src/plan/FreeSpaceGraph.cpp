@@ -162,9 +162,10 @@ void FreeSpaceGraph::truncate(std::size_t count)
     status_.resize(firstEdge);
 }
 
-std::vector<double> FreeSpaceGraph::distancesTo(std::size_t goal) const
+std::vector<double> FreeSpaceGraph::distancesTo(std::size_t goal, double horizon) const
 {
-    std::vector<double> distance(positions_.size(), std::numeric_limits<double>::infinity());
+    const double infinity = std::numeric_limits<double>::infinity();
+    std::vector<double> distance(positions_.size(), infinity);
     using Entry = std::pair<double, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
     distance[goal] = 0.0;
@@ -172,11 +173,19 @@ std::vector<double> FreeSpaceGraph::distancesTo(std::size_t goal) const
     while (!open.empty())
     {
         const auto [d, v] = open.top();
+        if (d > horizon)
+        {
+            // Dijkstra's order: everything not settled yet is at least this far.
+            for (double& x : distance)
+                if (x > d)
+                    x = d;
+            break;
+        }
         open.pop();
         if (d > distance[v])
             continue;
         for (const Edge& e : edges_[v])
-            if (status_[e.id] != 2 && d + e.length < distance[e.to])
+            if (d + e.length < distance[e.to] && free(e))
             {
                 distance[e.to] = d + e.length;
                 open.push({distance[e.to], e.to});

@@ -67,7 +67,7 @@ std::optional<std::vector<Waypoint>> RobotReplanner::search(const TimedObstacles
                                                             std::uint64_t& expansions) const
 {
     const double speed = metric_.speed(others.robot());
-    const std::vector<double> distance = graph.distancesTo(goal);
+    const std::vector<double> distance = graph.distancesTo(goal, deadline * speed);
     const double waitStep = options_.waitStep > 0.0 ? options_.waitStep : 0.5 * graph.spacing() / speed;
     auto h = [&](std::size_t v) { return distance[v] / speed; };
 
