@@ -12,7 +12,8 @@
 #     --time    cap per run (default 60 s)
 # Every run appends cdr_plan's JSON (plus the replay counts) to DIR/runs.jsonl (resumable: a run already there
 # is not rerun); the table (median makespan / makespan_lower_bound_s over valid runs, medians of planning and
-# retiming time, replays accepted) is printed as Markdown and written to DIR/table.md.
+# retiming time, replays accepted; with CDR-RRT's anytime step its first plan's ratio and the time it took) is
+# printed as Markdown and written to DIR/table.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -30,7 +31,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --maps) maps=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "plan_quality.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -60,7 +61,7 @@ echo "$cells" | tr ';' '\n' | sed 's/^ *//;/^$/d' | while read -r scenario n; do
       problem=(--map "$maps/$map/$map.map" --scen "$maps/$map/$map-random-$seed.scen" --agents "$n") runseed=1
     fi
     key="${scenario//\//_}_${n}_${planner}${args:+_${args// /}}_$seed"
-    grep -q "\"key\":\"$key\"" "$runs" && continue
+    grep -qF "\"key\": \"$key\"" "$runs" && continue  # json.dumps writes ": "
     plan="$out/plans/$key.plan.yaml"
     # shellcheck disable=SC2086
     json=$("$bin/cdr_plan" "${problem[@]}" --planner "$planner" $args --time "$cap" --seed "$runseed" \
@@ -91,8 +92,8 @@ for r in rows:
     cells.setdefault((r["cell"], r["cell_robots"], r["cell_planner"], r["cell_args"]), []).append(r)
 def med(xs):
     return f"{statistics.median(xs):.2f}" if xs else "-"
-lines = ["| scenario | N | planner | valid/runs | median makespan / LB | max | median planning (s) | median retiming (s) | retiming / planning | replays valid |",
-         "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|"]
+lines = ["| scenario | N | planner | valid/runs | median makespan / LB | max | median planning (s) | median retiming (s) | retiming / planning | replays valid | median first / LB | median anytime (s) |",
+         "|---|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
 for (cell, n, planner, args), rs in cells.items():
     ok = [r for r in rs if r.get("valid")]
     ratio = [r["makespan_s"] / r["makespan_lower_bound_s"] for r in ok if r.get("makespan_lower_bound_s")]
@@ -103,7 +104,11 @@ for (cell, n, planner, args), rs in cells.items():
     replays = f"{sum(r['replays'] - r['replays_failed'] for r in rep)}/{sum(r['replays'] for r in rep)}" if rep else "-"
     lines.append(f"| {cell} | {n} | {planner}{' ' + args if args else ''} | {len(ok)}/{len(rs)} | {med(ratio)} | "
                  f"{max(ratio):.2f} | " if ratio else f"| {cell} | {n} | {planner}{' ' + args if args else ''} | {len(ok)}/{len(rs)} | - | - | ")
-    lines[-1] += f"{med(plan)} | {med(ret)} | {med(share)} | {replays} |"
+    # CDR-RRT's anytime step (anytime_budget): the makespan of its first retimed plan and the time spent after it.
+    first = [r["first_makespan_s"] / r["makespan_lower_bound_s"] for r in ok
+             if r.get("first_makespan_s") is not None and r.get("makespan_lower_bound_s")]
+    anytime = [r["anytime_time_s"] for r in ok if r.get("anytime_time_s") is not None]
+    lines[-1] += f"{med(plan)} | {med(ret)} | {med(share)} | {replays} | {med(first)} | {med(anytime)} |"
 open(sys.argv[2], "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 EOF
