@@ -325,9 +325,9 @@ LowerBound BoundComputation::run()
     // 2D: the exact per-robot bounds come first; the corridors (which shape the cells) are only known after.
     // Two robots fit side by side in a section at least twice the sum of their radii wide.
     const bool planar = s_.dimension == 2;
-    if (!planar)
-        corridors_ =
-            detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
+    if (!planar)  // the cells need the corridors first: a quarter of the time at most
+        corridors_ = detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors,
+                                           Clock::now() + (deadline_ - Clock::now()) / 4);
     for (std::size_t i = 0; i < s_.robots.size(); ++i)
     {
         model(radius_[i], !planar);

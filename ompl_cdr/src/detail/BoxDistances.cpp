@@ -10,19 +10,24 @@ BoxDistances::BoxDistances(const FreeSpaceCells& cells, Clock::time_point deadli
 {
     if (!cells.complete())
         return;
-    FreeSpaceCells::Merged merged = cells.merge();
-    boxes_ = std::move(merged.boxes);
-    boxOf_ = std::move(merged.boxOf);
-    if (Clock::now() > deadline)
+    std::optional<FreeSpaceCells::Merged> merged = cells.merge(deadline);
+    if (!merged)
         return;
+    boxes_ = std::move(merged->boxes);
+    boxOf_ = std::move(merged->boxOf);
     std::vector<std::pair<int, int>> pairs;
-    cells.forNeighbourPairs(
+    const bool done = cells.forNeighbourPairs(
         [&](std::size_t c, std::size_t d)
         {
             const int a = boxOf_[c], b = boxOf_[d];
-            if (a >= 0 && b >= 0 && a != b)
+            // Neighbouring cells mostly repeat the last pair: skip those before sorting.
+            if (a >= 0 && b >= 0 && a != b &&
+                (pairs.empty() || pairs.back() != std::make_pair(std::min(a, b), std::max(a, b))))
                 pairs.emplace_back(std::min(a, b), std::max(a, b));
-        });
+        },
+        deadline);
+    if (!done || Clock::now() > deadline)
+        return;
     std::sort(pairs.begin(), pairs.end());
     pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
     boxPortals_.assign(boxes_.size(), {});

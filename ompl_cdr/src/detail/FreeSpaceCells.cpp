@@ -12,7 +12,7 @@ namespace
 // round-off); it is far below the shrink of the inscribed boxes (radius - grownRadius(radius)).
 constexpr double kMergeTolerance = 1e-9;
 // Beyond this many cells (memory: a few bytes each) the superset is not built: complete() stays false.
-constexpr std::size_t kMaxCells = std::size_t{1} << 23;
+constexpr std::size_t kMaxCells = std::size_t{1} << 21;
 
 /// Half-extents of boxes inscribed in a disc (3D: ball) of FreeSpaceCells::grownRadius(\a radius).
 std::vector<Eigen::Vector3d> inscribedBoxes(int dimension, double radius)
@@ -150,6 +150,8 @@ void FreeSpaceCells::build(const std::vector<CellBox>& grown, Clock::time_point 
             diff[(z * sy + y) * sx + x] += sign;
         }
     }
+    if (Clock::now() > deadline)
+        return;
     // Prefix sums along each axis turn the differences into cover counts.
     for (std::size_t z = 0; z < sz; ++z)
         for (std::size_t y = 0; y < sy; ++y)
@@ -282,7 +284,7 @@ std::vector<int> FreeSpaceCells::components(const CellBox* removed, Clock::time_
     return label;
 }
 
-FreeSpaceCells::Merged FreeSpaceCells::merge() const
+std::optional<FreeSpaceCells::Merged> FreeSpaceCells::merge(Clock::time_point deadline) const
 {
     Merged m;
     m.boxOf.assign(free_.size(), -1);
@@ -295,6 +297,9 @@ FreeSpaceCells::Merged FreeSpaceCells::merge() const
     };
     for (int z = 0; z < nz; ++z)
         for (int y = 0; y < ny; ++y)
+        {
+            if (Clock::now() > deadline)
+                return std::nullopt;
             for (int x = 0; x < nx; ++x)
             {
                 if (!open(x, y, z))
@@ -334,6 +339,7 @@ FreeSpaceCells::Merged FreeSpaceCells::merge() const
                         for (int xx = x; xx < x1; ++xx)
                             m.boxOf[cell({xx, yy, zz})] = id;
             }
+        }
     return m;
 }
 }  // namespace ompl_cdr::detail

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <chrono>
+#include <optional>
 #include <vector>
 
 #include "ompl_cdr/skeleton/Workspace.h"
@@ -59,16 +60,18 @@ public:
     /// others. Stops at \a deadline (then the result is empty).
     std::vector<int> components(const CellBox* removed, Clock::time_point deadline) const;
 
-    /// \brief The free cells merged greedily into boxes: the boxes, and per cell its box (-1 if blocked).
+    /// \brief The free cells merged greedily into boxes: the boxes, and per cell its box (-1 if blocked);
+    /// nothing if \a deadline passed first.
     struct Merged
     {
         std::vector<CellBox> boxes;
         std::vector<int> boxOf;
     };
-    Merged merge() const;
-    /// \brief Calls \a visit(a, b) for every pair of distinct cells that share a point (each pair once).
+    std::optional<Merged> merge(Clock::time_point deadline) const;
+    /// \brief Calls \a visit(a, b) for every pair of distinct cells that share a point (each pair once);
+    /// false if \a deadline passed first.
     template <class Visit>
-    void forNeighbourPairs(Visit&& visit) const;
+    bool forNeighbourPairs(Visit&& visit, Clock::time_point deadline) const;
 
 private:
     /// Index steps to the cells that share a point with a cell; \a forward: only half of them (one of each
@@ -91,11 +94,13 @@ private:
     bool complete_{false};
 };
 template <class Visit>
-void FreeSpaceCells::forNeighbourPairs(Visit&& visit) const
+bool FreeSpaceCells::forNeighbourPairs(Visit&& visit, Clock::time_point deadline) const
 {
     const std::vector<Index> steps = neighbourSteps(true);
     for (std::size_t c = 0; c < free_.size(); ++c)
     {
+        if ((c & 65535) == 0 && Clock::now() > deadline)
+            return false;
         const Index i = index(c);
         for (const Index& o : steps)
         {
@@ -104,5 +109,6 @@ void FreeSpaceCells::forNeighbourPairs(Visit&& visit) const
                 visit(c, cell(j));
         }
     }
+    return true;
 }
 }  // namespace ompl_cdr::detail
