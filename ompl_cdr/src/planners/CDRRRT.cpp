@@ -1124,18 +1124,19 @@ void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminati
     MakespanImprover::Options options;
     options.expansions = 1000ull * anytimeBudget_;
     options.stop = [&ptc] { return ptc.eval(); };
-    // A retimer of its own: the improvement's retimings do not eat into the first retiming's budget.
-    const MakespanImprover improver(Retimer(space, objective->metric(), radii_), checker_, detourPoints_, options);
+    const Retimer retimer(space, objective->metric(), radii_);
+    const MakespanImprover improver(retimer, checker_, detourPoints_, options);
     MakespanImprover::Report report;
     retimedPlan_ = improver.improve(*retimedPlan_, report);
     anytimeReplans_ = report.replans;
     anytimeAccepted_ = report.accepted;
-    OMPL_INFORM("%s: anytime makespan %.3f -> %.3f s (%u of %u re-planned critical robots arrive earlier, %lu "
-                "expansions)",
-                getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
-                static_cast<unsigned long>(report.expansions));
-    if (report.accepted > 0)
-        path = Retimer(space, objective->metric(), radii_).toPath(*retimedPlan_, si_);
+    OMPL_INFORM(
+        "%s: anytime makespan %.3f -> %.3f s (%u of %u re-planned critical robots arrive earlier, %lu "
+        "expansions)",
+        getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
+        static_cast<unsigned long>(report.expansions));
+    if (report.makespanAfter < report.makespanBefore)
+        path = retimer.toPath(*retimedPlan_, si_);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const

@@ -169,7 +169,7 @@ public:
     void setRobotShortcut(bool shortcut) { robotShortcut_ = shortcut; }
     bool getRobotShortcut() const { return robotShortcut_; }
     /// \brief Anytime makespan improvement after the first solution (MakespanImprover: the robot arriving
-    /// last is re-planned alone in space-time among the others, then the plan retimed, repeatedly), in
+    /// last is re-planned alone in space-time among the others, repeatedly, and the plan rescheduled), in
     /// thousands of search expansions in all (a work limit, so the seed fixes the result); 0: off. Needs
     /// retime and the collision checker of sphere-like robots.
     void setAnytimeBudget(unsigned int kiloExpansions) { anytimeBudget_ = kiloExpansions; }
@@ -296,7 +296,8 @@ private:
     /// retimedPlan_) if that shortens its makespan.
     void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
     /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) and puts its event times into \a path.
-    void improveMakespan(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
+    void improveMakespan(ompl::geometric::PathGeometric& path,
+                         const ompl::base::PlannerTerminationCondition& ptc);
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
