@@ -249,8 +249,10 @@ TEST(SolverChain, SolvesWhereCbsAndPbsGiveUp)
             .add(std::make_unique<PrioritizedSolver>())
             .add(std::make_unique<LacamSolver>());
         EXPECT_EQ(chain.name(), "cbs>pbs>pp>lacam");
+        // Only against a hang: the chain took 23 s in Release on the loaded 2-core machine and ran out of
+        // 60 s under scripts/sanitize.sh (LaCAM stopped by the time limit); ctest stops it at 600 s.
         Limits generous;
-        generous.timeSeconds = 60.0;
+        generous.timeSeconds = 500.0;
         const Result r = chain.solve(p, generous);
         ASSERT_EQ(r.status, Status::Solved) << r.message;
         EXPECT_EQ(r.solver, "lacam");
