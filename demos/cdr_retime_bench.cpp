@@ -1,0 +1,115 @@
+// cdr_retime_bench: cost of retiming one plan (temporal plan graph build + schedule) and of the per-robot
+// shortening that follows it, on a fixed input plan (e.g. a lockstep plan written by
+// `cdr_plan --param retime=0 --out FILE`), so the retimer can be profiled apart from planning.
+
+#include <ompl/util/Console.h>
+#include <chrono>
+#include <iostream>
+#include <limits>
+
+#include "ToolSupport.h"
+#include "ompl_cdr/CommandLine.h"
+#include "ompl_cdr/JsonObject.h"
+#include "ompl_cdr/PlanIO.h"
+#include "ompl_cdr/PlanShortener.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/Retimer.h"
+
+using namespace ompl_cdr;
+
+int main(int argc, char** argv)
+{
+    CommandLine cli(
+        "cdr_retime_bench",
+        "Retimes a plan file along its temporal plan graph and shortens it (as CDRRRT does after "
+        "solving), reporting wall time, pair tests (the retimer's work count), precedences, "
+        "makespans and the validator's verdict. Exit code: 0 valid result, 1 invalid, 2 bad input.");
+    tools::addScenarioOptions(cli);
+    tools::addProblemOptions(cli);
+    cli.addOption("plan", "FILE", "plan file to retime (YAML, as written by cdr_plan)", std::nullopt, true);
+    cli.addOption("seed", "S", "seed of the shortcut draws", "1");
+    cli.addFlag("no-shorten", "retime only (no per-robot shortening)");
+    cli.addFlag("json", "print one JSON object as the last line of stdout");
+    long long seed = 1;
+    ProblemOptions options;
+    try
+    {
+        cli.parse(argc, argv);
+        if (cli.helpRequested())
+        {
+            std::cout << cli.usage();
+            return 0;
+        }
+        tools::checkScenarioOptions(cli);
+        seed = cli.getInt("seed", 1, 4294967295LL);
+        options = tools::readProblemOptions(cli);
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << "cdr_retime_bench: " << e.what() << "\n(see cdr_retime_bench --help)\n";
+        return 2;
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::string scenarioFile = tools::scenarioSource(cli);
+    Plan plan;
+    MultiRobotProblemPtr problem;
+    try
+    {
+        plan = readPlan(cli.get("plan"));
+        problem = ProblemFactory::create(tools::loadScenarioForPlan(cli, plan), options);
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "cdr_retime_bench: " << e.what() << "\n";
+        return 2;
+    }
+    if (plan.robots.size() != problem->robotCount())
+    {
+        std::cerr << "cdr_retime_bench: " << cli.get("plan") << ": " << plan.robots.size()
+                  << " robots, the scenario has " << problem->robotCount() << "\n";
+        return 2;
+    }
+
+    // An unlimited pair-test count that still counts the work.
+    constexpr std::uint64_t kUnlimited = std::numeric_limits<std::uint64_t>::max();
+    TemporalPlanGraph::Options graphOptions;
+    graphOptions.pairTestsLeft = std::make_shared<std::uint64_t>(kUnlimited);
+    const Retimer base = Retimer::forProblem(*problem);
+    const Retimer retimer(base.space(), base.metric(), base.radii(), graphOptions);
+
+    const auto start = std::chrono::steady_clock::now();
+    const std::optional<Plan> retimed = retimer.retime(plan);
+    const double retimeSeconds = tools::secondsSince(start);
+    const std::uint64_t retimeTests = kUnlimited - *graphOptions.pairTestsLeft;
+    Plan result = retimed ? *retimed : plan;
+    double shortenSeconds = 0.0;
+    if (retimed && !cli.flag("no-shorten"))
+    {
+        const auto begin = std::chrono::steady_clock::now();
+        ompl::RNG rng(static_cast<std::uint32_t>(seed));
+        result =
+            PlanShortener(retimer, problem->spaceInformation(), problem->checker(), {}).shorten(result, rng);
+        shortenSeconds = tools::secondsSince(begin);
+    }
+    std::size_t precedences = 0;
+    for (const RobotPlan& r : result.robots)
+        precedences += r.precedences.size();
+    const auto violation = problem->validator().firstViolation(result);
+
+    JsonObject out;
+    out.add("scenario", problem->scenario().name).add("robots", problem->robotCount());
+    out.add("input_makespan_s", plan.makespan).add("retimed", retimed.has_value());
+    out.add("retime_s", retimeSeconds).add("retime_pair_tests", retimeTests);
+    out.add("shorten_s", shortenSeconds).add("pair_tests", kUnlimited - *graphOptions.pairTestsLeft);
+    out.add("makespan_s", result.makespan).add("soc_s", result.sumOfCosts()).add("precedences", precedences);
+    out.add("valid", !violation);
+    if (violation)
+        out.add("violation", violation->describe());
+    if (cli.flag("json"))
+        std::cout << out.str() << "\n";
+    else
+        std::cout << "retime " << retimeSeconds << " s (" << retimeTests << " pair tests), shorten "
+                  << shortenSeconds << " s; makespan " << plan.makespan << " -> " << result.makespan << ", "
+                  << precedences << " precedences, " << (violation ? "INVALID" : "valid") << "\n";
+    return violation ? 1 : 0;
+}
