@@ -4,6 +4,7 @@
 
 #include <ompl/util/Console.h>
 #include <chrono>
+#include <ctime>
 #include <iostream>
 #include <limits>
 
@@ -17,6 +18,17 @@
 
 using namespace ompl_cdr;
 
+namespace
+{
+/// CPU seconds of this thread: on a shared, loaded machine steadier than wall time.
+double threadSeconds()
+{
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
+
 int main(int argc, char** argv)
 {
     CommandLine cli(
@@ -29,6 +41,7 @@ int main(int argc, char** argv)
     cli.addOption("plan", "FILE", "plan file to retime (YAML, as written by cdr_plan)", std::nullopt, true);
     cli.addOption("seed", "S", "seed of the shortcut draws", "1");
     cli.addFlag("no-shorten", "retime only (no per-robot shortening)");
+    cli.addFlag("no-validate", "skip the validator (profiling the retimer alone)");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     long long seed = 1;
     ProblemOptions options;
@@ -78,38 +91,46 @@ int main(int argc, char** argv)
     const Retimer retimer(base.space(), base.metric(), base.radii(), graphOptions);
 
     const auto start = std::chrono::steady_clock::now();
+    const double startCpu = threadSeconds();
     const std::optional<Plan> retimed = retimer.retime(plan);
-    const double retimeSeconds = tools::secondsSince(start);
+    const double retimeSeconds = tools::secondsSince(start), retimeCpu = threadSeconds() - startCpu;
     const std::uint64_t retimeTests = kUnlimited - *graphOptions.pairTestsLeft;
     Plan result = retimed ? *retimed : plan;
-    double shortenSeconds = 0.0;
+    double shortenSeconds = 0.0, shortenCpu = 0.0;
     if (retimed && !cli.flag("no-shorten"))
     {
         const auto begin = std::chrono::steady_clock::now();
+        const double beginCpu = threadSeconds();
         ompl::RNG rng(static_cast<std::uint32_t>(seed));
         result =
             PlanShortener(retimer, problem->spaceInformation(), problem->checker(), {}).shorten(result, rng);
         shortenSeconds = tools::secondsSince(begin);
+        shortenCpu = threadSeconds() - beginCpu;
     }
     std::size_t precedences = 0;
     for (const RobotPlan& r : result.robots)
         precedences += r.precedences.size();
-    const auto violation = problem->validator().firstViolation(result);
+    const bool validate = !cli.flag("no-validate");
+    const auto violation = validate ? problem->validator().firstViolation(result) : std::nullopt;
 
     JsonObject out;
     out.add("scenario", problem->scenario().name).add("robots", problem->robotCount());
     out.add("input_makespan_s", plan.makespan).add("retimed", retimed.has_value());
-    out.add("retime_s", retimeSeconds).add("retime_pair_tests", retimeTests);
-    out.add("shorten_s", shortenSeconds).add("pair_tests", kUnlimited - *graphOptions.pairTestsLeft);
+    out.add("retime_s", retimeSeconds).add("retime_cpu_s", retimeCpu).add("retime_pair_tests", retimeTests);
+    out.add("shorten_s", shortenSeconds)
+        .add("shorten_cpu_s", shortenCpu)
+        .add("pair_tests", kUnlimited - *graphOptions.pairTestsLeft);
     out.add("makespan_s", result.makespan).add("soc_s", result.sumOfCosts()).add("precedences", precedences);
-    out.add("valid", !violation);
+    if (validate)
+        out.add("valid", !violation);
     if (violation)
         out.add("violation", violation->describe());
     if (cli.flag("json"))
         std::cout << out.str() << "\n";
     else
-        std::cout << "retime " << retimeSeconds << " s (" << retimeTests << " pair tests), shorten "
-                  << shortenSeconds << " s; makespan " << plan.makespan << " -> " << result.makespan << ", "
-                  << precedences << " precedences, " << (violation ? "INVALID" : "valid") << "\n";
+        std::cout << "retime " << retimeSeconds << " s (CPU " << retimeCpu << " s, " << retimeTests
+                  << " pair tests), shorten " << shortenSeconds << " s (CPU " << shortenCpu
+                  << " s); makespan " << plan.makespan << " -> " << result.makespan << ", " << precedences
+                  << " precedences, " << (violation ? "INVALID" : "valid") << "\n";
     return violation ? 1 : 0;
 }

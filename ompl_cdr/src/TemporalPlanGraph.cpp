@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
+#include <tuple>
 #include <unordered_map>
 
 namespace ompl_cdr
@@ -89,45 +91,147 @@ struct CellHash
         return static_cast<std::size_t>(k.x * 73856093LL ^ k.y * 19349663LL ^ k.z * 83492791LL);
     }
 };
+
+/// A robot's own straight move (waits left out) with the time span it had in the plan.
+struct Move
+{
+    Pose from, to;
+    double t0, t1;
+};
 }  // namespace
 
-std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, const std::vector<double>& radii,
-                                                          const MakespanMetric& metric,
-                                                          const Options& options)
+/// One graph build. The refinement rounds only need the pairs that moved at the same time in the plan (a
+/// time window per grid cell finds them); the precedences between pairs that did not are searched once, on
+/// the final pieces, and only those no earlier precedence implies are kept (vector clocks), which is what
+/// keeps robots passing the same places many times cheap.
+class TemporalPlanGraph::Builder
 {
-    const std::size_t n = plan.robots.size();
-    if (radii.size() != n || metric.robotCount() != n)
-        throw std::invalid_argument("TemporalPlanGraph: one radius and one speed per robot of the plan");
-    const int dim = plan.dimension;
-    const double maxRadius = n ? *std::max_element(radii.begin(), radii.end()) : 0.0;
-    double maxStep = options.maxStep;
-    if (!(maxStep > 0.0))
-        maxStep = n ? std::max(1e-3, 2.0 * *std::min_element(radii.begin(), radii.end())) : 1.0;
+public:
+    Builder(const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
+            const Options& options);
+    std::optional<TemporalPlanGraph> build();
 
-    // 1. Each robot's moves: its own segments, collinear runs at one velocity merged, waits left out, cut
-    // into pieces of at most maxStep. A piece keeps the time span it had in the plan.
-    auto travel = [&](std::size_t i, const Pose& a, const Pose& b)
+private:
+    /// A piece as the cell lists hold it: what the searches compare, next to each other in memory.
+    struct Entry
     {
-        double d = (b.position - a.position).norm();
-        if (metric.countsRotation(i))
-            d += rotationAngle(a, b, dim) * radii[i];
-        return d;
-    };
-    struct Move
-    {
-        Pose from, to;
         double t0, t1;
+        std::size_t robot, local, piece;
     };
-    std::vector<std::vector<Move>> moves(n);
-    for (std::size_t i = 0; i < n; ++i)
+    /// Pieces whose midpoints fall in one cell of the spatial hash, by start and by end time.
+    struct Cell
     {
-        const auto& w = plan.robots[i].waypoints;
+        std::vector<Entry> byStart, byEnd;
+        double maxSpan{0.0};                  ///< longest time span of a piece in the cell
+        std::vector<std::size_t> neighbours;  ///< the cells around it and itself (indices into cells_)
+    };
+    enum class Outcome
+    {
+        Ordered,  ///< every simultaneous pair ordered, no piece to refine
+        Refine,   ///< some moves cut finer: another round
+        GiveUp    ///< stopped, out of pair tests, or unorderable after the last round
+    };
+
+    double travel(std::size_t robot, const Pose& a, const Pose& b) const;
+    void collectMoves();
+    TemporalPlanGraph cutPieces();
+    void buildGrid(const TemporalPlanGraph& g);
+    CellKey keyOf(const Piece& p) const;
+    template <class Visit>
+    void forNeighbourCells(std::size_t piece, const Visit& visit) const;
+    bool stopped() const { return options_.stop && options_.stop(); }
+    /// Counts one pair test; false once the shared budget is spent.
+    bool spendPairTest() const { return !options_.pairTestsLeft || (*options_.pairTestsLeft)-- != 0; }
+    bool conflict(const Piece& a, const Piece& b) const;
+    Outcome orderSimultaneous(TemporalPlanGraph& g, int round);
+    void orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, std::vector<char>& refine, int round,
+                   bool& unorderable, bool& refinable);
+    bool linkSequential(TemporalPlanGraph& g) const;
+    static void keepLatestPerRobot(TemporalPlanGraph& g);
+
+    const Plan& plan_;
+    const std::vector<double>& radii_;
+    const MakespanMetric& metric_;
+    const Options& options_;
+    const std::size_t n_;
+    const int dim_;
+    double maxRadius_{0.0}, maxStep_{0.0}, finest_{0.0}, cell_{1.0};
+    std::vector<std::vector<Move>> moves_;
+    /// Pieces per move; a move's pieces are cut finer where a pair cannot be ordered or one trails another.
+    std::vector<std::vector<std::size_t>> cuts_;
+    /// Times at which a move is also cut: those of the pieces of other robots it could not be ordered
+    /// with, so that the two move piece by piece in step (a robot tailing another closer than a piece
+    /// length is orderable only so, however fine both are cut).
+    std::vector<std::vector<std::vector<double>>> aligned_;
+    std::vector<std::pair<std::size_t, std::size_t>> origin_;  ///< (robot, move) of every piece
+    std::vector<std::size_t> local_;                           ///< index of every piece in its robot's chain
+    std::vector<Cell> cells_;
+    std::vector<std::size_t> cellOf_;  ///< the cell of every piece
+};
+
+TemporalPlanGraph::Builder::Builder(const Plan& plan, const std::vector<double>& radii,
+                                    const MakespanMetric& metric, const Options& options)
+    : plan_(plan),
+      radii_(radii),
+      metric_(metric),
+      options_(options),
+      n_(plan.robots.size()),
+      dim_(plan.dimension)
+{
+    if (radii.size() != n_ || metric.robotCount() != n_)
+        throw std::invalid_argument("TemporalPlanGraph: one radius and one speed per robot of the plan");
+    maxRadius_ = n_ ? *std::max_element(radii.begin(), radii.end()) : 0.0;
+    maxStep_ = options.maxStep;
+    if (!(maxStep_ > 0.0))
+        maxStep_ = n_ ? std::max(1e-3, 2.0 * *std::min_element(radii.begin(), radii.end())) : 1.0;
+    finest_ = maxStep_ / 8.0;
+}
+
+double TemporalPlanGraph::Builder::travel(std::size_t robot, const Pose& a, const Pose& b) const
+{
+    double d = (b.position - a.position).norm();
+    if (metric_.countsRotation(robot))
+        d += rotationAngle(a, b, dim_) * radii_[robot];
+    return d;
+}
+
+std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
+{
+    collectMoves();
+    // After the refinements, rounds that only align the moves of unorderable pairs.
+    const int lastRound = options_.refinements + kAlignRounds;
+    for (int round = 0; round <= lastRound; ++round)
+    {
+        if (stopped())
+            return std::nullopt;
+        TemporalPlanGraph g = cutPieces();
+        buildGrid(g);
+        const Outcome outcome = orderSimultaneous(g, round);
+        if (outcome == Outcome::GiveUp)
+            return std::nullopt;
+        if (outcome == Outcome::Refine)
+            continue;
+        if (!linkSequential(g))
+            return std::nullopt;
+        keepLatestPerRobot(g);
+        return g;
+    }
+    return std::nullopt;
+}
+
+void TemporalPlanGraph::Builder::collectMoves()
+{
+    // Each robot's own segments, collinear runs at one velocity merged, waits left out.
+    moves_.assign(n_, {});
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        const auto& w = plan_.robots[i].waypoints;
+        auto& list = moves_[i];
         for (std::size_t k = 0; k + 1 < w.size(); ++k)
         {
-            if (metric.robotDuration(i, w[k].pose, w[k + 1].pose) <= kMinDuration)
+            if (metric_.robotDuration(i, w[k].pose, w[k + 1].pose) <= kMinDuration)
                 continue;
-            auto& list = moves[i];
-            if (!list.empty() && list.back().t1 == w[k].time && !metric.countsRotation(i))
+            if (!list.empty() && list.back().t1 == w[k].time && !metric_.countsRotation(i))
             {
                 Move& last = list.back();
                 const Vec3 v0 = (last.to.position - last.from.position) / (last.t1 - last.t0);
@@ -142,180 +246,318 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
             list.push_back({w[k].pose, w[k + 1].pose, w[k].time, w[k + 1].time});
         }
     }
-    // Pieces per move; a move's pieces are cut finer where a pair cannot be ordered or one trails another.
-    std::vector<std::vector<std::size_t>> cuts(n);
-    for (std::size_t i = 0; i < n; ++i)
-        for (const Move& m : moves[i])
-            cuts[i].push_back(std::max<std::size_t>(
-                1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep))));
-    const double finest = maxStep / 8.0;
-    // Times at which a move is also cut: those of the pieces of other robots it could not be ordered with,
-    // so that the two move piece by piece in step (a robot tailing another closer than a piece length is
-    // orderable only so, however fine both are cut).
-    std::vector<std::vector<std::vector<double>>> aligned(n);
-    for (std::size_t i = 0; i < n; ++i)
-        aligned[i].resize(moves[i].size());
-
-    const auto stopped = [&options] { return options.stop && options.stop(); };
-    // After the refinements, rounds that only align the moves of unorderable pairs.
-    const int lastRound = options.refinements + kAlignRounds;
-    for (int round = 0; round <= lastRound; ++round)
+    cuts_.assign(n_, {});
+    aligned_.assign(n_, {});
+    for (std::size_t i = 0; i < n_; ++i)
     {
-        if (stopped())
-            return std::nullopt;
-        TemporalPlanGraph g;
-        g.source_ = plan;
-        g.byRobot_.assign(n, {});
-        std::vector<std::pair<std::size_t, std::size_t>> origin;  // (robot, move) of every piece
-        double step = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
-            for (std::size_t m = 0; m < moves[i].size(); ++m)
-            {
-                const Move& mv = moves[i][m];
-                const std::vector<double> at = cutFractions(cuts[i][m], aligned[i][m], mv.t0, mv.t1);
-                for (std::size_t k = 0; k + 1 < at.size(); ++k)
-                {
-                    const double s0 = at[k], s1 = at[k + 1];
-                    Piece p;
-                    p.robot = i;
-                    p.interval = m;
-                    p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
-                    p.t1 = k + 2 == at.size() ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
-                    p.from = k == 0 ? mv.from : RobotPlan::interpolate(mv.from, mv.to, s0, dim);
-                    p.to = k + 2 == at.size() ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim);
-                    p.duration = metric.robotDuration(i, p.from, p.to);
-                    if (p.duration <= kMinDuration)
-                        continue;
-                    step = std::max(step, (p.to.position - p.from.position).norm());
-                    g.byRobot_[i].push_back(g.pieces_.size());
-                    g.pieces_.push_back(std::move(p));
-                    origin.push_back({i, m});
-                }
-            }
-
-        // 2. Conflicting pairs from a spatial hash of the pieces' midpoints: two sweeps within collision
-        // distance have midpoints within one cell of each other.
-        const double cell = std::max(1e-6, step + 2.0 * maxRadius + options.clearance);
-        std::unordered_map<CellKey, std::vector<std::size_t>, CellHash> grid;
-        auto keyOf = [&](const Piece& p)
-        {
-            const Vec3 c = 0.5 * (p.from.position + p.to.position) / cell;
-            return CellKey{static_cast<long long>(std::floor(c.x())),
-                           static_cast<long long>(std::floor(c.y())),
-                           dim == 3 ? static_cast<long long>(std::floor(c.z())) : 0};
-        };
-        for (std::size_t p = 0; p < g.pieces_.size(); ++p)
-            grid[keyOf(g.pieces_[p])].push_back(p);
-        std::vector<char> refine(g.pieces_.size(), 0);
-        bool unorderable = false, refinable = false;
-        const int zr = dim == 3 ? 1 : 0;
-        for (std::size_t p = 0; p < g.pieces_.size(); ++p)
-        {
-            if (p % 256 == 0 && stopped())
-                return std::nullopt;
-            Piece& a = g.pieces_[p];
-            const CellKey key = keyOf(a);
-            for (long long dx = -1; dx <= 1; ++dx)
-                for (long long dy = -1; dy <= 1; ++dy)
-                    for (long long dz = -zr; dz <= zr; ++dz)
-                    {
-                        const auto it = grid.find({key.x + dx, key.y + dy, key.z + dz});
-                        if (it == grid.end())
-                            continue;
-                        for (std::size_t q : it->second)
-                        {
-                            Piece& b = g.pieces_[q];
-                            if (q <= p || b.robot == a.robot)
-                                continue;
-                            if (options.pairTestsLeft && (*options.pairTestsLeft)-- == 0)
-                                return std::nullopt;
-                            const double reach = radii[a.robot] + radii[b.robot] + options.clearance;
-                            if (segmentDistance(a.from.position, a.to.position, b.from.position,
-                                                b.to.position) >= reach)
-                                continue;
-                            if (a.t1 <= b.t0 + kTimeSlack)
-                            {
-                                b.after.push_back(p);
-                                continue;
-                            }
-                            if (b.t1 <= a.t0 + kTimeSlack)
-                            {
-                                a.after.push_back(q);
-                                continue;
-                            }
-                            // They overlapped in time: one waits where it stands while the other moves.
-                            // (Off the other's bounding disc is enough: the plan itself may pass closer than
-                            // reach, so requiring reach here would leave such pairs unorderable.)
-                            const double contact = radii[a.robot] + radii[b.robot];
-                            auto clear = [&](const Piece& mover, const Pose& stand) {
-                                return pointSegmentDistance(stand.position, mover.from.position,
-                                                            mover.to.position) >= contact;
-                            };
-                            const bool coarse = std::max(travel(a.robot, a.from, a.to),
-                                                         travel(b.robot, b.from, b.to)) > finest;
-                            bool ordered = true;
-                            if (clear(a, b.from) && clear(b, a.to))
-                                b.after.push_back(p);
-                            else if (clear(b, a.from) && clear(a, b.to))
-                                a.after.push_back(q);
-                            else
-                                ordered = false;
-                            unorderable = unorderable || !ordered;
-                            if (!ordered)
-                            {
-                                auto& atA = aligned[origin[p].first][origin[p].second];
-                                auto& atB = aligned[origin[q].first][origin[q].second];
-                                atA.insert(atA.end(), {b.t0, b.t1});
-                                atB.insert(atB.end(), {a.t0, a.t1});
-                            }
-                            // Coarse pieces are cut finer (also ordered ones: a follower may trail by a
-                            // piece); unorderable ones are also cut at each other's times (aligned).
-                            if (coarse || (!ordered && round < options.refinements))
-                            {
-                                refine[p] = refine[q] = 1;
-                                refinable = true;
-                            }
-                        }
-                    }
-        }
-        if (unorderable || (refinable && round < options.refinements))
-        {
-            if (round == lastRound)
-                return std::nullopt;
-            // A move with a piece to refine is cut twice as fine.
-            std::vector<std::vector<char>> finer(n);
-            for (std::size_t i = 0; i < n; ++i)
-                finer[i].assign(moves[i].size(), 0);
-            for (std::size_t p = 0; p < g.pieces_.size(); ++p)
-                if (refine[p])
-                    finer[origin[p].first][origin[p].second] = 1;
-            for (std::size_t i = 0; i < n; ++i)
-                for (std::size_t m = 0; m < moves[i].size(); ++m)
-                    if (finer[i][m] && round < options.refinements)
-                        cuts[i][m] *= 2;
-            continue;
-        }
-
-        // 3. Keep, per piece and other robot, only the latest piece waited for (the robot's own order implies
-        // the earlier ones).
-        for (Piece& p : g.pieces_)
-        {
-            std::sort(p.after.begin(), p.after.end(),
-                      [&](std::size_t x, std::size_t y) {
-                          return g.pieces_[x].robot != g.pieces_[y].robot
-                                     ? g.pieces_[x].robot < g.pieces_[y].robot
-                                     : x > y;
-                      });
-            p.after.erase(std::unique(p.after.begin(), p.after.end(),
-                                      [&](std::size_t x, std::size_t y)
-                                      { return g.pieces_[x].robot == g.pieces_[y].robot; }),
-                          p.after.end());
-            for (std::size_t q : p.after)
-                g.pieces_[q].released = true;
-        }
-        return g;
+        for (const Move& m : moves_[i])
+            cuts_[i].push_back(std::max<std::size_t>(
+                1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep_))));
+        aligned_[i].resize(moves_[i].size());
     }
-    return std::nullopt;
+}
+
+TemporalPlanGraph TemporalPlanGraph::Builder::cutPieces()
+{
+    // Every move cut into its pieces; a piece keeps the time span it had in the plan.
+    TemporalPlanGraph g;
+    g.source_ = plan_;
+    g.byRobot_.assign(n_, {});
+    origin_.clear();
+    local_.clear();
+    double step = 0.0;
+    for (std::size_t i = 0; i < n_; ++i)
+        for (std::size_t m = 0; m < moves_[i].size(); ++m)
+        {
+            const Move& mv = moves_[i][m];
+            const std::vector<double> at = cutFractions(cuts_[i][m], aligned_[i][m], mv.t0, mv.t1);
+            for (std::size_t k = 0; k + 1 < at.size(); ++k)
+            {
+                const double s0 = at[k], s1 = at[k + 1];
+                Piece p;
+                p.robot = i;
+                p.interval = m;
+                p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
+                p.t1 = k + 2 == at.size() ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
+                p.from = k == 0 ? mv.from : RobotPlan::interpolate(mv.from, mv.to, s0, dim_);
+                p.to = k + 2 == at.size() ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim_);
+                p.duration = metric_.robotDuration(i, p.from, p.to);
+                if (p.duration <= kMinDuration)
+                    continue;
+                step = std::max(step, (p.to.position - p.from.position).norm());
+                local_.push_back(g.byRobot_[i].size());
+                g.byRobot_[i].push_back(g.pieces_.size());
+                g.pieces_.push_back(std::move(p));
+                origin_.push_back({i, m});
+            }
+        }
+    // Two sweeps within collision distance have midpoints within one cell of each other.
+    cell_ = std::max(1e-6, step + 2.0 * maxRadius_ + options_.clearance);
+    return g;
+}
+
+CellKey TemporalPlanGraph::Builder::keyOf(const Piece& p) const
+{
+    const Vec3 c = 0.5 * (p.from.position + p.to.position) / cell_;
+    return CellKey{static_cast<long long>(std::floor(c.x())), static_cast<long long>(std::floor(c.y())),
+                   dim_ == 3 ? static_cast<long long>(std::floor(c.z())) : 0};
+}
+
+void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
+{
+    std::unordered_map<CellKey, std::size_t, CellHash> index;
+    cells_.clear();
+    cellOf_.resize(g.pieces_.size());
+    for (std::size_t p = 0; p < g.pieces_.size(); ++p)
+    {
+        const Piece& piece = g.pieces_[p];
+        const auto [it, added] = index.try_emplace(keyOf(piece), cells_.size());
+        if (added)
+            cells_.emplace_back();
+        Cell& c = cells_[it->second];
+        c.byStart.push_back({piece.t0, piece.t1, piece.robot, local_[p], p});
+        c.maxSpan = std::max(c.maxSpan, piece.t1 - piece.t0);
+        cellOf_[p] = it->second;
+    }
+    const long long zr = dim_ == 3 ? 1 : 0;
+    for (const auto& [key, at] : index)
+    {
+        Cell& c = cells_[at];
+        c.byEnd = c.byStart;
+        std::sort(c.byStart.begin(), c.byStart.end(),
+                  [](const Entry& a, const Entry& b)
+                  { return std::tie(a.t0, a.piece) < std::tie(b.t0, b.piece); });
+        std::sort(c.byEnd.begin(), c.byEnd.end(),
+                  [](const Entry& a, const Entry& b)
+                  { return std::tie(a.t1, a.piece) < std::tie(b.t1, b.piece); });
+        for (long long dx = -1; dx <= 1; ++dx)
+            for (long long dy = -1; dy <= 1; ++dy)
+                for (long long dz = -zr; dz <= zr; ++dz)
+                    if (const auto it = index.find({key.x + dx, key.y + dy, key.z + dz}); it != index.end())
+                        c.neighbours.push_back(it->second);
+    }
+}
+
+template <class Visit>
+void TemporalPlanGraph::Builder::forNeighbourCells(std::size_t piece, const Visit& visit) const
+{
+    for (std::size_t c : cells_[cellOf_[piece]].neighbours)
+        visit(cells_[c]);
+}
+
+bool TemporalPlanGraph::Builder::conflict(const Piece& a, const Piece& b) const
+{
+    const double reach = radii_[a.robot] + radii_[b.robot] + options_.clearance;
+    return segmentDistance(a.from.position, a.to.position, b.from.position, b.to.position) < reach;
+}
+
+TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneous(TemporalPlanGraph& g,
+                                                                                  int round)
+{
+    // Pairs of pieces that moved at the same time in the plan and come within collision distance: ordered
+    // so that the one waiting stands clear, or marked for refinement.
+    const auto& pieces = g.pieces_;
+    std::vector<char> refine(pieces.size(), 0);
+    bool unorderable = false, refinable = false, spent = false;
+    for (std::size_t p = 0; p < pieces.size() && !spent; ++p)
+    {
+        if (p % 256 == 0 && stopped())
+            return Outcome::GiveUp;
+        const Piece& a = pieces[p];
+        forNeighbourCells(p,
+                          [&](const Cell& c)
+                          {
+                              // The pieces of the cell that started before a ends and ended after a starts.
+                              auto it = std::lower_bound(c.byStart.begin(), c.byStart.end(),
+                                                         a.t0 - c.maxSpan - kTimeSlack,
+                                                         [](const Entry& e, double t) { return e.t0 < t; });
+                              for (; it != c.byStart.end() && it->t0 < a.t1 && !spent; ++it)
+                              {
+                                  const std::size_t q = it->piece;
+                                  if (q <= p || it->robot == a.robot || a.t1 <= it->t0 + kTimeSlack ||
+                                      it->t1 <= a.t0 + kTimeSlack)
+                                      continue;
+                                  if (!spendPairTest())
+                                      spent = true;
+                                  else if (conflict(a, pieces[q]))
+                                      orderPair(g, p, q, refine, round, unorderable, refinable);
+                              }
+                          });
+    }
+    if (spent)
+        return Outcome::GiveUp;
+    if (!unorderable && !(refinable && round < options_.refinements))
+        return Outcome::Ordered;
+    if (round == options_.refinements + kAlignRounds)
+        return Outcome::GiveUp;
+    // A move with a piece to refine is cut twice as fine.
+    if (round < options_.refinements)
+    {
+        std::vector<std::vector<char>> finer(n_);
+        for (std::size_t i = 0; i < n_; ++i)
+            finer[i].assign(moves_[i].size(), 0);
+        for (std::size_t p = 0; p < pieces.size(); ++p)
+            if (refine[p])
+                finer[origin_[p].first][origin_[p].second] = 1;
+        for (std::size_t i = 0; i < n_; ++i)
+            for (std::size_t m = 0; m < moves_[i].size(); ++m)
+                if (finer[i][m])
+                    cuts_[i][m] *= 2;
+    }
+    return Outcome::Refine;
+}
+
+void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q,
+                                           std::vector<char>& refine, int round, bool& unorderable,
+                                           bool& refinable)
+{
+    // They overlapped in time: one waits where it stands while the other moves. (Off the other's bounding
+    // disc is enough: the plan itself may pass closer than reach, so requiring reach here would leave such
+    // pairs unorderable.)
+    Piece& a = g.pieces_[p];
+    Piece& b = g.pieces_[q];
+    const double contact = radii_[a.robot] + radii_[b.robot];
+    auto clear = [&](const Piece& mover, const Pose& stand)
+    { return pointSegmentDistance(stand.position, mover.from.position, mover.to.position) >= contact; };
+    const bool coarse = std::max(travel(a.robot, a.from, a.to), travel(b.robot, b.from, b.to)) > finest_;
+    bool ordered = true;
+    if (clear(a, b.from) && clear(b, a.to))
+        b.after.push_back(p);
+    else if (clear(b, a.from) && clear(a, b.to))
+        a.after.push_back(q);
+    else
+        ordered = false;
+    if (!ordered)
+    {
+        unorderable = true;
+        auto& atA = aligned_[origin_[p].first][origin_[p].second];
+        auto& atB = aligned_[origin_[q].first][origin_[q].second];
+        atA.insert(atA.end(), {b.t0, b.t1});
+        atB.insert(atB.end(), {a.t0, a.t1});
+    }
+    // Coarse pieces are cut finer (also ordered ones: a follower may trail by a piece); unorderable ones are
+    // also cut at each other's times (aligned).
+    if (coarse || (!ordered && round < options_.refinements))
+    {
+        refine[p] = refine[q] = 1;
+        refinable = true;
+    }
+}
+
+bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
+{
+    // Pairs that came within collision distance at different times: the later one waits for the earlier.
+    // Pieces are visited in the plan's time order, each with a vector clock: per robot, the last piece of
+    // that robot known to end before it starts (through its own chain and the precedences so far). An
+    // earlier conflicting piece of a robot the clock already covers needs no precedence and no test; of the
+    // others, only the latest per robot, latest first (their clocks cover the rest). The schedule is the
+    // same as with every conflicting pair linked, with a small fraction of the precedences.
+    auto& pieces = g.pieces_;
+    const std::size_t count = pieces.size();
+    std::vector<std::size_t> order(count);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&pieces](std::size_t a, std::size_t b)
+              { return std::tie(pieces[a].t0, pieces[a].t1, a) < std::tie(pieces[b].t0, pieces[b].t1, b); });
+    // Clocks of all pieces are kept while they fit in options_.clockEntries; else each piece only knows the
+    // precedences found for it.
+    const bool keepClocks = count * n_ <= options_.clockEntries;
+    std::vector<int> clocks(keepClocks ? count * n_ : 0);
+    std::vector<char> visited(count, 0);
+    std::vector<int> clock(n_), found(n_, -1);
+    std::vector<std::size_t> latest;  // robots with a conflicting piece not covered by the clock
+    auto absorb = [&](std::size_t q)
+    {
+        if (keepClocks && visited[q])
+            for (std::size_t k = 0; k < n_; ++k)
+                clock[k] = std::max(clock[k], clocks[q * n_ + k]);
+        int& own = clock[pieces[q].robot];
+        own = std::max(own, static_cast<int>(local_[q]));
+    };
+    for (std::size_t step = 0; step < count; ++step)
+    {
+        if (step % 256 == 0 && stopped())
+            return false;
+        const std::size_t b = order[step];
+        Piece& piece = pieces[b];
+        std::fill(clock.begin(), clock.end(), -1);
+        if (local_[b] > 0)
+            absorb(g.byRobot_[piece.robot][local_[b] - 1]);
+        for (std::size_t q : piece.after)  // the simultaneous pairs' precedences
+            absorb(q);
+        bool spent = false;
+        forNeighbourCells(b,
+                          [&](const Cell& c)
+                          {
+                              auto it =
+                                  std::upper_bound(c.byEnd.begin(), c.byEnd.end(), piece.t0 + kTimeSlack,
+                                                   [](double t, const Entry& e) { return t < e.t1; });
+                              while (it != c.byEnd.begin() && !spent)
+                              {
+                                  const Entry& e = *--it;
+                                  const std::size_t robot = e.robot;
+                                  const int at = static_cast<int>(e.local);
+                                  if (robot == piece.robot || at <= clock[robot] || at <= found[robot])
+                                      continue;
+                                  if (!spendPairTest())
+                                      spent = true;
+                                  else if (conflict(piece, pieces[e.piece]))
+                                  {
+                                      if (found[robot] < 0)
+                                          latest.push_back(robot);
+                                      found[robot] = at;
+                                  }
+                              }
+                          });
+        if (spent)
+            return false;
+        const auto pieceOf = [&](std::size_t robot) { return g.byRobot_[robot][found[robot]]; };
+        std::sort(latest.begin(), latest.end(),
+                  [&](std::size_t x, std::size_t y)
+                  { return std::tie(pieces[pieceOf(y)].t1, y) < std::tie(pieces[pieceOf(x)].t1, x); });
+        for (std::size_t robot : latest)
+        {
+            if (found[robot] > clock[robot])
+            {
+                piece.after.push_back(pieceOf(robot));
+                absorb(pieceOf(robot));
+            }
+            found[robot] = -1;
+        }
+        latest.clear();
+        if (keepClocks)
+            std::copy(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
+        visited[b] = 1;
+    }
+    return true;
+}
+
+void TemporalPlanGraph::Builder::keepLatestPerRobot(TemporalPlanGraph& g)
+{
+    // Per piece and other robot, only the latest piece waited for (the robot's own order implies the
+    // earlier ones).
+    for (Piece& p : g.pieces_)
+    {
+        std::sort(p.after.begin(), p.after.end(),
+                  [&](std::size_t x, std::size_t y) {
+                      return g.pieces_[x].robot != g.pieces_[y].robot
+                                 ? g.pieces_[x].robot < g.pieces_[y].robot
+                                 : x > y;
+                  });
+        p.after.erase(std::unique(p.after.begin(), p.after.end(),
+                                  [&](std::size_t x, std::size_t y)
+                                  { return g.pieces_[x].robot == g.pieces_[y].robot; }),
+                      p.after.end());
+        for (std::size_t q : p.after)
+            g.pieces_[q].released = true;
+    }
+}
+
+std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, const std::vector<double>& radii,
+                                                          const MakespanMetric& metric,
+                                                          const Options& options)
+{
+    return Builder(plan, radii, metric, options).build();
 }
 
 std::size_t TemporalPlanGraph::edgeCount() const

@@ -208,3 +208,37 @@ TEST(Retime, PrecedencesRoundTripThroughThePlanFile)
     range.replace(comma + 2, end - comma - 2, "99");
     EXPECT_THROW(parsePlan(range, "x.yaml"), PlanError);
 }
+
+TEST(Retime, ImpliedPrecedencesLeftOutKeepTheScheduleAndTheSafety)
+{
+    // On the track every robot passes where those ahead of it passed: most conflicting pairs are ordered
+    // through the robots in between. Leaving those precedences out must not change the schedule, and the
+    // plan must stay safe under delays that respect the precedences kept.
+    if (!std::filesystem::exists(scenarioFile("track")))
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem = ProblemFactory::fromFile(scenarioFile("track"), 10);
+    auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
+    planner->params().setParam("retime", "0");
+    problem->setup()->setPlanner(planner);
+    ASSERT_EQ(problem->setup()->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const Plan lockstep = problem->makePlan(problem->setup()->getSolutionPath());
+    const Retimer base = Retimer::forProblem(*problem);
+    TemporalPlanGraph::Options everyPair;
+    everyPair.clockEntries = 0;
+    const auto full = Retimer(base.space(), base.metric(), base.radii(), everyPair).retime(lockstep);
+    const auto pruned = base.retime(lockstep);
+    ASSERT_TRUE(full && pruned);
+    ASSERT_EQ(full->robots.size(), pruned->robots.size());
+    std::size_t fullCount = 0, prunedCount = 0;
+    for (std::size_t i = 0; i < full->robots.size(); ++i)
+    {
+        EXPECT_NEAR(full->arrivalTime(i), pruned->arrivalTime(i), 1e-9) << "robot " << i;
+        fullCount += full->robots[i].precedences.size();
+        prunedCount += pruned->robots[i].precedences.size();
+    }
+    EXPECT_LT(prunedCount, fullCount) << prunedCount << " of " << fullCount;
+    EXPECT_TRUE(problem->validator().isValid(*pruned));
+    EXPECT_EQ(failedReplays(problem->validator(), *pruned, true, 30, pruned->makespan / 10), 0);
+    EXPECT_GT(failedReplays(problem->validator(), *pruned, false, 30, pruned->makespan / 10), 0);
+}

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -38,6 +39,10 @@ public:
         /// teams on long plans make slow; counting tests instead of seconds keeps a seed's result
         /// independent of the machine's load. Null: unlimited.
         std::shared_ptr<std::uint64_t> pairTestsLeft;
+        /// Vector-clock entries (pieces x robots) a build may keep: with them, a precedence that earlier
+        /// ones already imply is neither searched nor kept (same schedule, far fewer precedences and pair
+        /// tests when robots pass the same places many times). 0: every conflicting pair is linked.
+        std::size_t clockEntries{std::size_t{1} << 24};
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
@@ -58,6 +63,7 @@ public:
     std::size_t edgeCount() const;
 
 private:
+    class Builder;
     struct Piece
     {
         std::size_t robot{0};
