@@ -118,10 +118,16 @@ private:
         double t0, t1;
         std::size_t robot, local, piece;
     };
-    /// Pieces whose midpoints fall in one cell of the spatial hash, by start and by end time.
+    /// The pieces of one robot in a cell: [begin, end) of Cell::byRobot.
+    struct Run
+    {
+        std::size_t robot, begin, end;
+    };
+    /// Pieces whose midpoints fall in one cell of the spatial hash, by start time, and by robot and end time.
     struct Cell
     {
-        std::vector<Entry> byStart, byEnd;
+        std::vector<Entry> byStart, byRobot;
+        std::vector<Run> runs;
         double maxSpan{0.0};                  ///< longest time span of a piece in the cell
         std::vector<std::size_t> neighbours;  ///< the cells around it and itself (indices into cells_)
     };
@@ -147,6 +153,10 @@ private:
     void orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, std::vector<char>& refine, int round,
                    bool& unorderable, bool& refinable);
     bool linkSequential(TemporalPlanGraph& g) const;
+    /// Of every robot whose pieces near b's ended before b started, the latest one conflicting with b that
+    /// \a clock does not cover, in \a found (and the robot in \a latest); false once out of pair tests.
+    bool findLatestConflicts(const TemporalPlanGraph& g, std::size_t b, const std::vector<int>& clock,
+                             std::vector<int>& found, std::vector<std::size_t>& latest) const;
     static void keepLatestPerRobot(TemporalPlanGraph& g);
 
     const Plan& plan_;
@@ -323,13 +333,19 @@ void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
     for (const auto& [key, at] : index)
     {
         Cell& c = cells_[at];
-        c.byEnd = c.byStart;
+        c.byRobot = c.byStart;
         std::sort(c.byStart.begin(), c.byStart.end(),
                   [](const Entry& a, const Entry& b)
                   { return std::tie(a.t0, a.piece) < std::tie(b.t0, b.piece); });
-        std::sort(c.byEnd.begin(), c.byEnd.end(),
+        // A robot's pieces are numbered in its time order.
+        std::sort(c.byRobot.begin(), c.byRobot.end(),
                   [](const Entry& a, const Entry& b)
-                  { return std::tie(a.t1, a.piece) < std::tie(b.t1, b.piece); });
+                  { return std::tie(a.robot, a.local) < std::tie(b.robot, b.local); });
+        for (std::size_t k = 0; k < c.byRobot.size(); ++k)
+            if (k == 0 || c.byRobot[k].robot != c.byRobot[k - 1].robot)
+                c.runs.push_back({c.byRobot[k].robot, k, k + 1});
+            else
+                c.runs.back().end = k + 1;
         for (long long dx = -1; dx <= 1; ++dx)
             for (long long dy = -1; dy <= 1; ++dy)
                 for (long long dz = -zr; dz <= zr; ++dz)
@@ -485,31 +501,7 @@ bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
             absorb(g.byRobot_[piece.robot][local_[b] - 1]);
         for (std::size_t q : piece.after)  // the simultaneous pairs' precedences
             absorb(q);
-        bool spent = false;
-        forNeighbourCells(b,
-                          [&](const Cell& c)
-                          {
-                              auto it =
-                                  std::upper_bound(c.byEnd.begin(), c.byEnd.end(), piece.t0 + kTimeSlack,
-                                                   [](double t, const Entry& e) { return t < e.t1; });
-                              while (it != c.byEnd.begin() && !spent)
-                              {
-                                  const Entry& e = *--it;
-                                  const std::size_t robot = e.robot;
-                                  const int at = static_cast<int>(e.local);
-                                  if (robot == piece.robot || at <= clock[robot] || at <= found[robot])
-                                      continue;
-                                  if (!spendPairTest())
-                                      spent = true;
-                                  else if (conflict(piece, pieces[e.piece]))
-                                  {
-                                      if (found[robot] < 0)
-                                          latest.push_back(robot);
-                                      found[robot] = at;
-                                  }
-                              }
-                          });
-        if (spent)
+        if (!findLatestConflicts(g, b, clock, found, latest))
             return false;
         const auto pieceOf = [&](std::size_t robot) { return g.byRobot_[robot][found[robot]]; };
         std::sort(latest.begin(), latest.end(),
@@ -528,6 +520,47 @@ bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
         if (keepClocks)
             std::copy(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
         visited[b] = 1;
+    }
+    return true;
+}
+
+bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g, std::size_t b,
+                                                     const std::vector<int>& clock, std::vector<int>& found,
+                                                     std::vector<std::size_t>& latest) const
+{
+    // Per other robot, its pieces in the cells around b that ended before b started and that b's clock does
+    // not cover, latest first, up to the first that conflicts with b.
+    const Piece& piece = g.pieces_[b];
+    const double limit = piece.t0 + kTimeSlack;
+    for (std::size_t at : cells_[cellOf_[b]].neighbours)
+    {
+        const Cell& c = cells_[at];
+        for (const Run& run : c.runs)
+        {
+            const std::size_t robot = run.robot;
+            const int floor = std::max(clock[robot], found[robot]);
+            if (robot == piece.robot || static_cast<int>(c.byRobot[run.end - 1].local) <= floor ||
+                c.byRobot[run.begin].t1 > limit)
+                continue;
+            auto k = static_cast<std::size_t>(
+                std::upper_bound(c.byRobot.begin() + static_cast<std::ptrdiff_t>(run.begin),
+                                 c.byRobot.begin() + static_cast<std::ptrdiff_t>(run.end), limit,
+                                 [](double t, const Entry& e) { return t < e.t1; }) -
+                c.byRobot.begin());
+            for (; k > run.begin && static_cast<int>(c.byRobot[k - 1].local) > floor; --k)
+            {
+                const Entry& e = c.byRobot[k - 1];
+                if (!spendPairTest())
+                    return false;
+                if (conflict(piece, g.pieces_[e.piece]))
+                {
+                    if (found[robot] < 0)
+                        latest.push_back(robot);
+                    found[robot] = static_cast<int>(e.local);
+                    break;
+                }
+            }
+        }
     }
     return true;
 }
