@@ -32,10 +32,10 @@ void appendInnerTimes(const RobotPlan& r, double t0, double t1, std::vector<doub
 }
 
 /// The box around \a r's positions over [t0, t1].
-Eigen::AlignedBox3d sweptBox(const RobotPlan& r, double t0, double t1, int dimension)
+Eigen::AlignedBox3d sweptBox(const RobotPlan& r, double t0, double t1)
 {
-    Eigen::AlignedBox3d box(r.poseAt(t0, dimension).position);
-    box.extend(r.poseAt(t1, dimension).position);
+    Eigen::AlignedBox3d box(r.positionAt(t0));
+    box.extend(r.positionAt(t1));
     for (std::size_t k = firstAfter(r.waypoints, t0); k < r.waypoints.size() && r.waypoints[k].time < t1; ++k)
         box.extend(r.waypoints[k].pose.position);
     return box;
@@ -180,22 +180,20 @@ bool PlanShortener::windowFree(const Plan& plan, std::size_t robot, const RobotP
 bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const RobotPlan& candidate,
                                     double t0, double t1) const
 {
-    const int dim = plan.dimension;
     std::vector<double> own{t0, t1};
     appendInnerTimes(candidate, t0, t1, own);
     own = sortedUnique(own);
     for (std::size_t k = 0; k + 1 < own.size(); ++k)
-        if (!checker_->sweptFree(robot, candidate.poseAt(own[k], dim).position,
-                                 candidate.poseAt(own[k + 1], dim).position))
+        if (!checker_->sweptFree(robot, candidate.positionAt(own[k]), candidate.positionAt(own[k + 1])))
             return false;
-    const Eigen::AlignedBox3d mine = sweptBox(candidate, t0, t1, dim);
+    const Eigen::AlignedBox3d mine = sweptBox(candidate, t0, t1);
     for (std::size_t j = 0; j < plan.robots.size(); ++j)
     {
         if (j == robot)
             continue;
         const RobotPlan& other = plan.robots[j];
         const double reach = checker_->boundingRadius(robot) + checker_->boundingRadius(j);
-        Eigen::AlignedBox3d theirs = sweptBox(other, t0, t1, dim);
+        Eigen::AlignedBox3d theirs = sweptBox(other, t0, t1);
         theirs.min().array() -= reach;
         theirs.max().array() += reach;
         if (!theirs.intersects(mine))
@@ -205,10 +203,9 @@ bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const R
         times = sortedUnique(std::move(times));
         // Between consecutive event times both move linearly: the closest approach is exact.
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
-            if (!checker_->sweptPairFree(robot, candidate.poseAt(times[k], dim).position,
-                                         candidate.poseAt(times[k + 1], dim).position, j,
-                                         other.poseAt(times[k], dim).position,
-                                         other.poseAt(times[k + 1], dim).position))
+            if (!checker_->sweptPairFree(robot, candidate.positionAt(times[k]),
+                                         candidate.positionAt(times[k + 1]), j, other.positionAt(times[k]),
+                                         other.positionAt(times[k + 1])))
                 return false;
     }
     return true;

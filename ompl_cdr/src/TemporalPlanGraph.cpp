@@ -143,15 +143,22 @@ private:
     TemporalPlanGraph cutPieces();
     void buildGrid(const TemporalPlanGraph& g);
     CellKey keyOf(const Piece& p) const;
-    template <class Visit>
-    void forNeighbourCells(std::size_t piece, const Visit& visit) const;
     bool stopped() const { return options_.stop && options_.stop(); }
     /// Counts one pair test; false once the shared budget is spent.
     bool spendPairTest() const { return !options_.pairTestsLeft || (*options_.pairTestsLeft)-- != 0; }
     bool conflict(const Piece& a, const Piece& b) const;
     Outcome orderSimultaneous(TemporalPlanGraph& g, int round);
-    void orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, std::vector<char>& refine, int round,
-                   bool& unorderable, bool& refinable);
+    /// What one round's simultaneous pairs ask for.
+    struct Refinement
+    {
+        std::vector<char> refine;  ///< per piece: its move is cut finer
+        int round{0};
+        bool unorderable{false}, refinable{false};
+    };
+    /// Orders the simultaneous conflicting pairs between the pieces of \a home and \a other; false once
+    /// out of pair tests.
+    bool orderCellPairs(TemporalPlanGraph& g, const Cell& home, const Cell& other, Refinement& r);
+    void orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r);
     bool linkSequential(TemporalPlanGraph& g) const;
     /// Of every robot whose pieces near b's ended before b started, the latest one conflicting with b that
     /// \a clock does not cover, in \a found (and the robot in \a latest); false once out of pair tests.
@@ -224,6 +231,7 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
         if (!linkSequential(g))
             return std::nullopt;
         keepLatestPerRobot(g);
+        g.source_ = plan_;
         return g;
     }
     return std::nullopt;
@@ -271,7 +279,6 @@ TemporalPlanGraph TemporalPlanGraph::Builder::cutPieces()
 {
     // Every move cut into its pieces; a piece keeps the time span it had in the plan.
     TemporalPlanGraph g;
-    g.source_ = plan_;
     g.byRobot_.assign(n_, {});
     origin_.clear();
     local_.clear();
@@ -354,13 +361,6 @@ void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
     }
 }
 
-template <class Visit>
-void TemporalPlanGraph::Builder::forNeighbourCells(std::size_t piece, const Visit& visit) const
-{
-    for (std::size_t c : cells_[cellOf_[piece]].neighbours)
-        visit(cells_[c]);
-}
-
 bool TemporalPlanGraph::Builder::conflict(const Piece& a, const Piece& b) const
 {
     const double reach = radii_[a.robot] + radii_[b.robot] + options_.clearance;
@@ -373,36 +373,21 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     // Pairs of pieces that moved at the same time in the plan and come within collision distance: ordered
     // so that the one waiting stands clear, or marked for refinement.
     const auto& pieces = g.pieces_;
-    std::vector<char> refine(pieces.size(), 0);
-    bool unorderable = false, refinable = false, spent = false;
-    for (std::size_t p = 0; p < pieces.size() && !spent; ++p)
+    Refinement r;
+    r.refine.assign(pieces.size(), 0);
+    r.round = round;
+    bool spent = false;
+    for (std::size_t home = 0; home < cells_.size() && !spent; ++home)
     {
-        if (p % 256 == 0 && stopped())
+        if (stopped())
             return Outcome::GiveUp;
-        const Piece& a = pieces[p];
-        forNeighbourCells(p,
-                          [&](const Cell& c)
-                          {
-                              // The pieces of the cell that started before a ends and ended after a starts.
-                              auto it = std::lower_bound(c.byStart.begin(), c.byStart.end(),
-                                                         a.t0 - c.maxSpan - kTimeSlack,
-                                                         [](const Entry& e, double t) { return e.t0 < t; });
-                              for (; it != c.byStart.end() && it->t0 < a.t1 && !spent; ++it)
-                              {
-                                  const std::size_t q = it->piece;
-                                  if (q <= p || it->robot == a.robot || a.t1 <= it->t0 + kTimeSlack ||
-                                      it->t1 <= a.t0 + kTimeSlack)
-                                      continue;
-                                  if (!spendPairTest())
-                                      spent = true;
-                                  else if (conflict(a, pieces[q]))
-                                      orderPair(g, p, q, refine, round, unorderable, refinable);
-                              }
-                          });
+        for (std::size_t at : cells_[home].neighbours)
+            if (!spent)
+                spent = !orderCellPairs(g, cells_[home], cells_[at], r);
     }
     if (spent)
         return Outcome::GiveUp;
-    if (!unorderable && !(refinable && round < options_.refinements))
+    if (!r.unorderable && !(r.refinable && round < options_.refinements))
         return Outcome::Ordered;
     if (round == options_.refinements + kAlignRounds)
         return Outcome::GiveUp;
@@ -413,7 +398,7 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
         for (std::size_t i = 0; i < n_; ++i)
             finer[i].assign(moves_[i].size(), 0);
         for (std::size_t p = 0; p < pieces.size(); ++p)
-            if (refine[p])
+            if (r.refine[p])
                 finer[origin_[p].first][origin_[p].second] = 1;
         for (std::size_t i = 0; i < n_; ++i)
             for (std::size_t m = 0; m < moves_[i].size(); ++m)
@@ -423,9 +408,32 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     return Outcome::Refine;
 }
 
-void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q,
-                                           std::vector<char>& refine, int round, bool& unorderable,
-                                           bool& refinable)
+bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell& home, const Cell& other,
+                                                Refinement& r)
+{
+    // A sweep over both cells in start-time order: the pieces of \a other that started before a home piece
+    // ends and ended after it starts. Each pair once (from its lower piece index).
+    std::size_t first = 0;
+    for (const Entry& a : home.byStart)
+    {
+        while (first < other.byStart.size() && other.byStart[first].t0 < a.t0 - other.maxSpan - kTimeSlack)
+            ++first;
+        for (std::size_t k = first; k < other.byStart.size() && other.byStart[k].t0 < a.t1; ++k)
+        {
+            const Entry& b = other.byStart[k];
+            if (b.piece <= a.piece || b.robot == a.robot || a.t1 <= b.t0 + kTimeSlack ||
+                b.t1 <= a.t0 + kTimeSlack)
+                continue;
+            if (!spendPairTest())
+                return false;
+            if (conflict(g.pieces_[a.piece], g.pieces_[b.piece]))
+                orderPair(g, a.piece, b.piece, r);
+        }
+    }
+    return true;
+}
+
+void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r)
 {
     // They overlapped in time: one waits where it stands while the other moves. (Off the other's bounding
     // disc is enough: the plan itself may pass closer than reach, so requiring reach here would leave such
@@ -445,7 +453,7 @@ void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, 
         ordered = false;
     if (!ordered)
     {
-        unorderable = true;
+        r.unorderable = true;
         auto& atA = aligned_[origin_[p].first][origin_[p].second];
         auto& atB = aligned_[origin_[q].first][origin_[q].second];
         atA.insert(atA.end(), {b.t0, b.t1});
@@ -453,10 +461,10 @@ void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, 
     }
     // Coarse pieces are cut finer (also ordered ones: a follower may trail by a piece); unorderable ones are
     // also cut at each other's times (aligned).
-    if (coarse || (!ordered && round < options_.refinements))
+    if (coarse || (!ordered && r.round < options_.refinements))
     {
-        refine[p] = refine[q] = 1;
-        refinable = true;
+        r.refine[p] = r.refine[q] = 1;
+        r.refinable = true;
     }
 }
 
