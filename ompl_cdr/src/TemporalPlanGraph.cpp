@@ -421,11 +421,11 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
         for (std::size_t k = first; k < other.byStart.size() && other.byStart[k].t0 < a.t1; ++k)
         {
             const Entry& b = other.byStart[k];
+            if (!spendPairTest())
+                return false;
             if (b.piece <= a.piece || b.robot == a.robot || a.t1 <= b.t0 + kTimeSlack ||
                 b.t1 <= a.t0 + kTimeSlack)
                 continue;
-            if (!spendPairTest())
-                return false;
             if (conflict(g.pieces_[a.piece], g.pieces_[b.piece]))
                 orderPair(g, a.piece, b.piece, r);
         }
@@ -545,6 +545,8 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
         const Cell& c = cells_[at];
         for (const Run& run : c.runs)
         {
+            if (!spendPairTest())
+                return false;
             const std::size_t robot = run.robot;
             const int floor = std::max(clock[robot], found[robot]);
             if (robot == piece.robot || static_cast<int>(c.byRobot[run.end - 1].local) <= floor ||

@@ -31,10 +31,11 @@ public:
     /// \brief The retimer of \a problem's robots (bounding radii of its collision checker).
     static Retimer forProblem(const MultiRobotProblem& problem);
 
-    /// \brief Pair tests one retimer (and its copies) may spend in all its graph builds: the pair search
-    /// grows with how often robots pass the same places (track N = 256 needs over a minute), so large teams
-    /// keep their lockstep plan. A count, not seconds, so that the same seed gives the same plan on a busy
-    /// machine.
+    /// \brief Pair tests one retimer (and its copies) may spend in all its graph builds
+    /// (TemporalPlanGraph::Options::pairTestsLeft: every candidate pair or robot run examined): bounds the
+    /// retiming and the shortening rounds of large teams on long plans (track N = 100: the first graph
+    /// about 9e6, each shortening round about as much), which then keep the best plan so far. A count, not
+    /// seconds, so that the same seed gives the same plan on a busy machine.
     static constexpr std::uint64_t kPairTestBudget = 30'000'000;
     /// \brief Retiming gives up (retime() returns nothing) once \a stop returns true (e.g. at a time
     /// limit) or the retimer's kPairTestBudget is spent.

@@ -34,10 +34,11 @@ public:
         double clearance{1e-4};  ///< metres added to the collision distance (covers the planner's margin)
         /// When it returns true the build gives up (nothing), e.g. at the planner's time limit.
         std::function<bool()> stop;
-        /// Pair tests left for this and every build sharing the pointer; the build gives up (nothing) when
-        /// they run out. The pair search grows with how often robots pass the same places, which large
-        /// teams on long plans make slow; counting tests instead of seconds keeps a seed's result
-        /// independent of the machine's load. Null: unlimited.
+        /// Pair tests left for this and every build sharing the pointer (one per candidate pair of pieces
+        /// examined, and per robot run of a cell the sequential search looks at, whether or not its
+        /// distance is computed): the build gives up (nothing) when they run out. The work grows with how
+        /// often robots pass the same places, which large teams on long plans make slow; counting it
+        /// instead of seconds keeps a seed's result independent of the machine's load. Null: unlimited.
         std::shared_ptr<std::uint64_t> pairTestsLeft;
         /// Vector-clock entries (pieces x robots) a build may keep: with them, a precedence that earlier
         /// ones already imply is neither searched nor kept (same schedule, far fewer precedences and pair
