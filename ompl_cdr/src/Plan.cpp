@@ -46,22 +46,6 @@ Pose RobotPlan::interpolate(const Pose& a, const Pose& b, double s, int dimensio
     return p;
 }
 
-Eigen::Vector3d RobotPlan::positionAt(double t) const
-{
-    const auto& w = waypoints;
-    const auto up =
-        std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.time; });
-    if (up == w.begin())
-        return w.front().pose.position;
-    if (up == w.end())
-        return w.back().pose.position;
-    const Waypoint& a = *(up - 1);
-    const Waypoint& b = *up;
-    const double span = b.time - a.time;
-    const double s = span > 0.0 ? (t - a.time) / span : 1.0;
-    return a.pose.position + s * (b.pose.position - a.pose.position);
-}
-
 Pose RobotPlan::poseAt(double t, int dimension) const
 {
     const auto& w = waypoints;

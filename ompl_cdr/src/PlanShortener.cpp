@@ -31,11 +31,27 @@ void appendInnerTimes(const RobotPlan& r, double t0, double t1, std::vector<doub
         times.push_back(r.waypoints[k].time);
 }
 
+/// The position of \a r at time \a t (RobotPlan::poseAt without the orientation, which costs more).
+Eigen::Vector3d positionAt(const RobotPlan& r, double t)
+{
+    const auto& w = r.waypoints;
+    const auto up =
+        std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.time; });
+    if (up == w.begin())
+        return w.front().pose.position;
+    if (up == w.end())
+        return w.back().pose.position;
+    const Waypoint& a = *(up - 1);
+    const Waypoint& b = *up;
+    const double span = b.time - a.time;
+    return a.pose.position + (span > 0.0 ? (t - a.time) / span : 1.0) * (b.pose.position - a.pose.position);
+}
+
 /// The box around \a r's positions over [t0, t1].
 Eigen::AlignedBox3d sweptBox(const RobotPlan& r, double t0, double t1)
 {
-    Eigen::AlignedBox3d box(r.positionAt(t0));
-    box.extend(r.positionAt(t1));
+    Eigen::AlignedBox3d box(positionAt(r, t0));
+    box.extend(positionAt(r, t1));
     for (std::size_t k = firstAfter(r.waypoints, t0); k < r.waypoints.size() && r.waypoints[k].time < t1; ++k)
         box.extend(r.waypoints[k].pose.position);
     return box;
@@ -184,7 +200,7 @@ bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const R
     appendInnerTimes(candidate, t0, t1, own);
     own = sortedUnique(own);
     for (std::size_t k = 0; k + 1 < own.size(); ++k)
-        if (!checker_->sweptFree(robot, candidate.positionAt(own[k]), candidate.positionAt(own[k + 1])))
+        if (!checker_->sweptFree(robot, positionAt(candidate, own[k]), positionAt(candidate, own[k + 1])))
             return false;
     const Eigen::AlignedBox3d mine = sweptBox(candidate, t0, t1);
     for (std::size_t j = 0; j < plan.robots.size(); ++j)
@@ -203,9 +219,9 @@ bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const R
         times = sortedUnique(std::move(times));
         // Between consecutive event times both move linearly: the closest approach is exact.
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
-            if (!checker_->sweptPairFree(robot, candidate.positionAt(times[k]),
-                                         candidate.positionAt(times[k + 1]), j, other.positionAt(times[k]),
-                                         other.positionAt(times[k + 1])))
+            if (!checker_->sweptPairFree(robot, positionAt(candidate, times[k]),
+                                         positionAt(candidate, times[k + 1]), j, positionAt(other, times[k]),
+                                         positionAt(other, times[k + 1])))
                 return false;
     }
     return true;

@@ -42,8 +42,6 @@ struct RobotPlan
 
     /// \brief The pose at time \a t (the first pose before 0, the last after the last waypoint).
     Pose poseAt(double t, int dimension) const;
-    /// \brief The position of poseAt(t) (cheaper: no orientation).
-    Eigen::Vector3d positionAt(double t) const;
     /// \brief The pose a fraction \a s of the way from \a a to \a b: linear in position, shortest rotation.
     static Pose interpolate(const Pose& a, const Pose& b, double s, int dimension);
 };
