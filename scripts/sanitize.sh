@@ -3,14 +3,23 @@
 # build directory (default build-asan/, never build/) and runs every test with ctest. Any sanitizer report
 # aborts the test that triggered it, so "100% tests passed" means no report.
 #   scripts/sanitize.sh [CTEST_ARGS...]     e.g. scripts/sanitize.sh -R ScenarioLoader
-# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL (default ON; OFF skips
-# the two CGAL translation units, by far the slowest to compile, and the 3D skeleton tests with them).
+# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL: ON (default) instruments
+# everything; "uninstrumented" compiles the two CGAL translation units (by far the slowest to compile with ASan)
+# without sanitizers but still links and runs them in every test; OFF leaves CGAL and the 3D skeleton tests out.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${SANITIZE_BUILD_DIR:-build-asan}
 jobs=${JOBS:-2}
 sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOMPL_CDR_WITH_CGAL="${SANITIZE_CGAL:-ON}" \
+cgal=${SANITIZE_CGAL:-ON}
+cgal_options=(-DOMPL_CDR_WITH_CGAL=ON -DOMPL_CDR_CGAL_UNINSTRUMENTED=OFF)
+case "$cgal" in
+  ON) ;;
+  uninstrumented) cgal_options=(-DOMPL_CDR_WITH_CGAL=ON -DOMPL_CDR_CGAL_UNINSTRUMENTED=ON) ;;
+  OFF) cgal_options=(-DOMPL_CDR_WITH_CGAL=OFF) ;;
+  *) echo "sanitize.sh: SANITIZE_CGAL must be ON, OFF or uninstrumented (got '$cgal')" >&2; exit 2 ;;
+esac
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cgal_options[@]}" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
   -DCMAKE_CXX_FLAGS="$sanitizers" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null

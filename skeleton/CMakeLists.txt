@@ -19,5 +19,11 @@ if(OMPL_CDR_WITH_CGAL)
   set_target_properties(ompl_cdr_skeleton_cgal PROPERTIES EXPORT_NAME skeleton_cgal)
   target_link_libraries(ompl_cdr_skeleton_cgal PUBLIC ompl_cdr_skeleton PRIVATE CGAL::CGAL ompl_cdr_warnings)
   target_compile_definitions(ompl_cdr_skeleton_cgal PUBLIC OMPL_CDR_WITH_CGAL=1)
+  # scripts/sanitize.sh: CGAL's templates take most of an hour to compile with ASan on two cores, so the
+  # sanitizer run can build these two files uninstrumented (still linked and run by every 3D test).
+  option(OMPL_CDR_CGAL_UNINSTRUMENTED "Compile the CGAL translation units without sanitizers" OFF)
+  if(OMPL_CDR_CGAL_UNINSTRUMENTED)
+    target_compile_options(ompl_cdr_skeleton_cgal PRIVATE -fno-sanitize=all -g0)
+  endif()
   install(TARGETS ompl_cdr_skeleton_cgal EXPORT ompl_cdrTargets)
 endif()
