@@ -1,9 +1,12 @@
 # ompl_cdr::ompl_cdr — the OMPL side: scenarios, multi-robot spaces, collision checking, plans, planners.
+# src/ mirrors the layers: scenario/ (loading, families, maps), problem/ (spaces, collision checking, objectives,
+# bounds), plan/ (timed plans: validation, retiming, files, pictures), planners/, detail/ (shared internals).
 file(GLOB_RECURSE OMPL_CDR_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(ompl_cdr ${OMPL_CDR_SOURCES})
 add_library(ompl_cdr::ompl_cdr ALIAS ompl_cdr)
 target_include_directories(ompl_cdr PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+                                    PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(ompl_cdr PUBLIC ompl_cdr_skeleton ompl_cdr_mapf ompl::ompl fcl Eigen3::Eigen
                                PRIVATE yaml-cpp urdfdom::urdfdom_model PNG::PNG ompl_cdr_warnings)
 if(OMPL_CDR_WITH_CGAL)
