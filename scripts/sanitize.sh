@@ -6,6 +6,7 @@
 # Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL: ON (default) instruments
 # everything; "uninstrumented" compiles the two CGAL translation units (by far the slowest to compile with ASan)
 # without sanitizers but still links and runs them in every test; OFF leaves CGAL and the 3D skeleton tests out.
+# Debug info is -g1 (functions and line tables, enough for sanitizer stack traces): full -g doubles compile time.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${SANITIZE_BUILD_DIR:-build-asan}
@@ -20,7 +21,7 @@ case "$cgal" in
   *) echo "sanitize.sh: SANITIZE_CGAL must be ON, OFF or uninstrumented (got '$cgal')" >&2; exit 2 ;;
 esac
 cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "${cgal_options[@]}" \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$sanitizers" \
   -DCMAKE_EXE_LINKER_FLAGS="$sanitizers" -DCMAKE_SHARED_LINKER_FLAGS="$sanitizers" >/dev/null
 cmake --build "$dir" -j"$jobs"
