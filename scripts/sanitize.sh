@@ -6,7 +6,7 @@
 # Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL: ON (default) instruments
 # everything; "uninstrumented" compiles the two CGAL translation units (by far the slowest to compile with ASan)
 # without sanitizers but still links and runs them in every test; OFF leaves CGAL and the 3D skeleton tests out.
-# Debug info is -g1 (functions and line tables, enough for sanitizer stack traces): full -g doubles compile time.
+# Debug info is -g1 (functions and line tables, enough for sanitizer stack traces), which keeps the ASan build smaller than full -g.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=${SANITIZE_BUILD_DIR:-build-asan}
