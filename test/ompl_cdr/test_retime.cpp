@@ -7,6 +7,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <sstream>
@@ -86,6 +87,21 @@ bool checkRetiming(const MultiRobotProblemPtr& problem, const std::string& plann
     const Plan replayed = problem->makePlan(again);
     EXPECT_NEAR(replayed.makespan, retimed->makespan, 1e-6 * std::max(1.0, retimed->makespan));
     EXPECT_TRUE(problem->validator().isValid(replayed));
+    // It only has states where some robot's velocity changes, yet every robot is where the schedule has it
+    // at each of its waypoint times.
+    std::vector<double> times;
+    for (const RobotPlan& r : retimed->robots)
+        for (const Waypoint& w : r.waypoints)
+            times.push_back(w.time);
+    std::sort(times.begin(), times.end());
+    EXPECT_LE(again.getStateCount(),
+              static_cast<std::size_t>(std::unique(times.begin(), times.end()) - times.begin()));
+    for (std::size_t i = 0; i < retimed->robots.size(); ++i)
+        for (const Waypoint& w : retimed->robots[i].waypoints)
+            EXPECT_LT(
+                (replayed.robots[i].poseAt(w.time, replayed.dimension).position - w.pose.position).norm(),
+                1e-6)
+                << "robot " << i << " at " << w.time << " s";
     EXPECT_EQ(failedReplays(problem->validator(), *retimed, true, 10, retimed->makespan / 10), 0);
     return true;
 }

@@ -47,8 +47,12 @@ public:
     std::optional<Plan> retime(const Plan& plan) const;
     /// \brief retime(lockstepPlan(path)).
     std::optional<Plan> retime(const ompl::geometric::PathGeometric& path) const;
-    /// \brief The composite path through every event time of \a plan.
+    /// \brief The composite path through every time at which some robot of \a plan changes its velocity
+    /// (starts, stops, turns): on it the lockstep timing reproduces \a plan.
     ompl::geometric::PathGeometric toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const;
+    /// \brief Replaces the states of \a path (a path of this space) by those of toPath(plan, ...), without
+    /// copying them.
+    void toPath(const Plan& plan, ompl::geometric::PathGeometric& path) const;
 
     const MultiRobotSpacePtr& space() const { return space_; }
     const MakespanMetric& metric() const { return metric_; }

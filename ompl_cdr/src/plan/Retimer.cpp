@@ -1,6 +1,7 @@
 #include "ompl_cdr/Retimer.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "ompl_cdr/ProblemFactory.h"
 
@@ -12,6 +13,71 @@ namespace
 {
 /// Event times closer than this (seconds) are one composite state of Retimer::toPath.
 constexpr double kEventMergeSeconds = 1e-7;
+/// Relative difference below which two velocities (or rotation rates) are one.
+constexpr double kSameVelocity = 1e-9;
+/// Radians a 2D robot may turn between two states of Retimer::toPath: well below pi, so that the composite
+/// segment's shortest rotation is the one the plan made.
+constexpr double kMaxTurnPerState = 0.5 * M_PI;
+
+/// Appends to \a times the first and last waypoint times of \a r and every waypoint time at which its
+/// velocity changes (it starts, stops, turns, or changes its rotation rate).
+void appendVelocityChanges(const RobotPlan& r, int dimension, std::vector<double>& times)
+{
+    const auto& w = r.waypoints;
+    if (w.empty())
+        return;
+    times.push_back(w.front().time);
+    double turned = 0.0;  // radians since the last time appended (2D)
+    for (std::size_t k = 1; k + 1 < w.size(); ++k)
+    {
+        const double d0 = w[k].time - w[k - 1].time, d1 = w[k + 1].time - w[k].time;
+        bool same = d0 > 0.0 && d1 > 0.0;
+        if (same)
+        {
+            const Eigen::Vector3d v0 = (w[k].pose.position - w[k - 1].pose.position) / d0;
+            const Eigen::Vector3d v1 = (w[k + 1].pose.position - w[k].pose.position) / d1;
+            same = (v1 - v0).norm() <= kSameVelocity * std::max(1.0, v0.norm());
+        }
+        double turn = 0.0;
+        if (same && dimension == 2)
+        {
+            const double twoPi = 2.0 * M_PI;
+            const double y0 = std::remainder(w[k].pose.yaw - w[k - 1].pose.yaw, twoPi);
+            const double y1 = std::remainder(w[k + 1].pose.yaw - w[k].pose.yaw, twoPi);
+            same = std::abs(y1 / d1 - y0 / d0) <= kSameVelocity * std::max(1.0, std::abs(y0 / d0)) &&
+                   turned + std::abs(y0) + std::abs(y1) <= kMaxTurnPerState;
+            turn = std::abs(y0);
+        }
+        else if (same)
+            same = w[k].pose.orientation.coeffs() == w[k - 1].pose.orientation.coeffs() &&
+                   w[k + 1].pose.orientation.coeffs() == w[k].pose.orientation.coeffs();
+        if (same)
+        {
+            turned += turn;
+            continue;
+        }
+        times.push_back(w[k].time);
+        turned = 0.0;
+    }
+    times.push_back(w.back().time);
+}
+
+/// RobotPlan::poseAt(t) for nondecreasing times \a t: \a next (0 at first) is the index of the first
+/// waypoint after the previous time.
+Pose poseAtFrom(const RobotPlan& r, double t, int dimension, std::size_t& next)
+{
+    const auto& w = r.waypoints;
+    while (next < w.size() && !(t < w[next].time))
+        ++next;
+    if (next == 0)
+        return w.front().pose;
+    if (next == w.size())
+        return w.back().pose;
+    const Waypoint& a = w[next - 1];
+    const Waypoint& b = w[next];
+    const double span = b.time - a.time;
+    return RobotPlan::interpolate(a.pose, b.pose, span > 0.0 ? (t - a.time) / span : 1.0, dimension);
+}
 }  // namespace
 
 Retimer::Retimer(MultiRobotSpacePtr space, MakespanMetric metric, std::vector<double> radii,
@@ -70,10 +136,21 @@ std::optional<Plan> Retimer::retime(const og::PathGeometric& path) const
 
 og::PathGeometric Retimer::toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const
 {
+    og::PathGeometric path(si);
+    toPath(plan, path);
+    return path;
+}
+
+void Retimer::toPath(const Plan& plan, og::PathGeometric& path) const
+{
+    // Only the times at which some robot's velocity changes need a state: in between, every robot moves
+    // linearly at one velocity, which the lockstep timing of the composite segment reproduces (some robot
+    // moves at its top speed throughout, as it did in each interval merged). On long plans most waypoint
+    // times are not such changes (pieces of one move cut around precedences), and each composite state of a
+    // large team costs hundreds of allocations.
     std::vector<double> times;
     for (const RobotPlan& r : plan.robots)
-        for (const Waypoint& w : r.waypoints)
-            times.push_back(w.time);
+        appendVelocityChanges(r, plan.dimension, times);
     std::sort(times.begin(), times.end());
     // Event times of different robots that only round-off separates make one state: a segment of 1e-15 s
     // would time its robots' round-off as speed. The last time (every robot arrived) is kept.
@@ -83,15 +160,21 @@ og::PathGeometric Retimer::toPath(const Plan& plan, const ompl::base::SpaceInfor
             events.push_back(t);
     if (!times.empty() && times.back() > events.back())
         events.back() = times.back();
-    og::PathGeometric path(si);
-    ompl::base::State* state = si->allocState();
+    const ompl::base::SpaceInformationPtr& si = path.getSpaceInformation();
+    std::vector<ompl::base::State*> states;
+    states.reserve(events.size());
+    // The events are visited in time order: one cursor per robot instead of a search per pose.
+    std::vector<std::size_t> next(plan.robots.size(), 0);
     for (double t : events)
     {
+        ompl::base::State* state = si->allocState();
         for (unsigned int i = 0; i < plan.robots.size(); ++i)
-            space_->setPose(state, i, plan.robots[i].poseAt(t, plan.dimension));
-        path.append(state);
+            space_->setPose(state, i, poseAtFrom(plan.robots[i], t, plan.dimension, next[i]));
+        states.push_back(state);
     }
-    si->freeState(state);
-    return path;
+    // Swapped in, not copied: the path frees the old states.
+    path.getStates().swap(states);
+    og::PathGeometric old(si);
+    old.getStates().swap(states);
 }
 }  // namespace ompl_cdr

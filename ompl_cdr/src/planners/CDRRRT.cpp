@@ -1111,7 +1111,7 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
     options.stop = stop;
     retimedPlan_ =
         robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
-    path = retimer.toPath(*retimedPlan_, si_);
+    retimer.toPath(*retimedPlan_, path);
 }
 
 void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
@@ -1136,7 +1136,7 @@ void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminati
         getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
         static_cast<unsigned long>(report.expansions));
     if (report.makespanAfter < report.makespanBefore)
-        path = retimer.toPath(*retimedPlan_, si_);
+        retimer.toPath(*retimedPlan_, path);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const
