@@ -50,8 +50,8 @@ public:
     /// \brief The composite path through every time at which some robot of \a plan changes its velocity
     /// (starts, stops, turns): on it the lockstep timing reproduces \a plan.
     ompl::geometric::PathGeometric toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const;
-    /// \brief Replaces the states of \a path (a path of this space) by those of toPath(plan, ...), without
-    /// copying them.
+    /// \brief Makes \a path (a path of this space) toPath(plan, ...) in place: its states are overwritten,
+    /// only those it lacks allocated (no copy of a path of many states).
     void toPath(const Plan& plan, ompl::geometric::PathGeometric& path) const;
 
     const MultiRobotSpacePtr& space() const { return space_; }

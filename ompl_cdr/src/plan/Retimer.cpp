@@ -160,21 +160,22 @@ void Retimer::toPath(const Plan& plan, og::PathGeometric& path) const
             events.push_back(t);
     if (!times.empty() && times.back() > events.back())
         events.back() = times.back();
+    // The path's own states are refilled and only the missing ones allocated: the anytime step rebuilds a
+    // path about as long as the retimed one it replaces.
     const ompl::base::SpaceInformationPtr& si = path.getSpaceInformation();
-    std::vector<ompl::base::State*> states;
-    states.reserve(events.size());
+    std::vector<ompl::base::State*>& states = path.getStates();
+    for (std::size_t k = events.size(); k < states.size(); ++k)
+        si->freeState(states[k]);
+    const std::size_t kept = std::min(states.size(), events.size());
+    states.resize(events.size(), nullptr);
     // The events are visited in time order: one cursor per robot instead of a search per pose.
     std::vector<std::size_t> next(plan.robots.size(), 0);
-    for (double t : events)
+    for (std::size_t k = 0; k < events.size(); ++k)
     {
-        ompl::base::State* state = si->allocState();
+        if (k >= kept)
+            states[k] = si->allocState();
         for (unsigned int i = 0; i < plan.robots.size(); ++i)
-            space_->setPose(state, i, poseAtFrom(plan.robots[i], t, plan.dimension, next[i]));
-        states.push_back(state);
+            space_->setPose(states[k], i, poseAtFrom(plan.robots[i], events[k], plan.dimension, next[i]));
     }
-    // Swapped in, not copied: the path frees the old states.
-    path.getStates().swap(states);
-    og::PathGeometric old(si);
-    old.getStates().swap(states);
 }
 }  // namespace ompl_cdr
