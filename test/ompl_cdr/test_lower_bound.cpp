@@ -12,8 +12,10 @@
 
 #include "FoundationTestUtil.h"
 #include "ompl_cdr/LowerBound.h"
+#include "ompl_cdr/PlanValidator.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
@@ -325,4 +327,117 @@ TEST(LowerBound, NeverAboveAValidPlanThroughRandomTunnels)
         expectBelow(bound, *plan, s.name);
     }
     EXPECT_GE(checked, 3);
+}
+
+namespace
+{
+/// Builds one robot's timed polyline at (just under) its top speed, with waits.
+class TimedPolyline
+{
+public:
+    TimedPolyline(const Eigen::Vector3d& start, double speed) : speed_(0.999 * speed)
+    {
+        robot_.waypoints.push_back({0.0, pose3(start.x(), start.y(), start.z())});
+    }
+    void to(const Eigen::Vector3d& p)
+    {
+        const Waypoint& last = robot_.waypoints.back();
+        const double t = last.time + (p - last.pose.position).norm() / speed_;
+        robot_.waypoints.push_back({t, pose3(p.x(), p.y(), p.z())});
+    }
+    void waitUntil(double t)
+    {
+        if (t > time())
+            robot_.waypoints.push_back({t, robot_.waypoints.back().pose});
+    }
+    double time() const { return robot_.waypoints.back().time; }
+    RobotPlan& robot() { return robot_; }
+
+private:
+    RobotPlan robot_;
+    double speed_;
+};
+}  // namespace
+
+TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
+{
+    // Why the single-file corridor bound is not chained through maze_cross_3d's turns: spheres of r = 0.15 in
+    // the 0.5 m square tunnel cannot pass on a straight run (centres within a 0.2 m square, diagonal 0.283 <
+    // 0.3), but at an L-turn the centres share a 0.2 m cube, diagonal 0.346 > 0.3. One robot waits in the
+    // cube's outer corner (deep along its way in, against the way out, low across both) while the other goes
+    // round the inner edge on the far side. A plan doing this at each of the 8 turns passes the validator,
+    // so no bound may make opposite crossings of the whole tunnel exclusive here (docs/foundation.md).
+    const Scenario s = loadScenario(shippedScenario("maze_cross_3d"), 2);
+    ASSERT_EQ(s.robots.size(), 2u);
+    const double cell = 0.5, x0 = -3.5, h = 0.1 - 0.005;  // half the centres' cube, 5 mm off the walls
+    // The tunnel's cells, as ScenarioFamilies carves them; the validator checks that they are free.
+    const std::vector<Eigen::Vector3i> corners{{0, 1, 1}, {3, 1, 1}, {3, 5, 1},  {3, 5, 5},  {7, 5, 5},
+                                               {7, 1, 5}, {7, 1, 3}, {10, 1, 3}, {10, 3, 3}, {13, 3, 3}};
+    auto centre = [&](const Eigen::Vector3i& c)
+    { return Eigen::Vector3d(x0 + (c.x() + 0.5) * cell, (c.y() + 0.5) * cell, (c.z() + 0.5) * cell); };
+    const Eigen::Vector3d leftStart = s.robots[0].start.position, rightStart = s.robots[1].start.position;
+    const Eigen::Vector3d leftMouth(x0 - 0.5, centre(corners.front()).y(), centre(corners.front()).z());
+    const PlanValidator validator(s);
+    const LowerBound bound = LowerBound::compute(s);
+    const double speed = s.robots[0].maxSpeed;
+    int passed = 0;
+    for (std::size_t k = 1; k + 1 < corners.size(); ++k)
+    {
+        SCOPED_TRACE("turn " + std::to_string(k));
+        const Eigen::Vector3d c = centre(corners[k]);
+        // u: the left robot's way in, v: its way out, w: across both.
+        const Eigen::Vector3d u = (centre(corners[k]) - centre(corners[k - 1])).normalized();
+        const Eigen::Vector3d v = (centre(corners[k + 1]) - centre(corners[k])).normalized();
+        const Eigen::Vector3d w = u.cross(v);
+        const Eigen::Vector3d nook = c + h * (u - v - w);
+        // Right robot: along the axis from its bay to one cell past the turn, then round the inner edge.
+        TimedPolyline right(rightStart, speed);
+        for (std::size_t j = corners.size(); j-- > k + 1;)
+            right.to(centre(corners[j]));
+        right.to(c + 0.5 * v);
+        const double rightAtTurn = right.time();
+        right.to(c + 0.5 * v + h * (w - u));
+        right.to(c + h * (v + w - u));
+        right.to(c - 0.5 * u + h * (v + w));
+        right.to(c - 0.5 * u);
+        const double rightPast = right.time();
+        for (std::size_t j = k; j-- > 0;)
+            right.to(centre(corners[j]));
+        right.to(leftMouth);
+        right.to(s.robots[1].goal.position);
+        // Left robot: along the axis into the nook, there until the right one has gone by, then on.
+        TimedPolyline left(leftStart, speed);
+        left.to(leftMouth);
+        for (std::size_t j = 0; j <= k; ++j)
+            left.to(centre(corners[j]));
+        left.to(nook);
+        // The right one waits in its bay until the left one has been in the nook for 0.5 s.
+        const double shift = std::max(0.0, left.time() + 0.5 - rightAtTurn);
+        for (auto& waypoint : right.robot().waypoints)
+            waypoint.time += waypoint.time > 0.0 ? shift : 0.0;
+        if (shift > 0.0)
+            right.robot().waypoints.insert(right.robot().waypoints.begin() + 1,
+                                           {shift, right.robot().waypoints.front().pose});
+        left.waitUntil(rightPast + shift + 0.1);
+        for (std::size_t j = k; j < corners.size(); ++j)
+            left.to(centre(corners[j]));
+        left.to(s.robots[0].goal.position);
+
+        Plan plan;
+        plan.scenario = s.name;
+        plan.dimension = 3;
+        plan.robots = {left.robot(), right.robot()};
+        plan.robots[0].name = s.robots[0].name;
+        plan.robots[1].name = s.robots[1].name;
+        plan.makespan = std::max(left.time(), right.time());
+        const auto violation = validator.firstViolation(plan);
+        EXPECT_FALSE(violation) << (violation ? violation->describe() : std::string());
+        // They did pass: at the turn the left one is still on its way in and the right one already past it.
+        const double mid = 0.5 * (rightAtTurn + rightPast) + shift;
+        EXPECT_LT((plan.robots[0].poseAt(mid, 3).position - nook).norm(), 1e-9);
+        EXPECT_GT(plan.robots[1].poseAt(rightPast + shift, 3).position.dot(-u), c.dot(-u) + 0.4);
+        expectBelow(bound, plan, s.name);
+        passed += !violation;
+    }
+    EXPECT_EQ(passed, 8);
 }
