@@ -339,7 +339,10 @@ private:
     bool robotShortcut_{true};
     std::optional<Plan> retimedPlan_;
     double retimeSeconds_{0.0};
-    unsigned int anytimeBudget_{20};
+    // 1000, not 20: one re-plan of maze_cross_3d N = 6's critical robot through the 3D tunnel's space-time
+    // lattice takes over 100k expansions, so 20k gave up on the first; where the improver converges sooner
+    // (paper 2D families, N = 100) it stops by itself with the same plan (docs/results.md, issue 13).
+    unsigned int anytimeBudget_{1000};
     double anytimeSeconds_{0.0};
     double makespanBeforeAnytime_{0.0};
     unsigned int anytimeReplans_{0};
