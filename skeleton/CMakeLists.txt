@@ -24,6 +24,10 @@ if(OMPL_CDR_WITH_CGAL)
   option(OMPL_CDR_CGAL_UNINSTRUMENTED "Compile the CGAL translation units without sanitizers" OFF)
   if(OMPL_CDR_CGAL_UNINSTRUMENTED)
     target_compile_options(ompl_cdr_skeleton_cgal PRIVATE -fno-sanitize=all -g0)
+    # Eigen trusts malloc's alignment except under ASan, so its inline allocation functions differ between
+    # instrumented and uninstrumented units; the linker keeps one copy of each, and a buffer realloc'ed by
+    # one copy was freed by the other (ASan: bad-free in SimplicialLDLT). Both sides now take the ASan one.
+    target_compile_definitions(ompl_cdr_skeleton_cgal PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
   endif()
   install(TARGETS ompl_cdr_skeleton_cgal EXPORT ompl_cdrTargets)
 endif()

@@ -21,9 +21,11 @@ foreach(part skeleton mapf ompl_cdr)
   endif()
 endforeach()
 
-# An outside project that does find_package(ompl_cdr) against an install tree of this build.
+# An outside project that does find_package(ompl_cdr) against an install tree of this build, compiled and
+# linked with this build's flags (a sanitizer build's static libraries need the sanitizer runtimes).
 add_test(NAME consumer_find_package
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
+                 "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 900)
 
