@@ -4,6 +4,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/base/spaces/SE3StateSpace.h>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <memory>
 
 #include "ompl_cdr/Scenario.h"
@@ -66,6 +67,16 @@ public:
         return state->as<StateType>()->as<ompl::base::SE3StateSpace::StateType>(robot);
     }
 
+    /// \brief A composite state in one heap block: the compound state, its component array and every robot's
+    /// SE2/SE3 state with its own component array, RealVector state, values array and SO2/SO3 state, laid out
+    /// and constructed as OMPL's CompoundStateSpace::allocState builds them one allocation each.
+    ///
+    /// A robot's component therefore cannot be freed (or swapped into another state) on its own; every
+    /// ompl_cdr use copies into components and frees whole composite states.
+    ompl::base::State* allocState() const override;
+    /// \brief Frees a state of allocState() (one block).
+    void freeState(ompl::base::State* state) const override;
+
     /// \brief Writes every robot's start (or goal) pose of the scenario into \a state.
     void setStartState(ompl::base::State* state, const Scenario& scenario) const;
     /// \copydoc setStartState
@@ -74,6 +85,8 @@ public:
 private:
     unsigned int robotCount_;
     int dimension_;
+    /// Bytes of one allocState() block (fixed by the robot count and dimension).
+    std::size_t blockSize_{0};
 };
 
 using MultiRobotSpacePtr = std::shared_ptr<MultiRobotSpace>;

@@ -1,14 +1,76 @@
 #include "ompl_cdr/MultiRobotSpace.h"
 
 #include <ompl/base/spaces/RealVectorBounds.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SO2StateSpace.h>
+#include <ompl/base/spaces/SO3StateSpace.h>
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <stdexcept>
 
 namespace ob = ompl::base;
 
 namespace ompl_cdr
 {
+namespace
+{
+using PositionState = ob::RealVectorStateSpace::StateType;
+
+// One robot's piece of an allocState() block, in this order (offsets from the piece's start): its SE2/SE3
+// state (a compound state), that state's two component pointers, the position (RealVector) state, its values
+// array and the SO2/SO3 state. Every piece has the same size, a multiple of the block's alignment.
+struct RobotPiece
+{
+    std::size_t parts, position, values, rotation, stride;
+};
+
+std::size_t alignUp(std::size_t at, std::size_t alignment)
+{
+    return (at + alignment - 1) / alignment * alignment;
+}
+
+RobotPiece robotPiece(int dimension)
+{
+    static_assert(sizeof(ob::SE2StateSpace::StateType) == sizeof(ob::SE3StateSpace::StateType) &&
+                      alignof(ob::SE2StateSpace::StateType) == alignof(ob::SE3StateSpace::StateType),
+                  "SE2 and SE3 states are both plain compound states");
+    static_assert(alignof(ob::SE3StateSpace::StateType) <= alignof(std::max_align_t) &&
+                      alignof(PositionState) <= alignof(std::max_align_t) &&
+                      alignof(ob::SO2StateSpace::StateType) <= alignof(std::max_align_t) &&
+                      alignof(ob::SO3StateSpace::StateType) <= alignof(std::max_align_t),
+                  "operator new's alignment suffices for every state type");
+    const std::size_t rotationSize =
+        dimension == 2 ? sizeof(ob::SO2StateSpace::StateType) : sizeof(ob::SO3StateSpace::StateType);
+    const std::size_t rotationAlign =
+        dimension == 2 ? alignof(ob::SO2StateSpace::StateType) : alignof(ob::SO3StateSpace::StateType);
+    RobotPiece piece{};
+    std::size_t at = sizeof(ob::SE2StateSpace::StateType);
+    piece.parts = at = alignUp(at, alignof(ob::State*));
+    at += 2 * sizeof(ob::State*);
+    piece.position = at = alignUp(at, alignof(PositionState));
+    at += sizeof(PositionState);
+    piece.values = at = alignUp(at, alignof(double));
+    at += static_cast<std::size_t>(dimension) * sizeof(double);
+    piece.rotation = at = alignUp(at, rotationAlign);
+    at += rotationSize;
+    piece.stride = alignUp(at, alignof(std::max_align_t));
+    return piece;
+}
+
+// Offset of the composite state's component pointers (the state itself is at the block's start).
+std::size_t componentArray()
+{
+    return alignUp(sizeof(ob::CompoundState), alignof(ob::State*));
+}
+
+// Offset of the first robot's piece: after the composite state and its robotCount component pointers.
+std::size_t firstPiece(unsigned int robotCount)
+{
+    return alignUp(componentArray() + robotCount * sizeof(ob::State*), alignof(std::max_align_t));
+}
+}  // namespace
+
 double robotInscribedRadius(const RobotGeometry& geometry, int dimension)
 {
     switch (geometry.shape)
@@ -75,6 +137,48 @@ MultiRobotSpace::MultiRobotSpace(const Scenario& scenario)
         addSubspace(sub, 1.0);
     }
     lock();
+    blockSize_ = firstPiece(robotCount_) + robotCount_ * robotPiece(dimension_).stride;
+}
+
+// OMPL allocates a composite state as 2 + 5 * robotCount blocks (compound state, its component array; per
+// robot the SE2/SE3 state, its component array, the RealVector state, its values and the SO2/SO3 state); at
+// N = 100 that allocation was nearly all of Retimer::toPath's cost. Here the same objects, constructed the
+// same way (value-initialised, values left uninitialised as OMPL's new double[n]), share one block, so every
+// CompoundStateSpace / SE2 / SE3 / RealVector / SO2 / SO3 operation sees the layout it expects.
+ob::State* MultiRobotSpace::allocState() const
+{
+    const RobotPiece piece = robotPiece(dimension_);
+    char* block = static_cast<char*>(::operator new(blockSize_));
+    auto* state = new (block) StateType();
+    auto** robots = reinterpret_cast<ob::State**>(block + componentArray());
+    state->components = robots;
+    char* at = block + firstPiece(robotCount_);
+    for (unsigned int r = 0; r < robotCount_; ++r, at += piece.stride)
+    {
+        ob::CompoundState* robot;
+        if (dimension_ == 2)
+            robot = new (at) ob::SE2StateSpace::StateType();
+        else
+            robot = new (at) ob::SE3StateSpace::StateType();
+        auto** parts = reinterpret_cast<ob::State**>(at + piece.parts);
+        robot->components = parts;
+        auto* position = new (at + piece.position) PositionState();
+        position->values = reinterpret_cast<double*>(at + piece.values);
+        parts[0] = position;
+        if (dimension_ == 2)
+            parts[1] = new (at + piece.rotation) ob::SO2StateSpace::StateType();
+        else
+            parts[1] = new (at + piece.rotation) ob::SO3StateSpace::StateType();
+        robots[r] = robot;
+    }
+    return state;
+}
+
+void MultiRobotSpace::freeState(ob::State* state) const
+{
+    // The state objects' destructors do nothing (OMPL's are defaulted, the members are pointers and doubles),
+    // so releasing the block ends their lifetimes; the composite state sits at the block's start.
+    ::operator delete(static_cast<void*>(state->as<StateType>()));
 }
 
 Eigen::Vector3d MultiRobotSpace::position(const ob::State* state, unsigned int robot) const
