@@ -85,14 +85,8 @@ int main(int argc, char** argv)
     unsigned int runs = 0, stopAfter = 0;
     double timeLimit = 0.0, memory = 0.0;
     long long seed = 1;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         tools::checkScenarioOptions(cli);
         planners = cli.getList("planners");
         for (const auto& p : planners)
@@ -107,12 +101,9 @@ int main(int argc, char** argv)
         options = tools::readProblemOptions(cli);
         // Building the planners (the skeleton) gets one run's time limit.
         options.stopPreparation = tools::deadline(std::chrono::steady_clock::now(), timeLimit);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_benchmark: " << e.what() << "\n(see cdr_benchmark --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     ompl::msg::setLogLevel(cli.flag("verbose") ? ompl::msg::LOG_INFO : ompl::msg::LOG_WARN);
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
 

@@ -134,14 +134,8 @@ int main(int argc, char** argv)
     int states = 0, repeats = 0;
     double density = 0, pitch = 0, radius = 0;
     long long seed = 1;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         for (long long n : cli.getIntList("robots", 1, 5000))
             sizes.push_back(static_cast<int>(n));
         states = static_cast<int>(cli.getInt("states", 1, 100000));
@@ -150,12 +144,9 @@ int main(int argc, char** argv)
         pitch = cli.getDouble("pitch", 0.5, 1e3);
         radius = cli.getDouble("radius", 1e-3, 1.0);
         seed = cli.getInt("seed", 0, 4294967295LL);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_collision_bench: " << e.what() << "\n(see cdr_collision_bench --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     std::mt19937 rng(static_cast<std::uint32_t>(seed));
     std::vector<JsonObject> rows;

@@ -98,14 +98,8 @@ int main(int argc, char** argv)
     std::string scenarioFile, plannerName;
     double timeLimit = 0.0, lowerBoundTime = 0.5;
     long long seed = 1;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         tools::checkScenarioOptions(cli);
         scenarioFile = tools::scenarioSource(cli);
         plannerName = cli.get("planner");
@@ -117,12 +111,9 @@ int main(int argc, char** argv)
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
         options.stopPreparation = tools::deadline(toolStart, timeLimit);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_plan: " << e.what() << "\n(see cdr_plan --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const bool json = cli.flag("json");
     ompl::msg::setLogLevel(cli.flag("debug")     ? ompl::msg::LOG_DEBUG
                            : cli.flag("verbose") ? ompl::msg::LOG_INFO

@@ -45,23 +45,14 @@ int main(int argc, char** argv)
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     long long seed = 1;
     ProblemOptions options;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         tools::checkScenarioOptions(cli);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_retime_bench: " << e.what() << "\n(see cdr_retime_bench --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const std::string scenarioFile = tools::scenarioSource(cli);
     Plan plan;

@@ -25,7 +25,8 @@ skeleton::Skeleton roadmapSkeleton(const Scenario& scenario, WorkspaceSkeletonOp
     std::vector<Eigen::Vector3d> starts, goals;
     std::vector<double> radii;
     if (scenario.robots.empty())
-        throw std::invalid_argument("--roadmap needs robots (the roadmap is split at their starts and goals)");
+        throw std::invalid_argument(
+            "--roadmap needs robots (the roadmap is split at their starts and goals)");
     for (const Robot& r : scenario.robots)
     {
         starts.push_back(r.start.position);
@@ -61,25 +62,16 @@ int main(int argc, char** argv)
     cli.addFlag("json", "print one JSON object as the last line of stdout");
 
     WorkspaceSkeletonOptions options;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         tools::checkScenarioOptions(cli);
         options.minWidth = cli.getDouble("min-width", 0.0, 1e6);
         options.usePrecomputed = !cli.flag("compute");
         options.terminate =
             tools::deadline(std::chrono::steady_clock::now(), cli.getDouble("time", 0.0, 1e7));
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_skeleton: " << e.what() << "\n(see cdr_skeleton --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const std::string scenarioFile = tools::scenarioSource(cli);
     const std::string svgFile = cli.has("svg") ? cli.get("svg") : "";
     const std::string outFile = cli.has("out") ? cli.get("out") : "";

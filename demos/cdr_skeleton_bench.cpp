@@ -28,24 +28,15 @@ int main(int argc, char** argv)
     cli.addFlag("json", "print one JSON object as the last line of stdout");
     std::vector<std::optional<int>> teams;
     int repeat = 0;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         if (cli.given("robots"))
             for (long long n : cli.getIntList("robots", 1, 100000))
                 teams.push_back(static_cast<int>(n));
         repeat = static_cast<int>(cli.getInt("repeat", 1, 1000000));
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_skeleton_bench: " << e.what() << "\n(see cdr_skeleton_bench --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const std::string scenarioFile = cli.get("scenario");
     const auto badInput = [](const std::string& message)
     {

@@ -41,14 +41,8 @@ int main(int argc, char** argv)
     PlanValidator::Options options;
     long long delays = 0, seed = 1;
     std::optional<double> maxDelay;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         tools::checkScenarioOptions(cli);
         options.resolution = cli.getDouble("resolution", 1e-5, 10.0);
         options.angularSpeed = cli.getDouble("angular-speed", 1e-6, 1e6);
@@ -57,12 +51,9 @@ int main(int argc, char** argv)
         seed = cli.getInt("seed", 1, 4294967295LL);
         if (cli.given("max-delay"))
             maxDelay = cli.getDouble("max-delay", 0.0, 1e7);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_validate: " << e.what() << "\n(see cdr_validate --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const std::string scenarioFile = tools::scenarioSource(cli), planFile = cli.get("plan");
     Plan plan;
     Scenario scenario;

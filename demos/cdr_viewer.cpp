@@ -22,23 +22,14 @@ int main(int argc, char** argv)
     cli.addOption("title", "TEXT", "caption of the page (default: the scenario's name)");
     tools::addViewerOptions(cli);
     cli.addFlag("json", "print one JSON object as the last line of stdout");
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         if (!cli.has("html"))
             throw UsageError("option --html is required");
         tools::checkScenarioOptions(cli);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "cdr_viewer: " << e.what() << "\n(see cdr_viewer --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const std::string scenarioFile = tools::scenarioSource(cli), planFile = cli.get("plan");
     Plan plan;
     Scenario scenario;

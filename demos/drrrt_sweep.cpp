@@ -74,14 +74,8 @@ int main(int argc, char** argv)
     unsigned int runs = 0;
     double timeLimit = 0.0;
     long long seed = 1;
-    try
+    const auto readOptions = [&]
     {
-        cli.parse(argc, argv);
-        if (cli.helpRequested())
-        {
-            std::cout << cli.usage();
-            return 0;
-        }
         if (cli.given("robots"))
             robots = static_cast<int>(cli.getInt("robots", 1, 1));
         for (const std::string& spec : cli.getAll("config"))
@@ -89,12 +83,9 @@ int main(int argc, char** argv)
         runs = static_cast<unsigned int>(cli.getInt("runs", 1, 100000));
         timeLimit = cli.getDouble("time", 1e-3, 1e6);
         seed = cli.getInt("seed", 1, 4294967295LL);
-    }
-    catch (const UsageError& e)
-    {
-        std::cerr << "drrrt_sweep: " << e.what() << "\n(see drrrt_sweep --help)\n";
-        return 2;
-    }
+    };
+    if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
+        return *exitCode;
     const std::string scenarioFile = cli.get("scenario"), out = cli.get("out");
     const bool json = cli.flag("json");
 

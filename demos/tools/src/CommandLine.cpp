@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <sstream>
 
 #include <boost/program_options.hpp>
@@ -104,6 +105,28 @@ void CommandLine::parse(int argc, const char* const* argv)
     for (const auto& name : order_)
         if (specs_.at(name).required && !values_.count(name))
             throw UsageError("missing required option --" + name);
+}
+
+std::optional<int> CommandLine::parseOrExit(int argc, const char* const* argv,
+                                            const std::function<void()>& read)
+{
+    try
+    {
+        parse(argc, argv);
+        if (help_)
+        {
+            std::cout << usage();
+            return 0;
+        }
+        if (read)
+            read();
+    }
+    catch (const UsageError& e)
+    {
+        std::cerr << program_ << ": " << e.what() << "\n(see " << program_ << " --help)\n";
+        return 2;
+    }
+    return std::nullopt;
 }
 
 std::string CommandLine::usage() const

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -35,6 +36,12 @@ public:
 
     /// \brief Parses the arguments; throws UsageError on bad input. `--help` is always accepted.
     void parse(int argc, const char* const* argv);
+
+    /// \brief The executables' start: parse(), then \a read (the tool's own reading and checking of the
+    /// values, which throws UsageError). Prints the --help text to stdout, or a usage error to stderr as
+    /// "program: message" and "(see program --help)".
+    /// \return The exit code to stop with (0 after --help, 2 on bad input); nothing when the tool goes on.
+    std::optional<int> parseOrExit(int argc, const char* const* argv, const std::function<void()>& read = {});
 
     bool helpRequested() const { return help_; }
     /// \brief The --help text.
