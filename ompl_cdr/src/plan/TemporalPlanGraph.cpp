@@ -144,8 +144,18 @@ private:
     void buildGrid(const TemporalPlanGraph& g);
     CellKey keyOf(const Piece& p) const;
     bool stopped() const { return options_.stop && options_.stop(); }
-    /// Counts one pair test; false once the shared budget is spent.
-    bool spendPairTest() const { return !options_.pairTestsLeft || (*options_.pairTestsLeft)-- != 0; }
+    /// Counts one pair test; false once the shared budget is spent. A spent budget stays at 0 (a
+    /// post-decrement would wrap it to 2^64 - 1, and the next build sharing it would run unbounded).
+    bool spendPairTest() const
+    {
+        std::uint64_t* left = options_.pairTestsLeft.get();
+        if (!left)
+            return true;
+        if (*left == 0)
+            return false;
+        --*left;
+        return true;
+    }
     bool conflict(const Piece& a, const Piece& b) const;
     Outcome orderSimultaneous(TemporalPlanGraph& g, int round);
     /// What one round's simultaneous pairs ask for.
