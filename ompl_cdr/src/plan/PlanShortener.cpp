@@ -31,18 +31,18 @@ void appendInnerTimes(const RobotPlan& r, double t0, double t1, std::vector<doub
         times.push_back(r.waypoints[k].time);
 }
 
-/// The position of \a r at time \a t (RobotPlan::poseAt without the orientation, which costs more).
+/// The position of \a r at time \a t: RobotPlan::poseAt without interpolating the orientation, which the
+/// sphere checks do not use.
 Eigen::Vector3d positionAt(const RobotPlan& r, double t)
 {
     const auto& w = r.waypoints;
-    const auto up =
-        std::upper_bound(w.begin(), w.end(), t, [](double x, const Waypoint& p) { return x < p.time; });
-    if (up == w.begin())
+    const std::size_t up = firstAfter(w, t);
+    if (up == 0)
         return w.front().pose.position;
-    if (up == w.end())
+    if (up == w.size())
         return w.back().pose.position;
-    const Waypoint& a = *(up - 1);
-    const Waypoint& b = *up;
+    const Waypoint& a = w[up - 1];
+    const Waypoint& b = w[up];
     const double span = b.time - a.time;
     return a.pose.position + (span > 0.0 ? (t - a.time) / span : 1.0) * (b.pose.position - a.pose.position);
 }
