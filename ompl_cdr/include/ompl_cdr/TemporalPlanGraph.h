@@ -42,7 +42,8 @@ public:
         std::shared_ptr<std::uint64_t> pairTestsLeft;
         /// Vector-clock entries (pieces x robots) a build may keep: with them, a precedence that earlier
         /// ones already imply is neither searched nor kept (same schedule, far fewer precedences and pair
-        /// tests when robots pass the same places many times). 0: every conflicting pair is linked.
+        /// tests when robots pass the same places many times). 0: no clocks; each piece is linked to the
+        /// latest conflicting piece of every other robot (that robot's own order implies the earlier ones).
         std::size_t clockEntries{std::size_t{1} << 24};
     };
 
