@@ -146,8 +146,8 @@ void Retimer::toPath(const Plan& plan, og::PathGeometric& path) const
     // Only the times at which some robot's velocity changes need a state: in between, every robot moves
     // linearly at one velocity, which the lockstep timing of the composite segment reproduces (some robot
     // moves at its top speed throughout, as it did in each interval merged). On long plans most waypoint
-    // times are not such changes (pieces of one move cut around precedences), and each composite state of a
-    // large team costs hundreds of allocations.
+    // times are not such changes (pieces of one move cut around precedences), and each composite state sets
+    // every robot's pose.
     std::vector<double> times;
     for (const RobotPlan& r : plan.robots)
         appendVelocityChanges(r, plan.dimension, times);
