@@ -6,7 +6,9 @@
 #include <ompl/geometric/SimpleSetup.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <random>
 
@@ -359,6 +361,48 @@ private:
 };
 }  // namespace
 
+namespace
+{
+/// maze_cross_3d's tunnel as ScenarioFamilies carves it, seen from one bay: the cells where it turns and the
+/// points a robot steers by.
+struct MazeTunnel
+{
+    std::vector<Eigen::Vector3d> centres;  ///< first cell, the 8 turns, last cell (from this side)
+    Eigen::Vector3d mouth, farMouth;       ///< on the axis, 0.2 m out of the block
+    double h = 0.1 - 0.005;                ///< half the centres' cube, 5 mm off the walls
+
+    MazeTunnel(bool fromLeft)
+    {
+        const double cell = 0.5, x0 = -3.5;
+        const std::vector<Eigen::Vector3i> cells{{0, 1, 1}, {3, 1, 1}, {3, 5, 1},  {3, 5, 5},  {7, 5, 5},
+                                                 {7, 1, 5}, {7, 1, 3}, {10, 1, 3}, {10, 3, 3}, {13, 3, 3}};
+        for (const auto& c : cells)
+            centres.emplace_back(x0 + (c.x() + 0.5) * cell, (c.y() + 0.5) * cell, (c.z() + 0.5) * cell);
+        mouth = centres.front() - Eigen::Vector3d(0.45, 0.0, 0.0);
+        farMouth = centres.back() + Eigen::Vector3d(0.45, 0.0, 0.0);
+        if (!fromLeft)
+        {
+            std::reverse(centres.begin(), centres.end());
+            std::swap(mouth, farMouth);
+        }
+    }
+    Eigen::Vector3d in(std::size_t k) const { return (centres[k] - centres[k - 1]).normalized(); }
+    Eigen::Vector3d out(std::size_t k) const { return (centres[k + 1] - centres[k]).normalized(); }
+    /// Where a robot going this way cuts turn k (the inner edge); the same point for either direction.
+    Eigen::Vector3d inner(std::size_t k) const { return centres[k] + h * (out(k) - in(k)); }
+    /// The outer corner where a robot going this way waits at turn k.
+    Eigen::Vector3d nook(std::size_t k) const
+    {
+        return centres[k] + h * (in(k)-out(k) - in(k).cross(out(k)));
+    }
+    /// Where a robot going the other way goes round turn k while one waits in its nook (0.329 m away).
+    Eigen::Vector3d passing(std::size_t k) const
+    {
+        return centres[k] + h * (out(k) + in(k).cross(out(k)) - in(k));
+    }
+};
+}  // namespace
+
 TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
 {
     // Why the single-file corridor bound is not chained through maze_cross_3d's turns: spheres of r = 0.15 in
@@ -369,14 +413,12 @@ TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
     // so no bound may make opposite crossings of the whole tunnel exclusive here (docs/foundation.md).
     const Scenario s = loadScenario(shippedScenario("maze_cross_3d"), 2);
     ASSERT_EQ(s.robots.size(), 2u);
-    const double cell = 0.5, x0 = -3.5, h = 0.1 - 0.005;  // half the centres' cube, 5 mm off the walls
-    // The tunnel's cells, as ScenarioFamilies carves them; the validator checks that they are free.
-    const std::vector<Eigen::Vector3i> corners{{0, 1, 1}, {3, 1, 1}, {3, 5, 1},  {3, 5, 5},  {7, 5, 5},
-                                               {7, 1, 5}, {7, 1, 3}, {10, 1, 3}, {10, 3, 3}, {13, 3, 3}};
-    auto centre = [&](const Eigen::Vector3i& c)
-    { return Eigen::Vector3d(x0 + (c.x() + 0.5) * cell, (c.y() + 0.5) * cell, (c.z() + 0.5) * cell); };
+    const double x0 = -3.5;
+    const MazeTunnel tunnel(true);  // the validator checks that its cells are free
+    const double h = tunnel.h;
+    const auto& corners = tunnel.centres;
     const Eigen::Vector3d leftStart = s.robots[0].start.position, rightStart = s.robots[1].start.position;
-    const Eigen::Vector3d leftMouth(x0 - 0.5, centre(corners.front()).y(), centre(corners.front()).z());
+    const Eigen::Vector3d leftMouth(x0 - 0.5, corners.front().y(), corners.front().z());
     const PlanValidator validator(s);
     const LowerBound bound = LowerBound::compute(s);
     const double speed = s.robots[0].maxSpeed;
@@ -384,16 +426,16 @@ TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
     for (std::size_t k = 1; k + 1 < corners.size(); ++k)
     {
         SCOPED_TRACE("turn " + std::to_string(k));
-        const Eigen::Vector3d c = centre(corners[k]);
+        const Eigen::Vector3d c = corners[k];
         // u: the left robot's way in, v: its way out, w: across both.
-        const Eigen::Vector3d u = (centre(corners[k]) - centre(corners[k - 1])).normalized();
-        const Eigen::Vector3d v = (centre(corners[k + 1]) - centre(corners[k])).normalized();
+        const Eigen::Vector3d u = (corners[k] - corners[k - 1]).normalized();
+        const Eigen::Vector3d v = (corners[k + 1] - corners[k]).normalized();
         const Eigen::Vector3d w = u.cross(v);
         const Eigen::Vector3d nook = c + h * (u - v - w);
         // Right robot: along the axis from its bay to one cell past the turn, then round the inner edge.
         TimedPolyline right(rightStart, speed);
         for (std::size_t j = corners.size(); j-- > k + 1;)
-            right.to(centre(corners[j]));
+            right.to(corners[j]);
         right.to(c + 0.5 * v);
         const double rightAtTurn = right.time();
         right.to(c + 0.5 * v + h * (w - u));
@@ -402,14 +444,14 @@ TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
         right.to(c - 0.5 * u);
         const double rightPast = right.time();
         for (std::size_t j = k; j-- > 0;)
-            right.to(centre(corners[j]));
+            right.to(corners[j]);
         right.to(leftMouth);
         right.to(s.robots[1].goal.position);
         // Left robot: along the axis into the nook, there until the right one has gone by, then on.
         TimedPolyline left(leftStart, speed);
         left.to(leftMouth);
         for (std::size_t j = 0; j <= k; ++j)
-            left.to(centre(corners[j]));
+            left.to(corners[j]);
         left.to(nook);
         // The right one waits in its bay until the left one has been in the nook for 0.5 s.
         const double shift = std::max(0.0, left.time() + 0.5 - rightAtTurn);
@@ -420,7 +462,7 @@ TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
                                            {shift, right.robot().waypoints.front().pose});
         left.waitUntil(rightPast + shift + 0.1);
         for (std::size_t j = k; j < corners.size(); ++j)
-            left.to(centre(corners[j]));
+            left.to(corners[j]);
         left.to(s.robots[0].goal.position);
 
         Plan plan;
@@ -440,4 +482,141 @@ TEST(LowerBound, MazeCross3dRobotsCanPassAtEveryTurnOfTheTunnel)
         passed += !violation;
     }
     EXPECT_EQ(passed, 8);
+}
+
+TEST(LowerBound, MazeCross3dSixRobotsPassWhileOneSideWaitsAtThreeTurns)
+{
+    // maze_cross_3d N = 6 with passes at the turns: one side's three robots go into the nooks of three
+    // consecutive turns (the farthest first), the other side's three go round all three inner edges one after
+    // the other (0.45 s apart: at a 90 degree bend 0.3 m of arc is only 0.21 m of chord), then the waiters go
+    // on. Every such plan (either side waiting, first turn 1..6) passes the validator, and the bound must
+    // stay below all of them. The best is 23.6 s (the right side waiting at turns 3-5 from the right),
+    // against 33-35 s for CDR-RRT's "one group after the other" (docs/results.md): passes pay here.
+    const Scenario s = loadScenario(shippedScenario("maze_cross_3d"), 6);
+    ASSERT_EQ(s.robots.size(), 6u);
+    const PlanValidator validator(s);
+    const LowerBound bound = LowerBound::compute(s);
+    const double speed = 0.999 * s.robots[0].maxSpeed, gap = 0.45, margin = 0.1;
+    auto length = [](const std::vector<Eigen::Vector3d>& p, std::size_t from, std::size_t to)
+    {
+        double l = 0.0;
+        for (std::size_t i = from; i < to; ++i)
+            l += (p[i + 1] - p[i]).norm();
+        return l;
+    };
+    auto timed = [&](const std::vector<Eigen::Vector3d>& p, double depart, std::size_t hold, double until)
+    {
+        TimedPolyline tp(p[0], s.robots[0].maxSpeed);
+        tp.waitUntil(depart);
+        for (std::size_t q = 1; q < p.size(); ++q)
+        {
+            tp.to(p[q]);
+            if (q == hold)
+                tp.waitUntil(until);
+        }
+        return tp.robot();
+    };
+    double best = std::numeric_limits<double>::infinity();
+    int valid = 0;
+    for (const bool leftWaits : {true, false})
+        for (std::size_t a = 1; a + 2 <= 8; ++a)
+        {
+            SCOPED_TRACE(std::string(leftWaits ? "left" : "right") + " side waits from turn " +
+                         std::to_string(a));
+            const MazeTunnel t(leftWaits);
+            std::vector<std::size_t> waiters, passers;
+            for (std::size_t i = 0; i < 6; ++i)
+                ((i < 3) == leftWaits ? waiters : passers).push_back(i);
+            auto byDistance = [&](std::vector<std::size_t>& ids, const Eigen::Vector3d& m)
+            {
+                std::sort(ids.begin(), ids.end(),
+                          [&](std::size_t x, std::size_t y) {
+                              return (s.robots[x].start.position - m).norm() <
+                                     (s.robots[y].start.position - m).norm();
+                          });
+            };
+            byDistance(waiters, t.mouth);
+            byDistance(passers, t.farMouth);
+            // Waiter i (i-th into the tunnel, 0.45 s after the one before) holds in the nook of turn a + 2 -
+            // i.
+            std::vector<std::vector<Eigen::Vector3d>> wayW(3), wayP(3);
+            std::vector<double> departW(3), inNook(3);
+            std::vector<std::size_t> hold(3);
+            double lastMouth = -1e9;
+            for (std::size_t i = 0; i < 3; ++i)
+            {
+                const std::size_t k = a + 2 - i;
+                auto& p = wayW[i];
+                p = {s.robots[waiters[i]].start.position, t.mouth};
+                for (std::size_t j = 1; j < k; ++j)
+                    p.push_back(t.inner(j));
+                p.push_back(t.nook(k));
+                hold[i] = p.size() - 1;
+                for (std::size_t j = k + 1; j <= 8; ++j)
+                    p.push_back(t.inner(j));
+                p.push_back(t.farMouth);
+                p.push_back(s.robots[waiters[i]].goal.position);
+                lastMouth = std::max(length(p, 0, 1) / speed, lastMouth + gap);
+                departW[i] = lastMouth - length(p, 0, 1) / speed;
+                inNook[i] = lastMouth + length(p, 1, hold[i]) / speed;
+            }
+            // Passer j goes round turns a + 2, a + 1, a once each waiter is in its nook.
+            std::vector<double> departP(3);
+            std::vector<std::vector<double>> roundTurn(3, std::vector<double>(3));  // [passer][waiter]
+            double lastRound = -1e9;
+            for (std::size_t j = 0; j < 3; ++j)
+            {
+                auto& p = wayP[j];
+                p = {s.robots[passers[j]].start.position, t.farMouth};
+                for (std::size_t k = 8; k > a + 2; --k)
+                    p.push_back(t.inner(k));
+                const std::size_t first = p.size();
+                for (std::size_t i = 0; i < 3; ++i)
+                    p.push_back(t.passing(a + 2 - i));
+                for (std::size_t k = a - 1; k >= 1; --k)
+                    p.push_back(t.inner(k));
+                p.push_back(t.mouth);
+                p.push_back(s.robots[passers[j]].goal.position);
+                double at = std::max(length(p, 0, first) / speed, lastRound + gap);
+                for (std::size_t i = 0; i < 3; ++i)
+                    at = std::max(at, inNook[i] + margin - length(p, first, first + i) / speed);
+                lastRound = at;
+                departP[j] = at - length(p, 0, first) / speed;
+                for (std::size_t i = 0; i < 3; ++i)
+                    roundTurn[j][i] = at + length(p, first, first + i) / speed;
+            }
+            Plan plan;
+            plan.scenario = s.name;
+            plan.dimension = 3;
+            plan.robots.resize(6);
+            for (std::size_t i = 0; i < 3; ++i)
+                plan.robots[waiters[i]] = timed(wayW[i], departW[i], hold[i], roundTurn[2][i] + 0.1);
+            for (std::size_t j = 0; j < 3; ++j)
+                plan.robots[passers[j]] = timed(wayP[j], departP[j], 0, 0.0);
+            for (std::size_t r = 0; r < 6; ++r)
+            {
+                plan.robots[r].name = s.robots[r].name;
+                plan.makespan = std::max(plan.makespan, plan.robots[r].waypoints.back().time);
+            }
+            const auto violation = validator.firstViolation(plan);
+            EXPECT_FALSE(violation) << (violation ? violation->describe() : std::string());
+            // They pass: each passer goes round each turn while that turn's waiter is in its nook.
+            for (std::size_t i = 0; i < 3; ++i)
+                for (std::size_t j = 0; j < 3; ++j)
+                {
+                    EXPECT_LT(
+                        (plan.robots[waiters[i]].poseAt(roundTurn[j][i], 3).position - t.nook(a + 2 - i))
+                            .norm(),
+                        1e-9);
+                    EXPECT_LT(
+                        (plan.robots[passers[j]].poseAt(roundTurn[j][i], 3).position - t.passing(a + 2 - i))
+                            .norm(),
+                        1e-9);
+                }
+            expectBelow(bound, plan, s.name);
+            valid += !violation;
+            best = std::min(best, plan.makespan);
+        }
+    EXPECT_EQ(valid, 12);
+    EXPECT_LT(best, 24.0);
 }
