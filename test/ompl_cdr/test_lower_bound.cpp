@@ -7,6 +7,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -488,9 +489,9 @@ TEST(LowerBound, MazeCross3dSixRobotsPassWhileOneSideWaitsAtThreeTurns)
 {
     // maze_cross_3d N = 6 with passes at the turns: one side's three robots go into the nooks of three
     // consecutive turns (the farthest first), the other side's three go round all three inner edges one after
-    // the other (0.45 s apart: at a 90 degree bend 0.3 m of arc is only 0.21 m of chord), then the waiters go
+    // the other (0.45 s apart: at a 90 degree bend 0.4 m of arc is only 0.28 m of chord), then the waiters go
     // on. Every such plan (either side waiting, first turn 1..6) passes the validator, and the bound must
-    // stay below all of them. The best is 23.6 s (the right side waiting at turns 3-5 from the right),
+    // stay below all of them. The best is 23.7 s (the right side waiting at turns 3-5 from the right),
     // against 33-35 s for CDR-RRT's "one group after the other" (docs/results.md): passes pay here.
     const Scenario s = loadScenario(shippedScenario("maze_cross_3d"), 6);
     ASSERT_EQ(s.robots.size(), 6u);
@@ -619,4 +620,55 @@ TEST(LowerBound, MazeCross3dSixRobotsPassWhileOneSideWaitsAtThreeTurns)
         }
     EXPECT_EQ(valid, 12);
     EXPECT_LT(best, 24.0);
+}
+
+TEST(LowerBound, MazeCross3dCornerCellHoldsFourRobots)
+{
+    // What a junction capacity may not claim: the centres' region of one of maze_cross_3d's corner cells is
+    // not only the 0.2 m cube between the two runs (which holds at most two centres, its max-min distance for
+    // three points being 0.2 sqrt 2 = 0.283 < 0.3) but also the ends of both legs inside the cell and the
+    // rounded inner edge. Four robots rest there at once: in the outer corner, at the end of the way in, on
+    // the inner edge and at the end of the way out, all over 0.315 m apart. (u, v, w) as for the nooks:
+    // the way in, the way out, across both.
+    Scenario s = loadScenario(shippedScenario("maze_cross_3d"), 4);
+    ASSERT_EQ(s.robots.size(), 4u);
+    const MazeTunnel t(true);
+    const std::array<Eigen::Vector3d, 4> places{
+        Eigen::Vector3d(0.095, -0.095, 0.075), Eigen::Vector3d(-0.245, -0.095, -0.095),
+        Eigen::Vector3d(-0.14, 0.14, 0.095), Eigen::Vector3d(0.095, 0.245, -0.095)};
+    for (std::size_t a = 0; a < places.size(); ++a)
+        for (std::size_t b = a + 1; b < places.size(); ++b)
+            EXPECT_GT((places[a] - places[b]).norm(), 0.315);
+    int held = 0;
+    for (std::size_t k = 1; k <= 8; ++k)
+    {
+        SCOPED_TRACE("turn " + std::to_string(k));
+        const Eigen::Vector3d u = t.in(k), v = t.out(k), w = u.cross(v);
+        Plan plan;
+        plan.scenario = s.name;
+        plan.dimension = 3;
+        plan.makespan = 1.0;
+        for (std::size_t i = 0; i < 4; ++i)
+        {
+            const Eigen::Vector3d p =
+                t.centres[k] + places[i].x() * u + places[i].y() * v + places[i].z() * w;
+            s.robots[i].start = s.robots[i].goal = pose3(p.x(), p.y(), p.z());
+            RobotPlan robot;
+            robot.name = s.robots[i].name;
+            robot.waypoints = {{0.0, s.robots[i].start}, {1.0, s.robots[i].start}};
+            plan.robots.push_back(robot);
+        }
+        const auto violation = PlanValidator(s).firstViolation(plan);
+        EXPECT_FALSE(violation) << (violation ? violation->describe() : std::string());
+        held += !violation;
+        // 1 cm further into the inner edge and the third robot touches the wall: the places are tight.
+        const Eigen::Vector3d inward =
+            t.centres[k] + (places[2].x() - 0.01) * u + (places[2].y() + 0.01) * v + places[2].z() * w;
+        s.robots[2].start = s.robots[2].goal = pose3(inward.x(), inward.y(), inward.z());
+        plan.robots[2].waypoints = {{0.0, s.robots[2].start}, {1.0, s.robots[2].start}};
+        const auto touching = PlanValidator(s).firstViolation(plan);
+        ASSERT_TRUE(touching);
+        EXPECT_EQ(touching->kind, PlanViolation::Kind::ObstacleContact);
+    }
+    EXPECT_EQ(held, 8);
 }
