@@ -63,7 +63,9 @@ void appendVelocityChanges(const RobotPlan& r, int dimension, std::vector<double
 }
 
 /// RobotPlan::poseAt(t) for nondecreasing times \a t: \a next (0 at first) is the index of the first
-/// waypoint after the previous time.
+/// waypoint after the previous time. In 2D the orientation (a quaternion from the yaw) is left at its
+/// default: MultiRobotSpace::setPose reads only the position and the yaw there, and toPath sets ~1e6 poses at
+/// N = 100.
 Pose poseAtFrom(const RobotPlan& r, double t, int dimension, std::size_t& next)
 {
     const auto& w = r.waypoints;
@@ -76,7 +78,13 @@ Pose poseAtFrom(const RobotPlan& r, double t, int dimension, std::size_t& next)
     const Waypoint& a = w[next - 1];
     const Waypoint& b = w[next];
     const double span = b.time - a.time;
-    return RobotPlan::interpolate(a.pose, b.pose, span > 0.0 ? (t - a.time) / span : 1.0, dimension);
+    const double s = span > 0.0 ? (t - a.time) / span : 1.0;
+    if (dimension != 2)
+        return RobotPlan::interpolate(a.pose, b.pose, s, dimension);
+    Pose p;  // RobotPlan::interpolate's position and yaw
+    p.position = a.pose.position + s * (b.pose.position - a.pose.position);
+    p.yaw = std::remainder(a.pose.yaw + s * std::remainder(b.pose.yaw - a.pose.yaw, 2.0 * M_PI), 2.0 * M_PI);
+    return p;
 }
 }  // namespace
 

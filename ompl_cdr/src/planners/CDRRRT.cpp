@@ -1004,6 +1004,7 @@ void CDRRRT::updateRegion(Mode mode, const Motion* added, const ob::PlannerTermi
 ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
                                          const ob::PlannerTerminationCondition& ptc)
 {
+    bool fresh = false;
     if (solution != lastGoalMotion_ || !solutionPath_)
     {
         lastGoalMotion_ = solution;
@@ -1029,16 +1030,28 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
         if (retimedPlan_ && anytimeBudget_ > 0)
         {
             const auto begin = std::chrono::steady_clock::now();
-            improveMakespan(*solutionPath_, ptc);
+            improveMakespan(ptc);
             anytimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         }
+        if (retimedPlan_)
+        {
+            // Writing the retimed plan into the path is retiming's work, counted there.
+            const auto begin = std::chrono::steady_clock::now();
+            writeRetimedPath(*solutionPath_);
+            retimeSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        }
+        fresh = true;
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
             static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
             mapfSeconds());
     }
-    pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*solutionPath_), false, 0.0, getName());
+    // A new solution's path is handed over as it is: the planner never changes it again (the next solution
+    // gets a new path), and a copy of ~1e4 composite states of 100 robots is not free. The same solution
+    // reported again gets a copy, as the first may have been changed by its user (e.g. simplified).
+    pdef_->addSolutionPath(fresh ? solutionPath_ : std::make_shared<og::PathGeometric>(*solutionPath_), false,
+                           0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
@@ -1092,7 +1105,7 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     si_->freeState(b);
 }
 
-void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
+void CDRRRT::retimePath(const og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
 {
     // The speeds come from the makespan objective; without it there is no timing to improve.
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
@@ -1111,10 +1124,17 @@ void CDRRRT::retimePath(og::PathGeometric& path, const ob::PlannerTerminationCon
     options.stop = stop;
     retimedPlan_ =
         robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
-    retimer.toPath(*retimedPlan_, path);
 }
 
-void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
+void CDRRRT::writeRetimedPath(og::PathGeometric& path) const
+{
+    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
+    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
+    if (space && objective)  // as retimePath, which made retimedPlan_
+        Retimer(space, objective->metric(), radii_).toPath(*retimedPlan_, path);
+}
+
+void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc)
 {
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
     const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
@@ -1135,8 +1155,6 @@ void CDRRRT::improveMakespan(og::PathGeometric& path, const ob::PlannerTerminati
         "expansions)",
         getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
         static_cast<unsigned long>(report.expansions));
-    if (report.makespanAfter < report.makespanBefore)
-        retimer.toPath(*retimedPlan_, path);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const

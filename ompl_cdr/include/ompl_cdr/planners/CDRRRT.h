@@ -292,12 +292,15 @@ private:
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
     /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
     void shortenPath(ompl::geometric::PathGeometric& path);
-    /// Retimes \a path (a state at every event time of the retimed, then shortened plan, kept in
-    /// retimedPlan_) if that shortens its makespan.
-    void retimePath(ompl::geometric::PathGeometric& path, const ompl::base::PlannerTerminationCondition& ptc);
-    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) and puts its event times into \a path.
-    void improveMakespan(ompl::geometric::PathGeometric& path,
-                         const ompl::base::PlannerTerminationCondition& ptc);
+    /// Retimes, then shortens the plan of \a path into retimedPlan_ if that shortens its makespan (\a path
+    /// itself is left as it is: writeRetimedPath()).
+    void retimePath(const ompl::geometric::PathGeometric& path,
+                    const ompl::base::PlannerTerminationCondition& ptc);
+    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()).
+    void improveMakespan(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Makes \a path go through every event time of retimedPlan_ (Retimer::toPath), once, after the anytime
+    /// step: a path of a 100-robot plan has ~1e4 composite states.
+    void writeRetimedPath(ompl::geometric::PathGeometric& path) const;
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
