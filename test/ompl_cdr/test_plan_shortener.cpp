@@ -5,6 +5,8 @@
 
 #include <ompl/util/Console.h>
 #include <filesystem>
+#include <limits>
+#include <memory>
 
 #include "FoundationTestUtil.h"
 #include "ompl_cdr/PlanShortener.h"
@@ -116,4 +118,80 @@ TEST(PlanShortener, CdrrrtPlansNoLongerAndValidAndSecondSolveReturnsTheSame)
         }
         EXPECT_LE(makespan[1], makespan[0] + 1e-9) << name;
     }
+}
+
+namespace
+{
+bool samePlan(const Plan& a, const Plan& b)
+{
+    if (a.makespan != b.makespan || a.robots.size() != b.robots.size())
+        return false;
+    for (std::size_t i = 0; i < a.robots.size(); ++i)
+    {
+        const auto& u = a.robots[i].waypoints;
+        const auto& v = b.robots[i].waypoints;
+        if (u.size() != v.size())
+            return false;
+        for (std::size_t k = 0; k < u.size(); ++k)
+            if (u[k].time != v[k].time || u[k].pose.position != v[k].pose.position)
+                return false;
+    }
+    return true;
+}
+}  // namespace
+
+TEST(PlanShortener, BeginsNoRoundWhoseGraphWouldNotFitThePairTestBudget)
+{
+    if (!std::filesystem::exists(test::shippedScenario("open_cross")))
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem = ProblemFactory::fromFile(test::shippedScenario("open_cross"), 6);
+    auto planner = CDRRRT::forProblem(*problem);
+    planner->setSeed(3);
+    planner->setRobotShortcut(false);
+    planner->setAnytimeBudget(0);
+    problem->setup()->setPlanner(planner);
+    ASSERT_EQ(problem->setup()->solve(20.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(planner->retimedPlan());
+    const Plan retimed = *planner->retimedPlan();
+
+    // Shortens the retimed plan with a fresh retimer of \a retimerBudget pair tests; \a used: those spent.
+    auto shorten =
+        [&](unsigned int rounds, std::uint64_t budget, std::uint64_t retimerBudget, std::uint64_t& used)
+    {
+        TemporalPlanGraph::Options graphOptions;
+        graphOptions.pairTestsLeft = std::make_shared<std::uint64_t>(retimerBudget);
+        std::vector<double> radii(problem->robotCount());
+        for (std::size_t i = 0; i < radii.size(); ++i)
+            radii[i] = problem->checker()->boundingRadius(i);
+        const Retimer retimer(problem->space(), problem->makespan(), radii, graphOptions);
+        PlanShortener::Options options;
+        options.rounds = rounds;
+        options.pairTestBudget = budget;
+        const PlanShortener shortener(retimer, problem->spaceInformation(), problem->checker(), options);
+        ompl::RNG rng(5);
+        Plan plan = shortener.shorten(retimed, rng);
+        used = retimerBudget - retimer.pairTestsLeft();
+        EXPECT_LE(plan.makespan, retimed.makespan + 1e-9);
+        return plan;
+    };
+    const std::uint64_t unbounded = std::numeric_limits<std::uint64_t>::max() / 2;
+    std::uint64_t usedOne = 0, usedAll = 0, usedZero = 0, usedTight = 0;
+    const Plan one = shorten(1, unbounded, Retimer::kPairTestBudget, usedOne);
+    const Plan all = shorten(6, unbounded, Retimer::kPairTestBudget, usedAll);
+    ASSERT_GT(usedOne, 0u);       // the first round built a graph
+    ASSERT_GT(usedAll, usedOne);  // and unbounded, later rounds did too
+    // No budget: the first round (nothing to predict from), then no graph fits: as one round.
+    const Plan zero = shorten(6, 0, Retimer::kPairTestBudget, usedZero);
+    EXPECT_EQ(usedZero, usedOne);
+    EXPECT_TRUE(samePlan(zero, one));
+    // The retimer's own budget left with one pair test less than the first round's graph: as one round.
+    const Plan tight = shorten(6, unbounded, 2 * usedOne - 1, usedTight);
+    EXPECT_EQ(usedTight, usedOne);
+    EXPECT_TRUE(samePlan(tight, one));
+    // A budget that leaves room for any one of the rounds' graphs after all of them changes nothing.
+    std::uint64_t usedAmple = 0;
+    const Plan ample = shorten(6, 2 * usedAll, Retimer::kPairTestBudget, usedAmple);
+    EXPECT_EQ(usedAmple, usedAll);
+    EXPECT_TRUE(samePlan(ample, all));
 }

@@ -21,8 +21,9 @@ class MultiRobotProblem;
 /// waiting at a and arriving at b's time, so every other robot keeps its timing. A shortcut is kept when
 /// the robot's new motion in that window is free of the obstacles and of every other robot's timed motion.
 /// The round ends with a new temporal plan graph and schedule (Retimer), which lets the shortened robots
-/// and those waiting for them go earlier. Rounds repeat while they improve and time is left. The result
-/// is never longer than the input, and valid whenever the input is.
+/// and those waiting for them go earlier. Rounds repeat while they improve, time is left and the next
+/// graph is likely to fit the pair-test budget (Options::pairTestBudget). The result is never longer than
+/// the input, and valid whenever the input is.
 class PlanShortener
 {
 public:
@@ -33,6 +34,12 @@ public:
         /// Shortcut tries of one shorten() at most (fewer rounds for larger teams, each of which costs a
         /// retiming): a work limit rather than a time limit, so a seed still fixes the result.
         unsigned int tryBudget{2000};
+        /// Pair tests (Retimer::kPairTestBudget) the rounds' graph builds may spend together. A round is
+        /// begun only if its graph, predicted to cost as many pair tests as the last round's, fits into
+        /// what is left of this and of the retimer's budget: on large teams each graph costs far more than
+        /// the round's shortcut tries (track N = 100: ~1e7 pair tests and 0.3-0.4 s a graph, a second round
+        /// bought 0.1-0.7% of the makespan), while those of N = 6 or k = 50 MovingAI maps cost < 1e6.
+        std::uint64_t pairTestBudget{10'000'000};
         std::function<bool()> stop;  ///< gives up (keeping the best plan so far) once it returns true
     };
 

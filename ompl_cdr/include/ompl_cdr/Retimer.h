@@ -57,6 +57,8 @@ public:
     const MultiRobotSpacePtr& space() const { return space_; }
     const MakespanMetric& metric() const { return metric_; }
     const std::vector<double>& radii() const { return radii_; }
+    /// \brief Pair tests this retimer and its copies may still spend (see kPairTestBudget).
+    std::uint64_t pairTestsLeft() const { return *options_.pairTestsLeft; }
 
 private:
     MultiRobotSpacePtr space_;

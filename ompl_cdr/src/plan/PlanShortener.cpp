@@ -116,8 +116,15 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
     const std::size_t perRound = std::max<std::size_t>(1, plan.robots.size() * options_.triesPerRobot);
     const auto rounds = static_cast<unsigned int>(
         std::min<std::size_t>(options_.rounds, std::max<std::size_t>(1, options_.tryBudget / perRound)));
+    std::uint64_t spent = 0;      // pair tests of the rounds' graphs so far
+    std::uint64_t lastGraph = 0;  // pair tests of the last round's graph (0: none built yet)
     for (unsigned int round = 0; round < rounds && fruitless < kFruitlessRounds && !stopped(); ++round)
     {
+        // A graph that would not fit the budget gives up half-built after the round's tries: both wasted.
+        const std::uint64_t left = std::min(
+            retimer_.pairTestsLeft(), options_.pairTestBudget - std::min(spent, options_.pairTestBudget));
+        if (lastGraph > left)
+            break;
         // 1. Shortcuts, the robots that arrive last first: they set the makespan.
         std::iota(order.begin(), order.end(), 0);
         std::stable_sort(order.begin(), order.end(),
@@ -133,7 +140,10 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
             continue;
         }
         // 2. A new graph and schedule: the shortened robots and those waiting for them may go earlier.
+        const std::uint64_t before = retimer_.pairTestsLeft();
         auto retimed = retimer_.retime(work);
+        lastGraph = before - retimer_.pairTestsLeft();
+        spent += lastGraph;
         if (!retimed)
             break;  // stopped, or no graph: the best plan so far stands
         work = std::move(*retimed);
