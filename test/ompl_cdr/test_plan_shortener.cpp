@@ -156,8 +156,8 @@ TEST(PlanShortener, BeginsNoRoundWhoseGraphWouldNotFitThePairTestBudget)
     const Plan retimed = *planner->retimedPlan();
 
     // Shortens the retimed plan with a fresh retimer of \a retimerBudget pair tests; \a used: those spent.
-    auto shorten =
-        [&](unsigned int rounds, std::uint64_t budget, std::uint64_t retimerBudget, std::uint64_t& used)
+    auto shorten = [&](unsigned int rounds, std::uint64_t budget, std::uint64_t retimerBudget,
+                       std::uint64_t& used, std::uint64_t predicted = 0)
     {
         TemporalPlanGraph::Options graphOptions;
         graphOptions.pairTestsLeft = std::make_shared<std::uint64_t>(retimerBudget);
@@ -168,6 +168,7 @@ TEST(PlanShortener, BeginsNoRoundWhoseGraphWouldNotFitThePairTestBudget)
         PlanShortener::Options options;
         options.rounds = rounds;
         options.pairTestBudget = budget;
+        options.inputGraphPairTests = predicted;
         const PlanShortener shortener(retimer, problem->spaceInformation(), problem->checker(), options);
         ompl::RNG rng(5);
         Plan plan = shortener.shorten(retimed, rng);
@@ -194,4 +195,12 @@ TEST(PlanShortener, BeginsNoRoundWhoseGraphWouldNotFitThePairTestBudget)
     const Plan ample = shorten(6, 2 * usedAll, Retimer::kPairTestBudget, usedAmple);
     EXPECT_EQ(usedAmple, usedAll);
     EXPECT_TRUE(samePlan(ample, all));
+    // The input's graph as the first round's prediction: no round if it does not fit, one if it just does.
+    std::uint64_t usedNone = 1, usedJust = 0;
+    const Plan none = shorten(6, usedOne - 1, Retimer::kPairTestBudget, usedNone, usedOne);
+    EXPECT_EQ(usedNone, 0u);
+    EXPECT_TRUE(samePlan(none, retimed));
+    const Plan just = shorten(6, usedOne, Retimer::kPairTestBudget, usedJust, usedOne);
+    EXPECT_EQ(usedJust, usedOne);
+    EXPECT_TRUE(samePlan(just, one));
 }

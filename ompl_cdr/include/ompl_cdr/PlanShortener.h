@@ -35,11 +35,15 @@ public:
         /// retiming): a work limit rather than a time limit, so a seed still fixes the result.
         unsigned int tryBudget{2000};
         /// Pair tests (Retimer::kPairTestBudget) the rounds' graph builds may spend together. A round is
-        /// begun only if its graph, predicted to cost as many pair tests as the last round's, fits into
-        /// what is left of this and of the retimer's budget: on large teams each graph costs far more than
-        /// the round's shortcut tries (track N = 100: ~1e7 pair tests and 0.3-0.4 s a graph, a second round
-        /// bought 0.1-0.7% of the makespan), while those of N = 6 or k = 50 MovingAI maps cost < 1e6.
-        std::uint64_t pairTestBudget{10'000'000};
+        /// begun only if its graph, predicted to cost as many pair tests as the last one (the first round:
+        /// inputGraphPairTests), fits into what is left of this and of the retimer's budget. On large teams
+        /// each graph costs far more than the round's shortcut tries and buys little (track N = 100: ~1e7
+        /// pair tests and 0.3-0.4 s a graph, 0.1-1% of the makespan a round, less after the anytime step);
+        /// the graphs of N = 6 and k = 50 MovingAI maps cost < 1e6 and their rounds several %.
+        std::uint64_t pairTestBudget{5'000'000};
+        /// Pair tests of the graph the input plan was retimed on, if known (else 0): the first round's
+        /// prediction.
+        std::uint64_t inputGraphPairTests{0};
         std::function<bool()> stop;  ///< gives up (keeping the best plan so far) once it returns true
     };
 

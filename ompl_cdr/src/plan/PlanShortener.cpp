@@ -90,10 +90,12 @@ std::optional<Plan> PlanShortener::retimeAndShorten(const MultiRobotProblem& pro
 {
     Options options;
     options.stop = std::move(stop);
-    const PlanShortener shortener = forProblem(problem, options);
+    PlanShortener shortener = forProblem(problem, options);
+    const std::uint64_t before = shortener.retimer_.pairTestsLeft();
     auto retimed = shortener.retimer_.retime(plan);
     if (!retimed)
         return std::nullopt;
+    shortener.options_.inputGraphPairTests = before - shortener.retimer_.pairTestsLeft();
     ompl::RNG rng(seed);
     Plan shortened = shortener.shorten(*retimed, rng);
     shortened.scenario = plan.scenario;
@@ -116,8 +118,8 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
     const std::size_t perRound = std::max<std::size_t>(1, plan.robots.size() * options_.triesPerRobot);
     const auto rounds = static_cast<unsigned int>(
         std::min<std::size_t>(options_.rounds, std::max<std::size_t>(1, options_.tryBudget / perRound)));
-    std::uint64_t spent = 0;      // pair tests of the rounds' graphs so far
-    std::uint64_t lastGraph = 0;  // pair tests of the last round's graph (0: none built yet)
+    std::uint64_t spent = 0;                                 // pair tests of the rounds' graphs so far
+    std::uint64_t lastGraph = options_.inputGraphPairTests;  // pair tests of the last graph (0: not known)
     for (unsigned int round = 0; round < rounds && fruitless < kFruitlessRounds && !stopped(); ++round)
     {
         // A graph that would not fit the budget gives up half-built after the round's tries: both wasted.

@@ -1117,11 +1117,13 @@ void CDRRRT::retimePath(const og::PathGeometric& path, const ob::PlannerTerminat
     // not required.
     const auto stop = [&ptc] { return ptc.eval(); };
     retimer.setStopCondition(stop);
+    const std::uint64_t before = retimer.pairTestsLeft();
     auto plan = retimer.retime(path);
     if (!plan)
         return;
     PlanShortener::Options options;
     options.stop = stop;
+    options.inputGraphPairTests = before - retimer.pairTestsLeft();
     retimedPlan_ =
         robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
 }
