@@ -2,6 +2,7 @@
 #pragma once
 
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <iostream>
 #include <sstream>
@@ -138,9 +139,26 @@ inline double secondsSince(std::chrono::steady_clock::time_point start)
 
 /// \brief True once \a seconds have passed since \a start: the tools' time limit for the stages before
 /// planning (the skeleton), so that a tool returns within --time + 1 s whatever the input.
+///
+/// The validator asks ~1e6 times on a plan of 100 robots. Linux's coarse monotonic clock costs a few ns a
+/// read where steady_clock (CLOCK_MONOTONIC, the same clock read exactly) costs ~60 ns on a kvm-clock
+/// machine; it lags by at most its tick (a few ms), by which the stop may come late.
 inline std::function<bool()> deadline(std::chrono::steady_clock::time_point start, double seconds)
 {
+#if defined(__linux__) && defined(CLOCK_MONOTONIC_COARSE)
+    const auto end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(seconds));
+    const long long endNs =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(end.time_since_epoch()).count();
+    return [endNs]
+    {
+        timespec now{};
+        clock_gettime(CLOCK_MONOTONIC_COARSE, &now);
+        return static_cast<long long>(now.tv_sec) * 1'000'000'000LL + now.tv_nsec > endNs;
+    };
+#else
     return [start, seconds] { return secondsSince(start) > seconds; };
+#endif
 }
 
 /// \brief Reads the options of addProblemOptions() (throws UsageError on bad values).
