@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <thread>
 #include <vector>
 
 #include "FoundationTestUtil.h"
@@ -124,3 +126,97 @@ INSTANTIATE_TEST_SUITE_P(TwoAndThreeDimensions, MultiRobotSpaceLayout,
                              return std::to_string(info.param.first) + "D_" +
                                     std::to_string(info.param.second);
                          });
+
+namespace
+{
+/// Sets every robot of \a state to a pose that encodes \a tag and the robot.
+void stamp(const MultiRobotSpace& space, ob::State* state, int tag)
+{
+    for (unsigned int i = 0; i < space.robotCount(); ++i)
+    {
+        Pose p;
+        p.position = Eigen::Vector3d(tag, i, 0.5);
+        p.yaw = 0.001 * i;
+        space.setPose(state, i, p);
+    }
+}
+
+/// True if every robot of \a state still has stamp()'s pose for \a tag.
+bool stamped(const MultiRobotSpace& space, const ob::State* state, int tag)
+{
+    for (unsigned int i = 0; i < space.robotCount(); ++i)
+    {
+        const Eigen::Vector3d p = space.position(state, i);
+        if (p.x() != tag || p.y() != i || (space.dimension() == 2 && space.yaw(state, i) != 0.001 * i))
+            return false;
+    }
+    return true;
+}
+}  // namespace
+
+TEST(MultiRobotSpacePool, ManyStatesAcrossChunksStayApartAndFreedBlocksAreReused)
+{
+    // 100 robots: ~9 kB a state, so 3000 states span several pool chunks.
+    auto space = std::make_shared<MultiRobotSpace>(team(2, 100));
+    space->setup();
+    std::vector<ob::State*> states;
+    for (int k = 0; k < 3000; ++k)
+    {
+        states.push_back(space->allocState());
+        stamp(*space, states.back(), k);
+    }
+    for (int k = 0; k < 3000; ++k)
+        ASSERT_TRUE(stamped(*space, states[k], k)) << k;
+    // Free every other state; new ones take blocks again and overwrite none of the live ones.
+    for (int k = 0; k < 3000; k += 2)
+        space->freeState(states[k]);
+    for (int k = 0; k < 3000; k += 2)
+    {
+        states[k] = space->allocState();
+        stamp(*space, states[k], -k - 1);
+    }
+    for (int k = 0; k < 3000; ++k)
+        ASSERT_TRUE(stamped(*space, states[k], k % 2 ? k : -k - 1)) << k;
+    // OMPL's own operations on pooled states.
+    ob::State* copy = space->cloneState(states[1]);
+    EXPECT_TRUE(stamped(*space, copy, 1));
+    EXPECT_DOUBLE_EQ(space->distance(copy, states[1]), 0.0);
+    space->freeState(copy);
+    for (ob::State* s : states)
+        space->freeState(s);
+}
+
+TEST(MultiRobotSpacePool, ThreadsAllocatingAndFreeingGetDistinctBlocks)
+{
+    auto space = std::make_shared<MultiRobotSpace>(team(3, 7));
+    space->setup();
+    auto work = [&](int thread, bool& ok)
+    {
+        std::vector<ob::State*> live;
+        for (int k = 0; k < 20000; ++k)
+        {
+            live.push_back(space->allocState());
+            stamp(*space, live.back(), thread * 100000 + k);
+            if (k % 3 == 2)  // free one of the older ones now and then
+            {
+                const std::size_t at = static_cast<std::size_t>(k) % live.size();
+                ok = ok && stamped(*space, live[at], thread * 100000 + static_cast<int>(at));
+                space->freeState(live[at]);
+                live[at] = space->allocState();
+                stamp(*space, live[at], thread * 100000 + static_cast<int>(at));
+            }
+        }
+        for (std::size_t at = 0; at < live.size(); ++at)
+        {
+            ok = ok && stamped(*space, live[at], thread * 100000 + static_cast<int>(at));
+            space->freeState(live[at]);
+        }
+    };
+    bool ok0 = true, ok1 = true;
+    std::thread t0(work, 0, std::ref(ok0));
+    std::thread t1(work, 1, std::ref(ok1));
+    t0.join();
+    t1.join();
+    EXPECT_TRUE(ok0);
+    EXPECT_TRUE(ok1);
+}

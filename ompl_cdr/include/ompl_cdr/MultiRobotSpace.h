@@ -23,6 +23,7 @@ public:
     /// workspace bounds shrunk by the smallest half-size of its body (its radius for a disc or sphere), so
     /// no sample puts the body across a wall on the robot's narrowest side.
     explicit MultiRobotSpace(const Scenario& scenario);
+    ~MultiRobotSpace() override;
 
     /// \brief Number of robots (subspaces).
     unsigned int robotCount() const { return robotCount_; }
@@ -72,9 +73,11 @@ public:
     /// and constructed as OMPL's CompoundStateSpace::allocState builds them one allocation each.
     ///
     /// A robot's component therefore cannot be freed (or swapped into another state) on its own; every
-    /// ompl_cdr use copies into components and frees whole composite states.
+    /// ompl_cdr use copies into components and frees whole composite states. The blocks come from the space's
+    /// own pool (thread-safe): chunks of transparent huge pages where Linux grants them, freed blocks reused,
+    /// all returned when the space is destroyed (not under AddressSanitizer, which then sees each block).
     ompl::base::State* allocState() const override;
-    /// \brief Frees a state of allocState() (one block).
+    /// \brief Frees a state of allocState() (one block, kept for the next allocState()).
     void freeState(ompl::base::State* state) const override;
 
     /// \brief Writes every robot's start (or goal) pose of the scenario into \a state.
@@ -83,10 +86,14 @@ public:
     void setGoalState(ompl::base::State* state, const Scenario& scenario) const;
 
 private:
+    class StatePool;
     unsigned int robotCount_;
     int dimension_;
     /// Bytes of one allocState() block (fixed by the robot count and dimension).
     std::size_t blockSize_{0};
+    /// Where allocState()'s blocks come from: a composite path of a 100-robot plan has ~1e4 states of ~9 kB,
+    /// whose fresh 4 kB pages' faults made most of Retimer::toPath's time.
+    std::unique_ptr<StatePool> pool_;
 };
 
 using MultiRobotSpacePtr = std::shared_ptr<MultiRobotSpace>;

@@ -6,8 +6,14 @@
 #include <ompl/base/spaces/SO3StateSpace.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <new>
 #include <stdexcept>
+#include <vector>
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 namespace ob = ompl::base;
 
@@ -69,7 +75,91 @@ std::size_t firstPiece(unsigned int robotCount)
 {
     return alignUp(componentArray() + robotCount * sizeof(ob::State*), alignof(std::max_align_t));
 }
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kPooled = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kPooled = false;
+#else
+constexpr bool kPooled = true;
+#endif
+#else
+constexpr bool kPooled = true;
+#endif
 }  // namespace
+
+// Blocks of one size carved from chunks (2 MB, doubling up to 64 MB) that are asked to be transparent huge
+// pages: first touching a chunk then faults once per 2 MB instead of once per 4 kB page (~20x less time
+// for 115 MB of states on this machine, measured with a stand-alone loop); freed blocks are kept on a stack
+// and handed out first.
+class MultiRobotSpace::StatePool
+{
+public:
+    explicit StatePool(std::size_t blockSize) : blockSize_(blockSize) {}
+    StatePool(const StatePool&) = delete;
+    StatePool& operator=(const StatePool&) = delete;
+    ~StatePool()
+    {
+        for (void* chunk : chunks_)
+            std::free(chunk);
+    }
+
+    void* allocate()
+    {
+        if (!kPooled)
+            return ::operator new(blockSize_);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!free_.empty())
+        {
+            void* block = free_.back();
+            free_.pop_back();
+            return block;
+        }
+        if (next_ + blockSize_ > end_)
+            addChunk();
+        void* block = next_;
+        next_ += blockSize_;
+        return block;
+    }
+
+    void release(void* block)
+    {
+        if (!kPooled)
+        {
+            ::operator delete(block);
+            return;
+        }
+        std::lock_guard<std::mutex> lock(mutex_);
+        free_.push_back(block);
+    }
+
+private:
+    static constexpr std::size_t kHugePage = std::size_t{2} << 20;
+    static constexpr std::size_t kMaxChunk = std::size_t{64} << 20;
+
+    void addChunk()
+    {
+        const std::size_t bytes = std::max(chunkBytes_, (blockSize_ + kHugePage - 1) / kHugePage * kHugePage);
+        char* chunk = static_cast<char*>(std::aligned_alloc(kHugePage, bytes));
+        if (!chunk)
+            throw std::bad_alloc();
+#ifdef __linux__
+        madvise(chunk, bytes, MADV_HUGEPAGE);  // a hint: without huge pages the chunk works as well
+#endif
+        chunks_.push_back(chunk);
+        next_ = chunk;
+        end_ = chunk + bytes;
+        chunkBytes_ = std::min(2 * chunkBytes_, kMaxChunk);
+    }
+
+    const std::size_t blockSize_;  // a multiple of alignof(std::max_align_t)
+    std::mutex mutex_;
+    std::vector<void*> free_;
+    std::vector<void*> chunks_;
+    char* next_{nullptr};
+    char* end_{nullptr};
+    std::size_t chunkBytes_{kHugePage};
+};
 
 double robotInscribedRadius(const RobotGeometry& geometry, int dimension)
 {
@@ -138,7 +228,10 @@ MultiRobotSpace::MultiRobotSpace(const Scenario& scenario)
     }
     lock();
     blockSize_ = firstPiece(robotCount_) + robotCount_ * robotPiece(dimension_).stride;
+    pool_ = std::make_unique<StatePool>(blockSize_);
 }
+
+MultiRobotSpace::~MultiRobotSpace() = default;
 
 // OMPL allocates a composite state as 2 + 5 * robotCount blocks (compound state, its component array; per
 // robot the SE2/SE3 state, its component array, the RealVector state, its values and the SO2/SO3 state); at
@@ -148,7 +241,7 @@ MultiRobotSpace::MultiRobotSpace(const Scenario& scenario)
 ob::State* MultiRobotSpace::allocState() const
 {
     const RobotPiece piece = robotPiece(dimension_);
-    char* block = static_cast<char*>(::operator new(blockSize_));
+    char* block = static_cast<char*>(pool_->allocate());
     auto* state = new (block) StateType();
     auto** robots = reinterpret_cast<ob::State**>(block + componentArray());
     state->components = robots;
@@ -178,7 +271,7 @@ void MultiRobotSpace::freeState(ob::State* state) const
 {
     // The state objects' destructors do nothing (OMPL's are defaulted, the members are pointers and doubles),
     // so releasing the block ends their lifetimes; the composite state sits at the block's start.
-    ::operator delete(static_cast<void*>(state->as<StateType>()));
+    pool_->release(static_cast<void*>(state->as<StateType>()));
 }
 
 Eigen::Vector3d MultiRobotSpace::position(const ob::State* state, unsigned int robot) const
