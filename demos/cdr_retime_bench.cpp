@@ -3,6 +3,7 @@
 // `cdr_plan --param retime=0 --out FILE`), so the retimer can be profiled apart from planning.
 
 #include <ompl/util/Console.h>
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <iostream>
@@ -42,13 +43,18 @@ int main(int argc, char** argv)
     cli.addOption("seed", "S", "seed of the shortcut draws", "1");
     cli.addFlag("no-shorten", "retime only (no per-robot shortening)");
     cli.addFlag("no-validate", "skip the validator (profiling the retimer alone)");
+    cli.addOption("graph-repeats", "K",
+                  "also build the temporal plan graph of the input plan and of the result K times each "
+                  "and report the median CPU seconds of one build (graph_input_cpu_s, graph_result_cpu_s)",
+                  "0");
     cli.addFlag("json", "print one JSON object as the last line of stdout");
-    long long seed = 1;
+    long long seed = 1, repeats = 0;
     ProblemOptions options;
     const auto readOptions = [&]
     {
         tools::checkScenarioOptions(cli);
         seed = cli.getInt("seed", 1, 4294967295LL);
+        repeats = cli.getInt("graph-repeats", 0, 1000);
         options = tools::readProblemOptions(cli);
     };
     if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
@@ -104,6 +110,22 @@ int main(int argc, char** argv)
     const bool validate = !cli.flag("no-validate");
     const auto violation = validate ? problem->validator().firstViolation(result) : std::nullopt;
 
+    // The median CPU time of one graph build of \a p (unlimited pair tests, as above).
+    const auto medianBuild = [&](const Plan& p)
+    {
+        std::vector<double> seconds;
+        for (long long k = 0; k < repeats; ++k)
+        {
+            TemporalPlanGraph::Options once;
+            once.pairTestsLeft = std::make_shared<std::uint64_t>(kUnlimited);
+            const double begin = threadSeconds();
+            const auto graph = TemporalPlanGraph::build(p, retimer.radii(), retimer.metric(), once);
+            seconds.push_back(threadSeconds() - begin);
+        }
+        std::sort(seconds.begin(), seconds.end());
+        return seconds[seconds.size() / 2];
+    };
+
     JsonObject out;
     out.add("scenario", problem->scenario().name).add("robots", problem->robotCount());
     out.add("input_makespan_s", plan.makespan).add("retimed", retimed.has_value());
@@ -112,6 +134,8 @@ int main(int argc, char** argv)
         .add("shorten_cpu_s", shortenCpu)
         .add("pair_tests", kUnlimited - *graphOptions.pairTestsLeft);
     out.add("makespan_s", result.makespan).add("soc_s", result.sumOfCosts()).add("precedences", precedences);
+    if (repeats > 0)
+        out.add("graph_input_cpu_s", medianBuild(plan)).add("graph_result_cpu_s", medianBuild(result));
     if (validate)
         out.add("valid", !violation);
     if (violation)
