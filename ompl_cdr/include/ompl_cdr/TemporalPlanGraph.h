@@ -45,6 +45,10 @@ public:
         /// tests when robots pass the same places many times). 0: no clocks; each piece is linked to the
         /// latest conflicting piece of every other robot (that robot's own order implies the earlier ones).
         std::size_t clockEntries{std::size_t{1} << 24};
+        /// A refinement round keeps the precedences between pieces whose moves it cuts as the last round did,
+        /// and searches only the pairs with a piece cut anew (the same graph and pair-test count as
+        /// searching every pair again, which false does).
+        bool reuseRounds{true};
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
@@ -75,6 +79,9 @@ private:
         std::size_t interval{0};         ///< the plan interval it came from (pieces of one are collinear)
         std::vector<std::size_t> after;  ///< pieces of other robots that must end before this starts
         bool released{false};            ///< some piece of another robot waits for this one's end
+        /// 2D, \a to cut from a move: its orientation is left unset (what the yaw gives, set where a waypoint
+        /// is written; the build only needs the yaw).
+        bool yawOnly{false};
     };
 
     Plan source_;

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
+
+#include "ompl_cdr/Angles.h"
 
 namespace ompl_cdr
 {
@@ -21,6 +24,8 @@ constexpr double kMinPieceSeconds = 1e-6;
 constexpr int kAlignRounds = 2;
 /// Seconds by which a piece may overlap the next in the plan's timing and still count as before it.
 constexpr double kTimeSlack = 1e-9;
+/// No piece.
+constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b)
 {
@@ -57,11 +62,12 @@ double segmentDistance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec
     return (p0 + s * d1 - (q0 + t * d2)).norm();
 }
 
-/// Fractions 0 = f0 < f1 < ... = 1 at which a move from time \a t0 to \a t1 is cut: \a parts equal pieces,
-/// also cut at the \a times inside it.
-std::vector<double> cutFractions(std::size_t parts, const std::vector<double>& times, double t0, double t1)
+/// Fractions 0 = f0 < f1 < ... = 1 at which a move from time \a t0 to \a t1 is cut, in \a kept: \a parts
+/// equal pieces, also cut at the \a times inside it (\a at: scratch).
+void cutFractions(std::size_t parts, const std::vector<double>& times, double t0, double t1,
+                  std::vector<double>& at, std::vector<double>& kept)
 {
-    std::vector<double> at;
+    at.clear();
     for (std::size_t k = 0; k <= parts; ++k)
         at.push_back(static_cast<double>(k) / static_cast<double>(parts));
     for (double t : times)
@@ -71,12 +77,11 @@ std::vector<double> cutFractions(std::size_t parts, const std::vector<double>& t
     // Cuts closer than kMinPieceSeconds make no piece of their own (speeds of shorter ones drown in
     // round-off).
     const double minFraction = std::max(1e-9, kMinPieceSeconds / (t1 - t0));
-    std::vector<double> kept{0.0};
+    kept.assign(1, 0.0);
     for (double f : at)
         if (f - kept.back() > minFraction && 1.0 - f > minFraction)
             kept.push_back(f);
     kept.push_back(1.0);
-    return kept;
 }
 
 struct CellKey
@@ -117,17 +122,24 @@ private:
     {
         double t0, t1;
         std::size_t robot, local, piece;
+        Vec3 middle;  ///< of the piece's straight move
+        double half;  ///< half its length
+        bool fresh;   ///< cut anew this round: its simultaneous pairs are searched
     };
-    /// The pieces of one robot in a cell: [begin, end) of Cell::byRobot.
+    /// The pieces of one robot in a cell: [begin, end) of Cell::byRobot, with what the sequential search
+    /// looks at first.
     struct Run
     {
         std::size_t robot, begin, end;
+        int lastLocal;    ///< local index of the run's last piece
+        double firstEnd;  ///< end time of its first piece (the earliest)
     };
     /// Pieces whose midpoints fall in one cell of the spatial hash, by start time, and by robot and end time.
     struct Cell
     {
         std::vector<Entry> byStart, byRobot;
-        std::vector<Run> runs;
+        std::vector<double> starts, ends;     ///< start times in byStart's order; end times, sorted
+        std::vector<Run> runs;                ///< by firstEnd
         double maxSpan{0.0};                  ///< longest time span of a piece in the cell
         std::vector<std::size_t> neighbours;  ///< the cells around it and itself (indices into cells_)
     };
@@ -139,24 +151,42 @@ private:
     };
 
     double travel(std::size_t robot, const Pose& a, const Pose& b) const;
+    /// The pose a fraction \a s along \a move, as RobotPlan::interpolate has it; in 2D without the
+    /// orientation (Piece::yawOnly).
+    Pose along(const Move& move, double s) const;
     void collectMoves();
-    TemporalPlanGraph cutPieces();
+    /// The pieces of every move into \a g (which holds the last round's); a move cut as in the last round
+    /// keeps its pieces.
+    void cutPieces(TemporalPlanGraph& g);
     void buildGrid(const TemporalPlanGraph& g);
     CellKey keyOf(const Piece& p) const;
     bool stopped() const { return options_.stop && options_.stop(); }
-    /// Counts one pair test; false once the shared budget is spent. A spent budget stays at 0 (a
-    /// post-decrement would wrap it to 2^64 - 1, and the next build sharing it would run unbounded).
-    bool spendPairTest() const
+    /// Counts \a count pair tests; false once the shared budget is spent. The build gives up iff its tests
+    /// in all exceed the budget, so when they are counted makes no difference. A spent budget stays at 0,
+    /// so a later build sharing it also gives up.
+    bool spendPairTests(std::uint64_t count) const
     {
         std::uint64_t* left = options_.pairTestsLeft.get();
         if (!left)
             return true;
-        if (*left == 0)
+        if (*left < count)
+        {
+            *left = 0;
             return false;
-        --*left;
+        }
+        *left -= count;
         return true;
     }
     bool conflict(const Piece& a, const Piece& b) const;
+    /// False where the sweeps of the pieces of \a a and \a b certainly do not conflict: their middles are
+    /// farther apart than the collision distance and both half lengths (which bounds the segments'
+    /// distance from below), by a margin far above the round-off of either computation. Where it is true,
+    /// conflict() decides, so every pair gets the verdict conflict() gives it.
+    bool mayConflict(const Entry& a, const Entry& b) const
+    {
+        const double bound = radii_[a.robot] + radii_[b.robot] + options_.clearance + a.half + b.half + 1e-6;
+        return (a.middle - b.middle).squaredNorm() <= bound * bound;
+    }
     Outcome orderSimultaneous(TemporalPlanGraph& g, int round);
     /// What one round's simultaneous pairs ask for.
     struct Refinement
@@ -190,6 +220,16 @@ private:
     /// with, so that the two move piece by piece in step (a robot tailing another closer than a piece
     /// length is orderable only so, however fine both are cut).
     std::vector<std::vector<std::vector<double>>> aligned_;
+    std::vector<std::size_t> firstMove_;  ///< per robot, the index of its first move among all moves
+    /// Per move (all robots' in turn): cut differently than in the last round (its cuts_ or aligned_
+    /// changed), and its pieces' range in the last round.
+    std::vector<char> recut_;
+    std::vector<std::size_t> firstPiece_, endPiece_;
+    std::vector<Piece> previous_;  ///< the last round's pieces
+    /// Per piece, its index among the last round's pieces (kNone: cut anew); per last round's piece, its
+    /// index now (kNone: its move was cut anew).
+    std::vector<std::size_t> oldIndex_, newIndex_;
+    std::vector<double> fractionsAt_, kept_;                   ///< cutFractions' buffers
     std::vector<std::pair<std::size_t, std::size_t>> origin_;  ///< (robot, move) of every piece
     std::vector<std::size_t> local_;                           ///< index of every piece in its robot's chain
     std::vector<Cell> cells_;
@@ -222,16 +262,47 @@ double TemporalPlanGraph::Builder::travel(std::size_t robot, const Pose& a, cons
     return d;
 }
 
+Pose TemporalPlanGraph::Builder::along(const Move& move, double s) const
+{
+    if (dim_ != 2)
+        return RobotPlan::interpolate(move.from, move.to, s, dim_);
+    // RobotPlan::interpolate's arithmetic; the orientation (sin and cos of the yaw) only where schedule()
+    // writes the pose.
+    Pose p;
+    p.position = move.from.position + s * (move.to.position - move.from.position);
+    p.yaw = wrapToPi(move.from.yaw + s * wrapToPi(move.to.yaw - move.from.yaw));
+    return p;
+}
+
 std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
 {
     collectMoves();
     // After the refinements, rounds that only align the moves of unorderable pairs.
     const int lastRound = options_.refinements + kAlignRounds;
+    // The rounds' two piece buffers are the thread's from build to build: fresh blocks of tens of
+    // thousands of pieces per round cost more in page faults than cutting them. The graph returned gets
+    // its own.
+    thread_local std::vector<Piece> spare[2];
+    struct Lend
+    {
+        std::vector<Piece>& pool;
+        std::vector<Piece>& user;
+        Lend(std::vector<Piece>& p, std::vector<Piece>& u) : pool(p), user(u) { user.swap(pool); }
+        ~Lend()
+        {
+            user.clear();
+            pool.swap(user);
+        }
+        Lend(const Lend&) = delete;
+        Lend& operator=(const Lend&) = delete;
+    };
+    TemporalPlanGraph g;
+    const Lend lendCurrent(spare[0], g.pieces_), lendPrevious(spare[1], previous_);
     for (int round = 0; round <= lastRound; ++round)
     {
         if (stopped())
             return std::nullopt;
-        TemporalPlanGraph g = cutPieces();
+        cutPieces(g);
         buildGrid(g);
         const Outcome outcome = orderSimultaneous(g, round);
         if (outcome == Outcome::GiveUp)
@@ -241,8 +312,12 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
         if (!linkSequential(g))
             return std::nullopt;
         keepLatestPerRobot(g);
-        g.source_ = plan_;
-        return g;
+        TemporalPlanGraph out;
+        out.pieces_.assign(std::make_move_iterator(g.pieces_.begin()),
+                           std::make_move_iterator(g.pieces_.end()));
+        out.byRobot_ = std::move(g.byRobot_);
+        out.source_ = plan_;
+        return out;
     }
     return std::nullopt;
 }
@@ -283,44 +358,113 @@ void TemporalPlanGraph::Builder::collectMoves()
                 1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep_))));
         aligned_[i].resize(moves_[i].size());
     }
+    firstMove_.assign(n_ + 1, 0);
+    for (std::size_t i = 0; i < n_; ++i)
+        firstMove_[i + 1] = firstMove_[i] + moves_[i].size();
+    recut_.assign(firstMove_[n_], 1);
+    firstPiece_.assign(firstMove_[n_], 0);
+    endPiece_.assign(firstMove_[n_], 0);
 }
 
-TemporalPlanGraph TemporalPlanGraph::Builder::cutPieces()
+void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
 {
-    // Every move cut into its pieces; a piece keeps the time span it had in the plan.
-    TemporalPlanGraph g;
-    g.byRobot_.assign(n_, {});
-    origin_.clear();
-    local_.clear();
-    double step = 0.0;
+    // Every move cut into its pieces; a piece keeps the time span it had in the plan. A move cut as in the
+    // last round gets the same pieces again, so they are copied (without the last round's precedences).
+    std::swap(g.pieces_, previous_);
+    std::size_t expected = 0;
     for (std::size_t i = 0; i < n_; ++i)
         for (std::size_t m = 0; m < moves_[i].size(); ++m)
         {
-            const Move& mv = moves_[i][m];
-            const std::vector<double> at = cutFractions(cuts_[i][m], aligned_[i][m], mv.t0, mv.t1);
-            for (std::size_t k = 0; k + 1 < at.size(); ++k)
-            {
-                const double s0 = at[k], s1 = at[k + 1];
-                Piece p;
-                p.robot = i;
-                p.interval = m;
-                p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
-                p.t1 = k + 2 == at.size() ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
-                p.from = k == 0 ? mv.from : RobotPlan::interpolate(mv.from, mv.to, s0, dim_);
-                p.to = k + 2 == at.size() ? mv.to : RobotPlan::interpolate(mv.from, mv.to, s1, dim_);
-                p.duration = metric_.robotDuration(i, p.from, p.to);
-                if (p.duration <= kMinDuration)
-                    continue;
-                step = std::max(step, (p.to.position - p.from.position).norm());
-                local_.push_back(g.byRobot_[i].size());
-                g.byRobot_[i].push_back(g.pieces_.size());
-                g.pieces_.push_back(std::move(p));
-                origin_.push_back({i, m});
-            }
+            const std::size_t id = firstMove_[i] + m;
+            expected += recut_[id] ? cuts_[i][m] + aligned_[i][m].size() : endPiece_[id] - firstPiece_[id];
         }
+    g.pieces_.clear();
+    g.pieces_.reserve(expected);
+    g.byRobot_.resize(n_);
+    origin_.clear();
+    origin_.reserve(expected);
+    local_.clear();
+    local_.reserve(expected);
+    oldIndex_.clear();
+    oldIndex_.reserve(expected);
+    newIndex_.assign(previous_.size(), kNone);
+    double step = 0.0;
+    auto keep = [&](std::size_t i, std::size_t m, std::size_t old)
+    {
+        const Piece& p = g.pieces_.back();
+        step = std::max(step, (p.to.position - p.from.position).norm());
+        local_.push_back(g.byRobot_[i].size());
+        g.byRobot_[i].push_back(g.pieces_.size() - 1);
+        origin_.push_back({i, m});
+        oldIndex_.push_back(old);
+        if (old != kNone)
+            newIndex_[old] = g.pieces_.size() - 1;
+    };
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        g.byRobot_[i].clear();
+        for (std::size_t m = 0; m < moves_[i].size(); ++m)
+        {
+            const std::size_t id = firstMove_[i] + m;
+            const std::size_t first = g.pieces_.size();
+            if (!recut_[id])
+                for (std::size_t q = firstPiece_[id]; q < endPiece_[id]; ++q)
+                {
+                    const Piece& old = previous_[q];
+                    Piece& p = g.pieces_.emplace_back();
+                    p.robot = old.robot;
+                    p.t0 = old.t0;
+                    p.t1 = old.t1;
+                    p.from = old.from;
+                    p.to = old.to;
+                    p.duration = old.duration;
+                    p.interval = old.interval;
+                    p.yawOnly = old.yawOnly;
+                    keep(i, m, q);
+                }
+            else
+            {
+                const Move& mv = moves_[i][m];
+                cutFractions(cuts_[i][m], aligned_[i][m], mv.t0, mv.t1, fractionsAt_, kept_);
+                const std::vector<double>& at = kept_;
+                for (std::size_t k = 0; k + 1 < at.size(); ++k)
+                {
+                    const double s0 = at[k], s1 = at[k + 1];
+                    const bool last = k + 2 == at.size();
+                    Piece& p = g.pieces_.emplace_back();
+                    p.robot = i;
+                    p.interval = m;
+                    p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
+                    p.t1 = last ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
+                    p.from = k == 0 ? mv.from : along(mv, s0);
+                    p.to = last ? mv.to : along(mv, s1);
+                    p.yawOnly = !last && dim_ == 2;
+                    p.duration = metric_.robotDuration(i, p.from, p.to);
+                    if (p.duration <= kMinDuration)
+                    {
+                        g.pieces_.pop_back();
+                        continue;
+                    }
+                    keep(i, m, kNone);
+                }
+                recut_[id] = 0;
+            }
+            firstPiece_[id] = first;
+            endPiece_[id] = g.pieces_.size();
+        }
+    }
+    // A simultaneous pair of pieces both kept was ordered as it is now (same poses and times; pieces are
+    // numbered robot by robot, so in the same order), and did not ask for a finer cut (its moves would be
+    // cut anew) or only where no round cuts finer any more: its precedence is kept, and the search of
+    // orderSimultaneous is left with the pairs of a piece cut anew.
+    if (options_.reuseRounds)
+        for (std::size_t p = 0; p < g.pieces_.size(); ++p)
+            if (oldIndex_[p] != kNone)
+                for (std::size_t q : previous_[oldIndex_[p]].after)
+                    if (newIndex_[q] != kNone)
+                        g.pieces_[p].after.push_back(newIndex_[q]);
     // Two sweeps within collision distance have midpoints within one cell of each other.
     cell_ = std::max(1e-6, step + 2.0 * maxRadius_ + options_.clearance);
-    return g;
 }
 
 CellKey TemporalPlanGraph::Builder::keyOf(const Piece& p) const
@@ -342,7 +486,10 @@ void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
         if (added)
             cells_.emplace_back();
         Cell& c = cells_[it->second];
-        c.byStart.push_back({piece.t0, piece.t1, piece.robot, local_[p], p});
+        c.byStart.push_back({piece.t0, piece.t1, piece.robot, local_[p], p,
+                             0.5 * (piece.from.position + piece.to.position),
+                             0.5 * (piece.to.position - piece.from.position).norm(),
+                             !options_.reuseRounds || oldIndex_[p] == kNone});
         c.maxSpan = std::max(c.maxSpan, piece.t1 - piece.t0);
         cellOf_[p] = it->second;
     }
@@ -350,19 +497,34 @@ void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
     for (const auto& [key, at] : index)
     {
         Cell& c = cells_[at];
+        // Pieces are numbered robot by robot, each robot's in its time order: in piece order, the entries
+        // are by robot and local index already.
         c.byRobot = c.byStart;
         std::sort(c.byStart.begin(), c.byStart.end(),
                   [](const Entry& a, const Entry& b)
                   { return std::tie(a.t0, a.piece) < std::tie(b.t0, b.piece); });
-        // A robot's pieces are numbered in its time order.
-        std::sort(c.byRobot.begin(), c.byRobot.end(),
-                  [](const Entry& a, const Entry& b)
-                  { return std::tie(a.robot, a.local) < std::tie(b.robot, b.local); });
+        c.starts.reserve(c.byStart.size());
+        c.ends.reserve(c.byStart.size());
+        for (const Entry& e : c.byStart)
+        {
+            c.starts.push_back(e.t0);
+            c.ends.push_back(e.t1);
+        }
+        std::sort(c.ends.begin(), c.ends.end());
         for (std::size_t k = 0; k < c.byRobot.size(); ++k)
             if (k == 0 || c.byRobot[k].robot != c.byRobot[k - 1].robot)
-                c.runs.push_back({c.byRobot[k].robot, k, k + 1});
+                c.runs.push_back(
+                    {c.byRobot[k].robot, k, k + 1, static_cast<int>(c.byRobot[k].local), c.byRobot[k].t1});
             else
+            {
                 c.runs.back().end = k + 1;
+                c.runs.back().lastLocal = static_cast<int>(c.byRobot[k].local);
+            }
+        // The sequential search stops at the first run whose pieces all ended too late (one run per robot,
+        // so their order changes nothing else).
+        std::sort(c.runs.begin(), c.runs.end(),
+                  [](const Run& a, const Run& b)
+                  { return std::tie(a.firstEnd, a.robot) < std::tie(b.firstEnd, b.robot); });
         for (long long dx = -1; dx <= 1; ++dx)
             for (long long dy = -1; dy <= 1; ++dy)
                 for (long long dz = -zr; dz <= zr; ++dz)
@@ -413,7 +575,10 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
         for (std::size_t i = 0; i < n_; ++i)
             for (std::size_t m = 0; m < moves_[i].size(); ++m)
                 if (finer[i][m])
+                {
                     cuts_[i][m] *= 2;
+                    recut_[firstMove_[i] + m] = 1;
+                }
     }
     return Outcome::Refine;
 }
@@ -423,24 +588,42 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
 {
     // A sweep over both cells in start-time order: the pieces of \a other that started before a home piece
     // ends and ended after it starts. Each pair once (from its lower piece index).
+    // Every candidate counts as a pair test (once the cells are done: a build out of tests gives up,
+    // whatever it found before), also those of a kept piece, which are only counted: a pair of kept pieces
+    // keeps its precedence (cutPieces), one with a piece cut anew is searched from that piece.
+    // The candidates of a home piece a are the pieces of other that started in [a.t0 - maxSpan - slack,
+    // a.t1): those that started before a.t1 less those that started before the window, both summed over
+    // the home pieces by a merge (start times and end times in order).
+    const std::vector<double>& starts = other.starts;
+    const std::size_t m = starts.size();
+    std::uint64_t startedBeforeEnd = 0, startedBeforeWindow = 0;
+    std::size_t j = 0;
+    for (double end : home.ends)
+    {
+        while (j < m && starts[j] < end)
+            ++j;
+        startedBeforeEnd += j;
+    }
     std::size_t first = 0;
     for (const Entry& a : home.byStart)
     {
-        while (first < other.byStart.size() && other.byStart[first].t0 < a.t0 - other.maxSpan - kTimeSlack)
+        while (first < m && starts[first] < a.t0 - other.maxSpan - kTimeSlack)
             ++first;
-        for (std::size_t k = first; k < other.byStart.size() && other.byStart[k].t0 < a.t1; ++k)
+        startedBeforeWindow += first;
+        if (!a.fresh)
+            continue;
+        for (std::size_t k = first; k < m && starts[k] < a.t1; ++k)
         {
             const Entry& b = other.byStart[k];
-            if (!spendPairTest())
-                return false;
-            if (b.piece <= a.piece || b.robot == a.robot || a.t1 <= b.t0 + kTimeSlack ||
+            // Each pair once: from its lower piece, or from the one cut anew.
+            if ((b.fresh && b.piece <= a.piece) || b.robot == a.robot || a.t1 <= b.t0 + kTimeSlack ||
                 b.t1 <= a.t0 + kTimeSlack)
                 continue;
-            if (conflict(g.pieces_[a.piece], g.pieces_[b.piece]))
-                orderPair(g, a.piece, b.piece, r);
+            if (mayConflict(a, b) && conflict(g.pieces_[a.piece], g.pieces_[b.piece]))
+                orderPair(g, std::min(a.piece, b.piece), std::max(a.piece, b.piece), r);
         }
     }
-    return true;
+    return spendPairTests(startedBeforeEnd - startedBeforeWindow);
 }
 
 void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r)
@@ -468,6 +651,8 @@ void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, 
         auto& atB = aligned_[origin_[q].first][origin_[q].second];
         atA.insert(atA.end(), {b.t0, b.t1});
         atB.insert(atB.end(), {a.t0, a.t1});
+        recut_[firstMove_[origin_[p].first] + origin_[p].second] = 1;
+        recut_[firstMove_[origin_[q].first] + origin_[q].second] = 1;
     }
     // Coarse pieces are cut finer (also ordered ones: a follower may trail by a piece); unorderable ones are
     // also cut at each other's times (aligned).
@@ -496,7 +681,11 @@ bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
     // Clocks of all pieces are kept while they fit in options_.clockEntries; else each piece only knows the
     // precedences found for it.
     const bool keepClocks = count * n_ <= options_.clockEntries;
-    std::vector<int> clocks(keepClocks ? count * n_ : 0);
+    // Kept by the thread from build to build: they are large (pieces x robots), read only where written,
+    // and a fresh zeroed block costs more than the search itself.
+    thread_local std::vector<int> clocks;
+    if (keepClocks && clocks.size() < count * n_)
+        clocks.resize(count * n_);
     std::vector<char> visited(count, 0);
     std::vector<int> clock(n_), found(n_, -1);
     std::vector<std::size_t> latest;  // robots with a conflicting piece not covered by the clock
@@ -550,17 +739,28 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
     // not cover, latest first, up to the first that conflicts with b.
     const Piece& piece = g.pieces_[b];
     const double limit = piece.t0 + kTimeSlack;
+    const Entry self{piece.t0,
+                     piece.t1,
+                     piece.robot,
+                     local_[b],
+                     b,
+                     0.5 * (piece.from.position + piece.to.position),
+                     0.5 * (piece.to.position - piece.from.position).norm(),
+                     true};
+    // One test per run, whether or not it is looked at, and one per piece compared, counted when the
+    // search is done.
+    std::uint64_t tested = 0;
     for (std::size_t at : cells_[cellOf_[b]].neighbours)
     {
         const Cell& c = cells_[at];
+        tested += c.runs.size();
         for (const Run& run : c.runs)
         {
-            if (!spendPairTest())
-                return false;
+            if (run.firstEnd > limit)
+                break;
             const std::size_t robot = run.robot;
             const int floor = std::max(clock[robot], found[robot]);
-            if (robot == piece.robot || static_cast<int>(c.byRobot[run.end - 1].local) <= floor ||
-                c.byRobot[run.begin].t1 > limit)
+            if (robot == piece.robot || run.lastLocal <= floor)
                 continue;
             auto k = static_cast<std::size_t>(
                 std::upper_bound(c.byRobot.begin() + static_cast<std::ptrdiff_t>(run.begin),
@@ -570,9 +770,8 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
             for (; k > run.begin && static_cast<int>(c.byRobot[k - 1].local) > floor; --k)
             {
                 const Entry& e = c.byRobot[k - 1];
-                if (!spendPairTest())
-                    return false;
-                if (conflict(piece, g.pieces_[e.piece]))
+                ++tested;
+                if (mayConflict(self, e) && conflict(piece, g.pieces_[e.piece]))
                 {
                     if (found[robot] < 0)
                         latest.push_back(robot);
@@ -582,7 +781,7 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
             }
         }
     }
-    return true;
+    return spendPairTests(tested);
 }
 
 void TemporalPlanGraph::Builder::keepLatestPerRobot(TemporalPlanGraph& g)
@@ -665,6 +864,13 @@ Plan TemporalPlanGraph::schedule() const
 
     // Waypoints: pieces of one move run back to back merge, unless a precedence starts or ends
     // between them.
+    auto endPose = [](const Piece& piece)
+    {
+        Pose pose = piece.to;
+        if (piece.yawOnly)  // as RobotPlan::interpolate sets it
+            pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
+        return pose;
+    };
     Plan out;
     out.scenario = source_.scenario;
     out.dimension = source_.dimension;
@@ -683,7 +889,7 @@ Plan TemporalPlanGraph::schedule() const
                                pieces_[last].interval == piece.interval && start[p] <= end[last];
             if (merge)
             {
-                r.waypoints.back() = {end[p], piece.to};
+                r.waypoints.back() = {end[p], endPose(piece)};
                 departs[p] = departs[last];
             }
             else
@@ -691,7 +897,7 @@ Plan TemporalPlanGraph::schedule() const
                 if (start[p] > r.waypoints.back().time)
                     r.waypoints.push_back({start[p], r.waypoints.back().pose});
                 departs[p] = r.waypoints.size() - 1;
-                r.waypoints.push_back({end[p], piece.to});
+                r.waypoints.push_back({end[p], endPose(piece)});
             }
             arrives[p] = r.waypoints.size() - 1;
             last = p;
