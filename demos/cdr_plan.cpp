@@ -56,6 +56,15 @@ void simplify(ompl::geometric::SimpleSetup& ss, const ompl::base::PlannerTermina
         ss.simplifySolution(stop);
 }
 
+/// The makespan of \a path's lockstep plan: Plan::fromPath's, without building its poses.
+double lockstepMakespan(const MultiRobotProblem& problem, const ompl::geometric::PathGeometric& path)
+{
+    double t = 0.0;
+    for (std::size_t k = 1; k < path.getStateCount(); ++k)
+        t += problem.makespan().segmentDuration(*problem.space(), path.getState(k - 1), path.getState(k));
+    return t;
+}
+
 std::string fixed2(double v)
 {
     std::ostringstream s;
@@ -190,29 +199,34 @@ int main(int argc, char** argv)
                                  tools::deadline(toolStart, timeLimit + kSimplifySlack)));
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
-            plan = problem->makePlan(path);
-            rawMakespan = plan.makespan;
             const auto cdr = std::dynamic_pointer_cast<CDRRRT>(planner);
             if (cdr && cdr->retimedPlan() && !cli.flag("simplify"))
             {
-                // Its own schedule with the precedences (a retiming of its retimed path may give up).
-                Plan own = *cdr->retimedPlan();
-                own.scenario = plan.scenario;
-                for (std::size_t i = 0; i < own.robots.size(); ++i)
-                    own.robots[i].name = plan.robots[i].name;
-                plan = std::move(own);
+                // Its own schedule with the precedences (a retiming of its retimed path may give up). The
+                // path's lockstep plan is only needed for its makespan: at N = 100 it has ~1e6 poses.
+                rawMakespan = lockstepMakespan(*problem, path);
+                plan = *cdr->retimedPlan();
+                plan.scenario = problem->scenario().name;
+                for (std::size_t i = 0; i < plan.robots.size(); ++i)
+                    plan.robots[i].name = problem->scenario().robots[i].name;
                 retimeTime = cdr->retimeSeconds();
                 if (cdr->getAnytimeBudget() > 0)
                     anytimeTime = cdr->anytimeSeconds(), anytimeFirst = cdr->firstMakespan();
             }
-            else if (cli.flag("retime") || (cdr && cdr->getRetime()))
+            else
             {
-                const auto begin = std::chrono::steady_clock::now();
-                const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
-                if (auto retimed = PlanShortener::retimeAndShorten(
-                        *problem, plan, static_cast<std::uint32_t>(seed), pastLimit))
-                    plan = std::move(*retimed);
-                retimeTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                plan = problem->makePlan(path);
+                rawMakespan = plan.makespan;
+                if (cli.flag("retime") || (cdr && cdr->getRetime()))
+                {
+                    const auto begin = std::chrono::steady_clock::now();
+                    const auto pastLimit = tools::deadline(toolStart, timeLimit + 0.5);
+                    if (auto retimed = PlanShortener::retimeAndShorten(
+                            *problem, plan, static_cast<std::uint32_t>(seed), pastLimit))
+                        plan = std::move(*retimed);
+                    retimeTime =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+                }
             }
             for (const RobotPlan& r : plan.robots)
                 precedences += r.precedences.size();
