@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ompl_cdr/Angles.h"
+
 namespace ompl_cdr
 {
 Plan Plan::fromPath(const Scenario& scenario, const MultiRobotSpace& space, const MakespanMetric& metric,
@@ -38,7 +40,7 @@ Pose RobotPlan::interpolate(const Pose& a, const Pose& b, double s, int dimensio
     p.position = a.position + s * (b.position - a.position);
     if (dimension == 2)
     {
-        p.yaw = std::remainder(a.yaw + s * std::remainder(b.yaw - a.yaw, 2.0 * M_PI), 2.0 * M_PI);
+        p.yaw = wrapToPi(a.yaw + s * wrapToPi(b.yaw - a.yaw));  // std::remainder(., 2 pi), cheaper
         p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
     }
     else

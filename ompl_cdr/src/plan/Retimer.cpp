@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_cdr/Angles.h"
 #include "ompl_cdr/ProblemFactory.h"
 
 namespace og = ompl::geometric;
@@ -41,9 +42,8 @@ void appendVelocityChanges(const RobotPlan& r, int dimension, std::vector<double
         double turn = 0.0;
         if (same && dimension == 2)
         {
-            const double twoPi = 2.0 * M_PI;
-            const double y0 = std::remainder(w[k].pose.yaw - w[k - 1].pose.yaw, twoPi);
-            const double y1 = std::remainder(w[k + 1].pose.yaw - w[k].pose.yaw, twoPi);
+            const double y0 = wrapToPi(w[k].pose.yaw - w[k - 1].pose.yaw);
+            const double y1 = wrapToPi(w[k + 1].pose.yaw - w[k].pose.yaw);
             same = std::abs(y1 / d1 - y0 / d0) <= kSameVelocity * std::max(1.0, std::abs(y0 / d0)) &&
                    turned + std::abs(y0) + std::abs(y1) <= kMaxTurnPerState;
             turn = std::abs(y0);
@@ -83,7 +83,7 @@ Pose poseAtFrom(const RobotPlan& r, double t, int dimension, std::size_t& next)
         return RobotPlan::interpolate(a.pose, b.pose, s, dimension);
     Pose p;  // RobotPlan::interpolate's position and yaw
     p.position = a.pose.position + s * (b.pose.position - a.pose.position);
-    p.yaw = std::remainder(a.pose.yaw + s * std::remainder(b.pose.yaw - a.pose.yaw, 2.0 * M_PI), 2.0 * M_PI);
+    p.yaw = wrapToPi(a.pose.yaw + s * wrapToPi(b.pose.yaw - a.pose.yaw));
     return p;
 }
 }  // namespace
