@@ -94,6 +94,20 @@ std::optional<std::size_t> FreeSpaceGraph::addVertex(const Eigen::Vector3d& p)
     return v;
 }
 
+std::size_t FreeSpaceGraph::addPoints(const std::vector<Eigen::Vector3d>& points, double minDistance)
+{
+    const double within = std::min(minDistance, linkRadius_);
+    std::size_t added = 0;
+    for (const Eigen::Vector3d& q : points)
+    {
+        bool near = false;
+        forNear(q, [&](std::size_t u) { near = near || (positions_[u] - q).norm() < within; });
+        if (!near && addVertex(q))
+            ++added;
+    }
+    return added;
+}
+
 template <typename Visit>
 void FreeSpaceGraph::forNear(const Eigen::Vector3d& p, Visit visit) const
 {

@@ -1,0 +1,296 @@
+#include "ompl_cdr/TeamReplanner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numeric>
+#include <unordered_map>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/spaces/SE3StateSpace.h>
+
+#include "ompl_cdr/FreeSpaceGraph.h"
+#include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/RobotReplanner.h"
+#include "ompl_cdr/TemporalPlanGraph.h"
+
+namespace ob = ompl::base;
+
+namespace ompl_cdr
+{
+namespace
+{
+/// Seconds the team must arrive earlier than the input to count.
+constexpr double kMinGain = 1e-3;
+/// Bisection steps of a slide towards a wall (reach / 2^12: well below a millimetre).
+constexpr int kSlideSteps = 12;
+/// A slid point stops this fraction of the robot's radius short of where it would touch: the exact
+/// checks of other code (validator, retimer) then see no contact either.
+constexpr double kWallMargin = 0.005;
+
+double lastWaypointTime(const Plan& plan)
+{
+    double last = 0.0;
+    for (const RobotPlan& r : plan.robots)
+        if (!r.waypoints.empty())
+            last = std::max(last, r.waypoints.back().time);
+    return last;
+}
+
+std::int64_t cellKey(const Eigen::Vector3d& p, double size)
+{
+    std::int64_t key = 0;
+    for (int a = 0; a < 3; ++a)
+        key = (key << 21) | ((static_cast<std::int64_t>(std::floor(p[a] / size)) + (1 << 20)) & 0x1fffff);
+    return key;
+}
+}  // namespace
+
+TeamReplanner::TeamReplanner(Retimer retimer, CollisionCheckerPtr checker,
+                             std::vector<Eigen::Vector3d> guides, Options options)
+    : retimer_(std::move(retimer)),
+      checker_(std::move(checker)),
+      guides_(std::move(guides)),
+      options_(std::move(options))
+{
+    retimer_.setStopCondition(options_.stop);
+}
+
+TeamReplanner TeamReplanner::forProblem(const MultiRobotProblem& problem, std::vector<Eigen::Vector3d> guides,
+                                        Options options)
+{
+    return TeamReplanner(Retimer::forProblem(problem), problem.checker(), std::move(guides),
+                         std::move(options));
+}
+
+Eigen::AlignedBox3d TeamReplanner::positionBounds(std::size_t robot) const
+{
+    const ob::StateSpacePtr& space = retimer_.space()->robotSpace(static_cast<unsigned int>(robot));
+    const ob::RealVectorBounds bounds = retimer_.space()->dimension() == 2
+                                            ? space->as<ob::SE2StateSpace>()->getBounds()
+                                            : space->as<ob::SE3StateSpace>()->getBounds();
+    Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
+    for (std::size_t a = 0; a < bounds.low.size(); ++a)
+    {
+        box.min()[static_cast<Eigen::Index>(a)] = bounds.low[a];
+        box.max()[static_cast<Eigen::Index>(a)] = bounds.high[a];
+    }
+    return box;
+}
+
+std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& checker, std::size_t robot,
+                                                       const std::vector<Eigen::Vector3d>& guides,
+                                                       int dimension, double reach,
+                                                       const std::function<bool()>& stop)
+{
+    const double radius = checker.boundingRadius(robot);
+    const double margin = kWallMargin * radius;
+    // Guides closer than a radius to one slid from already give about the same points.
+    const double thin = radius;
+    std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> taken;
+    auto near = [&](const Eigen::Vector3d& g)
+    {
+        const int zr = dimension == 3 ? 1 : 0;
+        for (int dz = -zr; dz <= zr; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                {
+                    const auto it = taken.find(cellKey(g + thin * Eigen::Vector3d(dx, dy, dz), thin));
+                    if (it != taken.end())
+                        for (const Eigen::Vector3d& q : it->second)
+                            if ((q - g).norm() < thin)
+                                return true;
+                }
+        return false;
+    };
+    std::vector<Eigen::Vector3i> signs;
+    const int zr = dimension == 3 ? 1 : 0;
+    for (int sz = -zr; sz <= zr; ++sz)
+        for (int sy = -1; sy <= 1; ++sy)
+            for (int sx = -1; sx <= 1; ++sx)
+                if (sx != 0 || sy != 0 || sz != 0)
+                    signs.emplace_back(sx, sy, sz);
+    std::vector<Eigen::Vector3d> points;
+    for (const Eigen::Vector3d& g : guides)
+    {
+        if (stop && stop())
+            break;
+        if (near(g) || !checker.sweptFree(robot, g, g))
+            continue;
+        taken[cellKey(g, thin)].push_back(g);
+        for (const Eigen::Vector3i& s : signs)
+        {
+            // Along each axis of the sign vector in turn, as far as the robot goes free (at most reach
+            // from the guide): in a box-shaped passage this ends in the corner of that octant.
+            Eigen::Vector3d p = g;
+            bool blocked = false;
+            for (int a = 0; a < dimension; ++a)
+            {
+                if (s[a] == 0)
+                    continue;
+                Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+                direction[a] = s[a];
+                const double room = reach;
+                if (checker.sweptFree(robot, p, p + room * direction))
+                {
+                    p += room * direction;
+                    continue;
+                }
+                blocked = true;
+                double lo = 0.0, hi = room;
+                for (int k = 0; k < kSlideSteps; ++k)
+                {
+                    const double mid = 0.5 * (lo + hi);
+                    (checker.sweptFree(robot, p, p + mid * direction) ? lo : hi) = mid;
+                }
+                p += std::max(0.0, lo - margin) * direction;
+            }
+            if (blocked && (p - g).norm() > margin)
+                points.push_back(p);
+        }
+    }
+    return points;
+}
+
+std::vector<std::vector<std::size_t>> TeamReplanner::orders(const Plan& plan) const
+{
+    const std::size_t n = plan.robots.size();
+    std::vector<std::size_t> byArrival(n);
+    std::iota(byArrival.begin(), byArrival.end(), 0);
+    std::stable_sort(byArrival.begin(), byArrival.end(),
+                     [&plan](std::size_t a, std::size_t b)
+                     { return plan.arrivalTime(a) < plan.arrivalTime(b); });
+    std::vector<std::vector<std::size_t>> result{byArrival};
+    // Robots that travel like the first to arrive (positive projection of start-to-goal) form one
+    // group: going first as a train, or letting the other group go first.
+    auto travel = [&plan](std::size_t i)
+    {
+        const auto& w = plan.robots[i].waypoints;
+        return Eigen::Vector3d(w.back().pose.position - w.front().pose.position);
+    };
+    const Eigen::Vector3d lead = travel(byArrival.front());
+    std::vector<std::size_t> with, against;
+    for (std::size_t i : byArrival)
+        (lead.norm() > 0.0 && travel(i).dot(lead) > 0.0 ? with : against).push_back(i);
+    if (!against.empty())
+    {
+        std::vector<std::size_t> first = with, second = against;
+        first.insert(first.end(), against.begin(), against.end());
+        second.insert(second.end(), with.begin(), with.end());
+        for (auto& order : {first, second})
+            if (std::find(result.begin(), result.end(), order) == result.end())
+                result.push_back(order);
+    }
+    if (result.size() > options_.maxOrders)
+        result.resize(options_.maxOrders);
+    return result;
+}
+
+std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) const
+{
+    report = Report{};
+    report.makespanBefore = report.makespanAfter = plan.makespan;
+    if (!checker_ || !checker_->allSpheres() || plan.robots.empty() ||
+        plan.robots.size() != checker_->robotCount())
+        return std::nullopt;
+    const MakespanMetric& metric = retimer_.metric();
+    for (std::size_t i = 0; i < plan.robots.size(); ++i)
+        if (metric.countsRotation(i) || plan.robots[i].waypoints.size() < 2)
+            return std::nullopt;
+    RobotReplanner::Options replanOptions;
+    replanOptions.stop = options_.stop;
+    const RobotReplanner replanner(checker_, metric, replanOptions);
+    // One graph per robot size, built when a robot of that size is first re-planned.
+    std::map<double, std::unique_ptr<FreeSpaceGraph>> graphs;
+    auto graphFor = [&](std::size_t robot) -> FreeSpaceGraph*
+    {
+        const double radius = checker_->boundingRadius(robot);
+        auto& graph = graphs[radius];
+        if (!graph)
+        {
+            const double spacing = options_.spacing > 0.0 ? options_.spacing : 2.0 * radius;
+            graph =
+                std::make_unique<FreeSpaceGraph>(checker_, robot, positionBounds(robot), plan.dimension,
+                                                 spacing, plan.robots[robot].waypoints.front().pose.position,
+                                                 guides_, options_.maxLattice, options_.stop);
+            if (graph->complete())
+            {
+                const std::size_t added = graph->addPoints(
+                    wallPoints(*checker_, robot, guides_, plan.dimension, graph->spacing(), options_.stop),
+                    0.5 * radius);
+                if (report.wallVertices == 0)
+                    report.wallVertices = added;
+            }
+        }
+        return graph->complete() && !stopped() ? graph.get() : nullptr;
+    };
+
+    std::optional<Plan> best;
+    double deadline = plan.makespan - kMinGain;
+    std::uint64_t expansionsLeft = options_.expansions;
+    const auto tries = orders(plan);
+    for (std::size_t k = 0; k < tries.size() && expansionsLeft > 0 && !stopped(); ++k)
+    {
+        ++report.orders;
+        // Robots not re-planned yet have no trajectory: the re-planned ones ignore them.
+        Plan team = plan;
+        for (RobotPlan& r : team.robots)
+        {
+            r.waypoints.clear();
+            r.precedences.clear();
+        }
+        bool complete = true;
+        for (std::size_t robot : tries[k])
+        {
+            FreeSpaceGraph* graph = graphFor(robot);
+            if (!graph)
+                return std::nullopt;
+            team.robots[robot].waypoints = plan.robots[robot].waypoints;
+            const std::uint64_t before = expansionsLeft;
+            auto replanned = replanner.replan(team, robot, *graph, deadline, expansionsLeft);
+            report.expansions += before - expansionsLeft;
+            if (!replanned)
+            {
+                complete = false;
+                break;
+            }
+            team.robots[robot] = std::move(*replanned);
+        }
+        if (!complete)
+            continue;
+        ++report.complete;
+        team.makespan = lastWaypointTime(team);
+        if (team.makespan < deadline)
+        {
+            deadline = team.makespan - kMinGain;
+            report.accepted = static_cast<int>(k);
+            report.teamMakespan = team.makespan;
+            best = std::move(team);
+        }
+    }
+    if (!best || stopped())
+    {
+        report.accepted = -1;
+        return std::nullopt;
+    }
+    // The temporal plan graph's schedule: precedences for execution with delays. It orders robots that
+    // pass each other at about the same time one after the other, so it may be a little longer than the
+    // team; it counts if it still beats the input.
+    TemporalPlanGraph::Options graphOptions;
+    graphOptions.stop = options_.stop;
+    graphOptions.pairTestsLeft = std::make_shared<std::uint64_t>(Retimer::kPairTestBudget);
+    const auto graph = TemporalPlanGraph::build(*best, retimer_.radii(), metric, graphOptions);
+    std::optional<Plan> retimed;
+    if (graph)
+        retimed = graph->schedule();
+    if (!retimed || retimed->makespan >= plan.makespan - kMinGain)
+    {
+        report.accepted = -1;
+        return std::nullopt;
+    }
+    retimed->scenario = plan.scenario;
+    report.makespanAfter = retimed->makespan;
+    return retimed;
+}
+}  // namespace ompl_cdr
