@@ -17,6 +17,7 @@
 #include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
+#include "ompl_cdr/TeamReplanner.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
 
 namespace ob = ompl::base;
@@ -145,6 +146,7 @@ void CDRRRT::declareParameters()
     declareParam<bool>("shortcut", this, &CDRRRT::setShortcut, &CDRRRT::getShortcut, "0,1");
     declareParam<bool>("retime", this, &CDRRRT::setRetime, &CDRRRT::getRetime, "0,1");
     declareParam<bool>("robot_shortcut", this, &CDRRRT::setRobotShortcut, &CDRRRT::getRobotShortcut, "0,1");
+    declareParam<bool>("team_replan", this, &CDRRRT::setTeamReplan, &CDRRRT::getTeamReplan, "0,1");
     declareParam<unsigned int>("anytime_budget", this, &CDRRRT::setAnytimeBudget, &CDRRRT::getAnytimeBudget,
                                "0:10:10000");
 
@@ -287,6 +289,8 @@ void CDRRRT::clear()
     anytimeSeconds_ = 0.0;
     makespanBeforeAnytime_ = 0.0;
     anytimeReplans_ = anytimeAccepted_ = 0;
+    anytimeExpansions_ = 0;
+    teamAccepted_ = false;
     startRoot_ = nullptr;
     goalRoot_ = nullptr;
     startTreeTurn_ = true;
@@ -1030,7 +1034,14 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
         if (retimedPlan_ && anytimeBudget_ > 0)
         {
             const auto begin = std::chrono::steady_clock::now();
-            improveMakespan(ptc);
+            // The critical-robot re-plans first: they converge within a small part of the budget on most
+            // problems. Half the budget at most when the team re-plan follows, which gets the rest: it can
+            // change who waits where (one robot at a time cannot), and a shorter plan prunes its search.
+            const std::uint64_t budget = 1000ull * anytimeBudget_;
+            anytimeExpansions_ = 0;
+            improveMakespan(ptc, teamReplan_ ? budget / 2 : budget);
+            if (teamReplan_)
+                replanTeam(ptc);
             anytimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         }
         if (retimedPlan_)
@@ -1136,7 +1147,7 @@ void CDRRRT::writeRetimedPath(og::PathGeometric& path) const
         Retimer(space, objective->metric(), radii_).toPath(*retimedPlan_, path);
 }
 
-void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc)
+void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc, std::uint64_t expansions)
 {
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
     const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
@@ -1144,7 +1155,7 @@ void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc)
     if (!space || !objective || !checker_)
         return;
     MakespanImprover::Options options;
-    options.expansions = 1000ull * anytimeBudget_;
+    options.expansions = expansions;
     options.stop = [&ptc] { return ptc.eval(); };
     const Retimer retimer(space, objective->metric(), radii_);
     const MakespanImprover improver(retimer, checker_, detourPoints_, options);
@@ -1152,11 +1163,51 @@ void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc)
     retimedPlan_ = improver.improve(*retimedPlan_, report);
     anytimeReplans_ = report.replans;
     anytimeAccepted_ = report.accepted;
+    anytimeExpansions_ = report.expansions;
     OMPL_INFORM(
         "%s: anytime makespan %.3f -> %.3f s (%u of %u re-planned critical robots arrive earlier, %lu "
         "expansions)",
         getName().c_str(), report.makespanBefore, report.makespanAfter, report.accepted, report.replans,
         static_cast<unsigned long>(report.expansions));
+}
+
+void CDRRRT::replanTeam(const ob::PlannerTerminationCondition& ptc)
+{
+    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
+    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
+    const std::uint64_t budget = 1000ull * anytimeBudget_;
+    teamAccepted_ = false;
+    if (!space || !objective || !checker_ || !retimedPlan_ || anytimeExpansions_ >= budget || ptc.eval())
+        return;
+    const auto stop = [&ptc] { return ptc.eval(); };
+    const Retimer retimer(space, objective->metric(), radii_);
+    TeamReplanner::Options options;
+    options.expansions = budget - anytimeExpansions_;
+    options.stop = stop;
+    TeamReplanner::Report report;
+    auto team = TeamReplanner(retimer, checker_, detourPoints_, options).replan(*retimedPlan_, report);
+    teamAccepted_ = team.has_value();
+    anytimeExpansions_ += report.expansions;
+    OMPL_INFORM(
+        "%s: team re-plan %.3f -> %.3f s (%u of %u orders complete, best team %.3f s before "
+        "retiming, order %d taken, %zu wall vertices, %lu expansions)",
+        getName().c_str(), report.makespanBefore, report.makespanAfter, report.complete, report.orders,
+        report.teamMakespan, report.accepted, report.wallVertices,
+        static_cast<unsigned long>(report.expansions));
+    if (!team)
+        return;
+    // The new plan's critical robots re-planned alone as before, with what is left of the budget.
+    MakespanImprover::Options polish;
+    polish.expansions = budget > anytimeExpansions_ ? budget - anytimeExpansions_ : 0;
+    polish.stop = stop;
+    MakespanImprover::Report polished;
+    if (polish.expansions > 0)
+        *team = MakespanImprover(retimer, checker_, detourPoints_, polish).improve(*team, polished);
+    anytimeExpansions_ += polished.expansions;
+    OMPL_INFORM("%s: team plan polished to %.3f s (%lu expansions)", getName().c_str(), team->makespan,
+                static_cast<unsigned long>(polished.expansions));
+    if (team->makespan < retimedPlan_->makespan)
+        retimedPlan_ = std::move(*team);
 }
 
 void CDRRRT::getPlannerData(ob::PlannerData& data) const
@@ -1198,6 +1249,8 @@ void CDRRRT::getPlannerData(ob::PlannerData& data) const
         std::to_string(retimedPlan_ ? retimedPlan_->makespan : makespanBeforeAnytime_);
     data.properties["anytime replans INTEGER"] = std::to_string(anytimeReplans_);
     data.properties["anytime accepted INTEGER"] = std::to_string(anytimeAccepted_);
+    data.properties["anytime expansions INTEGER"] = std::to_string(anytimeExpansions_);
+    data.properties["team replan accepted INTEGER"] = std::to_string(teamAccepted_ ? 1 : 0);
     data.properties["goal tree states INTEGER"] = std::to_string(goalTree_ ? goalTree_->size() : 0);
     data.properties["mapf solver STRING"] =
         composite_ && !composite_->guidanceSolver().empty() ? composite_->guidanceSolver() : "none";

@@ -170,10 +170,17 @@ public:
     bool getRobotShortcut() const { return robotShortcut_; }
     /// \brief Anytime makespan improvement after the first solution (MakespanImprover: the robot arriving
     /// last is re-planned alone in space-time among the others, repeatedly, and the plan rescheduled), in
-    /// thousands of search expansions in all (a work limit, so the seed fixes the result); 0: off. Needs
-    /// retime and the collision checker of sphere-like robots.
+    /// thousands of search expansions in all, shared with the team re-plan after it (setTeamReplan()):
+    /// a work limit, so the seed fixes the result; 0: off. Needs retime and the collision checker of
+    /// sphere-like robots.
     void setAnytimeBudget(unsigned int kiloExpansions) { anytimeBudget_ = kiloExpansions; }
     unsigned int getAnytimeBudget() const { return anytimeBudget_; }
+    /// \brief Whether the anytime step, after the critical-robot re-plans (MakespanImprover, then with at
+    /// most half of anytime_budget), re-plans the whole team by prioritized planning in orders taken from
+    /// the plan (TeamReplanner) with the rest, and keeps the result (polished by MakespanImprover with
+    /// what is left) if it arrives earlier. On by default; needs anytime_budget > 0.
+    void setTeamReplan(bool team) { teamReplan_ = team; }
+    bool getTeamReplan() const { return teamReplan_; }
     /// \brief The timed plan, with its precedences, whose event times the solution path goes through
     /// (robots named after the subspaces); nothing unless the current solution was retimed.
     const std::optional<Plan>& retimedPlan() const { return retimedPlan_; }
@@ -296,8 +303,13 @@ private:
     /// itself is left as it is: writeRetimedPath()).
     void retimePath(const ompl::geometric::PathGeometric& path,
                     const ompl::base::PlannerTerminationCondition& ptc);
-    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()).
-    void improveMakespan(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Re-plans retimedPlan_'s whole team (TeamReplanner, see setTeamReplan()) with the anytime budget
+    /// not spent yet (anytimeExpansions_, which it adds to), polishes a result with the critical-robot
+    /// step and keeps it if that arrives earlier.
+    void replanTeam(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) within \a expansions and sets
+    /// anytimeExpansions_ to what it spent.
+    void improveMakespan(const ompl::base::PlannerTerminationCondition& ptc, std::uint64_t expansions);
     /// Makes \a path go through every event time of retimedPlan_ (Retimer::toPath), once, after the anytime
     /// step: a path of a 100-robot plan has ~1e4 composite states.
     void writeRetimedPath(ompl::geometric::PathGeometric& path) const;
@@ -350,6 +362,9 @@ private:
     double makespanBeforeAnytime_{0.0};
     unsigned int anytimeReplans_{0};
     unsigned int anytimeAccepted_{0};
+    std::uint64_t anytimeExpansions_{0};  ///< spent by the anytime steps on the current solution
+    bool teamReplan_{true};
+    bool teamAccepted_{false};
 
     std::shared_ptr<ompl::NearestNeighbors<Motion*>> nn_;
     /// The goal tree of the bidirectional growth (rooted at goal samples; parents point towards the goal).
