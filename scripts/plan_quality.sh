@@ -2,7 +2,8 @@
 # Plan quality (issue 13): makespan / lower bound, retiming cost and delay safety of cdr_plan's plans.
 #
 #   scripts/plan_quality.sh [--preset paper6|maps|n100] [--cells "S N; S N; ..."] [--planner P] [--args "..."]
-#                           [--seeds "1 2 3 4 5"] [--time S] [--delays K] [--out DIR] [--bin DIR] [--maps DIR]
+#                           [--seeds "1 2 3 4 5"] [--time S] [--lb-time S] [--delays K] [--out DIR] [--bin DIR]
+#                           [--maps DIR]
 #     --preset  paper6: the paper families at N = 6 (inlet 2); maps: the MovingAI maps of --maps at k = 10
 #               and 50 agents (cell "movingai/MAP K": scen MAP-random-I for every I of --seeds, seed 1);
 #               n100: track and warehouse_1m at N = 100 (retiming cost)
@@ -10,6 +11,8 @@
 #     --planner cdr_plan --planner (default CDRRRT); --args more cdr_plan arguments (e.g. "--retime")
 #     --delays  with K > 0 every valid plan is written and replayed K times by cdr_validate --delays K
 #     --time    cap per run (default 60 s)
+#     --lb-time cdr_plan --lb-time (default 20 s): the lower bound's own time limit. cdr_plan's default (0.5 s)
+#               can cut the bound short on a busy machine (then straight lines), so ratios would move with load
 # Every run appends cdr_plan's JSON (plus the replay counts) to DIR/runs.jsonl (resumable: a run already there
 # is not rerun); the table (median makespan / makespan_lower_bound_s over valid runs, medians of planning and
 # retiming time, replays accepted; with CDR-RRT's anytime step its first plan's ratio and the time it took) is
@@ -17,7 +20,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-preset="" cells="" planner=CDRRRT args="" seeds="1 2 3 4 5" cap=60 delays=0 out="" bin=build/bin
+preset="" cells="" planner=CDRRRT args="" seeds="1 2 3 4 5" cap=60 lbtime=20 delays=0 out="" bin=build/bin
 maps=../shared/mapf-benchmark
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -27,11 +30,12 @@ while [ $# -gt 0 ]; do
     --args) args=$2; shift 2 ;;
     --seeds) seeds=$2; shift 2 ;;
     --time) cap=$2; shift 2 ;;
+    --lb-time) lbtime=$2; shift 2 ;;
     --delays) delays=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --maps) maps=$2; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "plan_quality.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -64,8 +68,8 @@ echo "$cells" | tr ';' '\n' | sed 's/^ *//;/^$/d' | while read -r scenario n; do
     grep -qF "\"key\": \"$key\"" "$runs" && continue  # json.dumps writes ": "
     plan="$out/plans/$key.plan.yaml"
     # shellcheck disable=SC2086
-    json=$("$bin/cdr_plan" "${problem[@]}" --planner "$planner" $args --time "$cap" --seed "$runseed" \
-             --out "$plan" --json 2>/dev/null | tail -1) || true
+    json=$("$bin/cdr_plan" "${problem[@]}" --planner "$planner" $args --time "$cap" --lb-time "$lbtime" \
+             --seed "$runseed" --out "$plan" --json 2>/dev/null | tail -1) || true
     [ -n "$json" ] || json='{"solved":false,"valid":false}'
     replays=null failed=null
     if [ "$delays" -gt 0 ] && [ -s "$plan" ]; then
