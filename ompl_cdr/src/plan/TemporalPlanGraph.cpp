@@ -588,9 +588,10 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
 {
     // A sweep over both cells in start-time order: the pieces of \a other that started before a home piece
     // ends and ended after it starts. Each pair once (from its lower piece index).
-    // Every candidate counts as a pair test (once the cells are done: a build out of tests gives up,
-    // whatever it found before), also those of a kept piece, which are only counted: a pair of kept pieces
-    // keeps its precedence (cutPieces), one with a piece cut anew is searched from that piece.
+    // Every candidate counts as a pair test, also those of a kept piece, which are only counted: a pair of
+    // kept pieces keeps its precedence (cutPieces), one with a piece cut anew is searched from that piece.
+    // They are counted before the sweep (a build out of tests gives up, whatever it would find), so that
+    // the budget also bounds the time of one crowded pair of cells.
     // The candidates of a home piece a are the pieces of other that started in [a.t0 - maxSpan - slack,
     // a.t1): those that started before a.t1 less those that started before the window, both summed over
     // the home pieces by a merge (start times and end times in order).
@@ -604,12 +605,23 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
             ++j;
         startedBeforeEnd += j;
     }
-    std::size_t first = 0;
-    for (const Entry& a : home.byStart)
+    auto windowStart = [&](std::size_t& first, const Entry& a)
     {
         while (first < m && starts[first] < a.t0 - other.maxSpan - kTimeSlack)
             ++first;
+    };
+    std::size_t first = 0;
+    for (const Entry& a : home.byStart)
+    {
+        windowStart(first, a);
         startedBeforeWindow += first;
+    }
+    if (!spendPairTests(startedBeforeEnd - startedBeforeWindow))
+        return false;
+    first = 0;
+    for (const Entry& a : home.byStart)
+    {
+        windowStart(first, a);
         if (!a.fresh)
             continue;
         for (std::size_t k = first; k < m && starts[k] < a.t1; ++k)
@@ -623,7 +635,7 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
                 orderPair(g, std::min(a.piece, b.piece), std::max(a.piece, b.piece), r);
         }
     }
-    return spendPairTests(startedBeforeEnd - startedBeforeWindow);
+    return true;
 }
 
 void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r)
