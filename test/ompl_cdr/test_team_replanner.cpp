@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "FoundationTestUtil.h"
+#include "ompl_cdr/PlanIO.h"
 #include "ompl_cdr/PlanReplay.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/TeamReplanner.h"
@@ -100,6 +102,10 @@ TEST(TeamReplanner, LaterGroupWaitsInTheBayWhileTheFirstPasses)
     ASSERT_TRUE(twice);
     EXPECT_EQ(twice->makespan, team->makespan);
     EXPECT_EQ(again.expansions, report.expansions);
+    std::ostringstream first, second;
+    writePlan(*team, first);
+    writePlan(*twice, second);
+    EXPECT_EQ(second.str(), first.str());
 }
 
 TEST(TeamReplanner, NoBudgetOrNoGainNothing)
