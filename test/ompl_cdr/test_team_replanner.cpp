@@ -81,6 +81,12 @@ TEST(TeamReplanner, LaterGroupWaitsInTheBayWhileTheFirstPasses)
     EXPECT_GT(report.wallVertices, 0u);
     EXPECT_EQ(report.makespanBefore, plan.makespan);
     EXPECT_EQ(report.makespanAfter, team->makespan);
+    // Two orders (A1 A2 B by arrival = A's group first; B first), each on a lattice through its first
+    // robot's start: the lattice's phase decides where robots can wait and pass.
+    ASSERT_EQ(report.orders, 2u);
+    ASSERT_EQ(report.anchors.size(), 2u);
+    EXPECT_EQ(report.anchors[0], s.robots[0].start.position);
+    EXPECT_EQ(report.anchors[1], s.robots[2].start.position);
     // B cannot get through before A1 and A2 (single file), so it must pass them in the bay: it is there
     // (above the corridor) while A2 goes by, and arrives seconds earlier than after A2 is out.
     EXPECT_LT(team->makespan, plan.makespan - 3.0);

@@ -25,7 +25,8 @@ class MultiRobotProblem;
 /// needs both to move), which is why MakespanImprover's one-robot step cannot find such plans. The orders
 /// tried: by arrival time in the plan; then the robots that travel like the first to arrive (direction
 /// from start to goal) by arrival, before the others; then those others first. Their graph is a
-/// FreeSpaceGraph with extra vertices by the walls: from every guide point (corridor skeleton) slid along
+/// FreeSpaceGraph per order (its lattice through the start of the order's first robot) with extra
+/// vertices by the walls: from every guide point (corridor skeleton) slid along
 /// each axis in turn, in every direction of signs, as far as the robot fits, so that a corridor's corner
 /// cells get their outer corners (where one robot can wait) and their far sides (where another can pass).
 /// A complete team (every robot re-planned, each checked exactly against all earlier ones, obstacles by
@@ -54,6 +55,8 @@ public:
         double teamMakespan{0.0};   ///< the best complete team's makespan before retiming (0: none)
         std::uint64_t expansions{0};
         std::size_t wallVertices{0};  ///< extra graph vertices by the walls (first graph)
+        /// Per order tried, where its first graph's lattice is anchored: the start of its first robot.
+        std::vector<Eigen::Vector3d> anchors;
     };
 
     /// \brief Re-plans plans of \a retimer's robots, checked with \a checker; \a guides are the points the

@@ -201,7 +201,13 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
     RobotReplanner::Options replanOptions;
     replanOptions.stop = options_.stop;
     const RobotReplanner replanner(checker_, metric, replanOptions);
-    // One graph per robot size, built when a robot of that size is first re-planned.
+    // The wall points per robot size: they come from the guides alone, the same in every order.
+    std::map<double, std::vector<Eigen::Vector3d>> walls;
+    // One graph per robot size and order, its lattice through the start of the order's first robot of that
+    // size. The lattice's phase against the passages decides which waiting and passing places it offers
+    // (maze_cross_3d N = 6: anchored at the first group's robot the later group passes it at the turns,
+    // anchored at one of the later group it does not), so each order gets the lattice of the robot that
+    // leads it.
     std::map<double, std::unique_ptr<FreeSpaceGraph>> graphs;
     auto graphFor = [&](std::size_t robot) -> FreeSpaceGraph*
     {
@@ -210,15 +216,21 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
         if (!graph)
         {
             const double spacing = options_.spacing > 0.0 ? options_.spacing : 2.0 * radius;
-            graph =
-                std::make_unique<FreeSpaceGraph>(checker_, robot, positionBounds(robot), plan.dimension,
-                                                 spacing, plan.robots[robot].waypoints.front().pose.position,
-                                                 guides_, options_.maxLattice, options_.stop);
+            const Eigen::Vector3d& anchor = plan.robots[robot].waypoints.front().pose.position;
+            graph = std::make_unique<FreeSpaceGraph>(checker_, robot, positionBounds(robot), plan.dimension,
+                                                     spacing, anchor, guides_, options_.maxLattice,
+                                                     options_.stop);
+            if (report.anchors.size() < report.orders)
+                report.anchors.push_back(anchor);
             if (graph->complete())
             {
-                const std::size_t added = graph->addPoints(
-                    wallPoints(*checker_, robot, guides_, plan.dimension, graph->spacing(), options_.stop),
-                    0.5 * radius);
+                auto wall = walls.find(radius);
+                if (wall == walls.end())
+                    wall = walls
+                               .emplace(radius, wallPoints(*checker_, robot, guides_, plan.dimension,
+                                                           graph->spacing(), options_.stop))
+                               .first;
+                const std::size_t added = graph->addPoints(wall->second, 0.5 * radius);
                 if (report.wallVertices == 0)
                     report.wallVertices = added;
             }
@@ -233,6 +245,7 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
     for (std::size_t k = 0; k < tries.size() && expansionsLeft > 0 && !stopped(); ++k)
     {
         ++report.orders;
+        graphs.clear();
         // Robots not re-planned yet have no trajectory: the re-planned ones ignore them.
         Plan team = plan;
         for (RobotPlan& r : team.robots)
