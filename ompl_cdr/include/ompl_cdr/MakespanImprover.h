@@ -60,7 +60,6 @@ public:
 
 private:
     bool stopped() const { return options_.stop && options_.stop(); }
-    Eigen::AlignedBox3d positionBounds(std::size_t robot) const;
     /// The temporal plan graph's schedule of \a plan (with precedences), or nothing if stopped or no
     /// graph within the pair tests left.
     std::optional<Plan> schedule(const Plan& plan, const std::shared_ptr<std::uint64_t>& pairTestsLeft) const;

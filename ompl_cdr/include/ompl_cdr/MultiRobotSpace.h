@@ -34,6 +34,9 @@ public:
     /// \brief The subspace of robot \a robot.
     const ompl::base::StateSpacePtr& robotSpace(unsigned int robot) const { return getSubspace(robot); }
 
+    /// \brief The box robot \a robot's position is bounded to (2D: z = 0 at both ends).
+    Eigen::AlignedBox3d positionBounds(unsigned int robot) const;
+
     /// \brief Position of robot \a robot in \a state (2D: z = 0).
     Eigen::Vector3d position(const ompl::base::State* state, unsigned int robot) const;
 

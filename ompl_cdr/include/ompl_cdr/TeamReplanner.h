@@ -81,7 +81,6 @@ public:
 
 private:
     bool stopped() const { return options_.stop && options_.stop(); }
-    Eigen::AlignedBox3d positionBounds(std::size_t robot) const;
     /// The orders to try (distinct, at most maxOrders).
     std::vector<std::vector<std::size_t>> orders(const Plan& plan) const;
 

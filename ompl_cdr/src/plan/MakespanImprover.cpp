@@ -54,21 +54,6 @@ MakespanImprover MakespanImprover::forProblem(const MultiRobotProblem& problem, 
     return MakespanImprover(Retimer::forProblem(problem), problem.checker(), {}, std::move(options));
 }
 
-Eigen::AlignedBox3d MakespanImprover::positionBounds(std::size_t robot) const
-{
-    const ob::StateSpacePtr& space = retimer_.space()->robotSpace(static_cast<unsigned int>(robot));
-    const ob::RealVectorBounds bounds = retimer_.space()->dimension() == 2
-                                            ? space->as<ob::SE2StateSpace>()->getBounds()
-                                            : space->as<ob::SE3StateSpace>()->getBounds();
-    Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
-    for (std::size_t a = 0; a < bounds.low.size(); ++a)
-    {
-        box.min()[static_cast<Eigen::Index>(a)] = bounds.low[a];
-        box.max()[static_cast<Eigen::Index>(a)] = bounds.high[a];
-    }
-    return box;
-}
-
 std::optional<Plan> MakespanImprover::schedule(const Plan& plan,
                                                const std::shared_ptr<std::uint64_t>& pairTestsLeft) const
 {
@@ -102,10 +87,10 @@ Plan MakespanImprover::improve(const Plan& plan, Report& report) const
         {
             const double spacing =
                 options_.spacing > 0.0 ? options_.spacing : 2.0 * checker_->boundingRadius(robot);
-            graph =
-                std::make_unique<FreeSpaceGraph>(checker_, robot, positionBounds(robot), plan.dimension,
-                                                 spacing, plan.robots[robot].waypoints.front().pose.position,
-                                                 guides_, options_.maxLattice, options_.stop);
+            graph = std::make_unique<FreeSpaceGraph>(
+                checker_, robot, retimer_.space()->positionBounds(static_cast<unsigned int>(robot)),
+                plan.dimension, spacing, plan.robots[robot].waypoints.front().pose.position, guides_,
+                options_.maxLattice, options_.stop);
         }
         return graph->complete() ? graph.get() : nullptr;
     };

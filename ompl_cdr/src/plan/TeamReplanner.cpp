@@ -64,21 +64,6 @@ TeamReplanner TeamReplanner::forProblem(const MultiRobotProblem& problem, std::v
                          std::move(options));
 }
 
-Eigen::AlignedBox3d TeamReplanner::positionBounds(std::size_t robot) const
-{
-    const ob::StateSpacePtr& space = retimer_.space()->robotSpace(static_cast<unsigned int>(robot));
-    const ob::RealVectorBounds bounds = retimer_.space()->dimension() == 2
-                                            ? space->as<ob::SE2StateSpace>()->getBounds()
-                                            : space->as<ob::SE3StateSpace>()->getBounds();
-    Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
-    for (std::size_t a = 0; a < bounds.low.size(); ++a)
-    {
-        box.min()[static_cast<Eigen::Index>(a)] = bounds.low[a];
-        box.max()[static_cast<Eigen::Index>(a)] = bounds.high[a];
-    }
-    return box;
-}
-
 std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& checker, std::size_t robot,
                                                        const std::vector<Eigen::Vector3d>& guides,
                                                        int dimension, double reach,
@@ -217,9 +202,9 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
         {
             const double spacing = options_.spacing > 0.0 ? options_.spacing : 2.0 * radius;
             const Eigen::Vector3d& anchor = plan.robots[robot].waypoints.front().pose.position;
-            graph = std::make_unique<FreeSpaceGraph>(checker_, robot, positionBounds(robot), plan.dimension,
-                                                     spacing, anchor, guides_, options_.maxLattice,
-                                                     options_.stop);
+            graph = std::make_unique<FreeSpaceGraph>(
+                checker_, robot, retimer_.space()->positionBounds(static_cast<unsigned int>(robot)),
+                plan.dimension, spacing, anchor, guides_, options_.maxLattice, options_.stop);
             if (report.anchors.size() < report.orders)
                 report.anchors.push_back(anchor);
             if (graph->complete())

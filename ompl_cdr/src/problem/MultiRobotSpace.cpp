@@ -298,6 +298,20 @@ Eigen::Quaterniond MultiRobotSpace::orientation(const ob::State* state, unsigned
     return Eigen::Quaterniond(r.w, r.x, r.y, r.z);
 }
 
+Eigen::AlignedBox3d MultiRobotSpace::positionBounds(unsigned int robot) const
+{
+    const ob::RealVectorBounds bounds = dimension_ == 2
+                                            ? robotSpace(robot)->as<ob::SE2StateSpace>()->getBounds()
+                                            : robotSpace(robot)->as<ob::SE3StateSpace>()->getBounds();
+    Eigen::AlignedBox3d box(Eigen::Vector3d::Zero());
+    for (std::size_t a = 0; a < bounds.low.size(); ++a)
+    {
+        box.min()[static_cast<Eigen::Index>(a)] = bounds.low[a];
+        box.max()[static_cast<Eigen::Index>(a)] = bounds.high[a];
+    }
+    return box;
+}
+
 Pose MultiRobotSpace::pose(const ob::State* state, unsigned int robot) const
 {
     Pose p;
