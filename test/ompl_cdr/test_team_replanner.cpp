@@ -161,3 +161,26 @@ TEST(TeamReplanner, WallPointsAreFreeAndTouchAWall)
     }
     EXPECT_TRUE(bayCorner);
 }
+
+TEST(TeamReplanner, AGainBelowTheBarIsNotSearchedFor)
+{
+    // The bay plan gains about 4 of 23 s. Asking for more than B alone could gain (B's corridor run is
+    // ~11 s, so it cannot arrive before ~11 s whatever the others do) ends every order before any search.
+    const Scenario s = bayCorridor();
+    auto problem = ProblemFactory::create(s);
+    const Plan plan = oneGroupAfterTheOther(s);
+    TeamReplanner::Options options;
+    options.minRelativeGain = 0.6;  // arrive before 9.2 s
+    TeamReplanner::Report report;
+    EXPECT_FALSE(TeamReplanner::forProblem(*problem, skeletonPoints(), options).replan(plan, report));
+    EXPECT_EQ(report.expansions, 0u);
+    EXPECT_EQ(report.complete, 0u);
+    EXPECT_GE(report.orders, 1u);
+
+    // A bar the bay plan clears leaves it found.
+    options.minRelativeGain = 0.1;
+    const auto team = TeamReplanner::forProblem(*problem, skeletonPoints(), options).replan(plan, report);
+    ASSERT_TRUE(team);
+    EXPECT_LT(team->makespan, 0.9 * plan.makespan);
+    expectValid(*problem, *team);
+}

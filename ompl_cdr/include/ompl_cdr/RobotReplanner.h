@@ -52,6 +52,11 @@ public:
     std::optional<RobotPlan> replan(const Plan& plan, std::size_t robot, FreeSpaceGraph& graph,
                                     double deadline, std::uint64_t& expansions) const;
 
+    /// \brief A lower bound on the arrival of every replan() of robot \a robot over \a graph: its graph
+    /// distance from its first to its last pose at top speed, alone (infinity if not within \a horizon
+    /// seconds or a pose has no vertex). Adds and removes the query's vertices of \a graph.
+    double earliestArrival(const Plan& plan, std::size_t robot, FreeSpaceGraph& graph, double horizon) const;
+
 private:
     std::optional<std::vector<Waypoint>> search(const TimedObstacles& others, const FreeSpaceGraph& graph,
                                                 std::size_t start, std::size_t goal, double deadline,

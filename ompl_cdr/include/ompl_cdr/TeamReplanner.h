@@ -41,7 +41,10 @@ public:
         double spacing{0.0};                ///< lattice spacing, metres; <= 0: the robot's diameter
         std::size_t maxLattice{40000};      ///< lattice points per graph at most (coarser beyond)
         unsigned int maxOrders{3};          ///< orders tried at most
-        std::function<bool()> stop;         ///< gives up (nothing) once it returns true
+        /// A team counts only if it arrives at least this fraction of the input's makespan earlier: an
+        /// order is skipped at once when some robot cannot get there in time even alone.
+        double minRelativeGain{0.01};
+        std::function<bool()> stop;  ///< gives up (nothing) once it returns true
     };
 
     /// \brief What replan() did.

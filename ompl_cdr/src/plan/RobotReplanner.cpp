@@ -61,6 +61,23 @@ std::optional<RobotPlan> RobotReplanner::replan(const Plan& plan, std::size_t ro
     return result;
 }
 
+double RobotReplanner::earliestArrival(const Plan& plan, std::size_t robot, FreeSpaceGraph& graph,
+                                       double horizon) const
+{
+    const RobotPlan& old = plan.robots[robot];
+    if (old.waypoints.size() < 2)
+        return std::numeric_limits<double>::infinity();
+    const double speed = metric_.speed(robot);
+    const std::size_t base = graph.size();
+    const auto start = graph.addVertex(old.waypoints.front().pose.position);
+    const auto goal = start ? graph.addVertex(old.waypoints.back().pose.position) : std::nullopt;
+    double arrival = std::numeric_limits<double>::infinity();
+    if (start && goal)
+        arrival = graph.distancesTo(*goal, horizon * speed)[*start] / speed;
+    graph.truncate(base);
+    return arrival;
+}
+
 std::optional<std::vector<Waypoint>> RobotReplanner::search(const TimedObstacles& others,
                                                             const FreeSpaceGraph& graph, std::size_t start,
                                                             std::size_t goal, double deadline,

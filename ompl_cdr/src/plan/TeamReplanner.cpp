@@ -224,7 +224,10 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
     };
 
     std::optional<Plan> best;
-    double deadline = plan.makespan - kMinGain;
+    // A gain of a fraction of a percent does not pay for re-planning a whole team (warehouse-10-20-10-2-1
+    // k = 50: 10 s for 0.2%); with the bar raised, the robots that could not clear it even alone end an
+    // order before any search.
+    double deadline = plan.makespan - std::max(kMinGain, options_.minRelativeGain * plan.makespan);
     std::uint64_t expansionsLeft = options_.expansions;
     const auto tries = orders(plan);
     for (std::size_t k = 0; k < tries.size() && expansionsLeft > 0 && !stopped(); ++k)
@@ -238,6 +241,18 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
             r.waypoints.clear();
             r.precedences.clear();
         }
+        bool reachable = true;  // every robot alone could arrive before the deadline
+        for (std::size_t robot : tries[k])
+        {
+            FreeSpaceGraph* graph = graphFor(robot);
+            if (!graph)
+                return std::nullopt;
+            reachable = replanner.earliestArrival(plan, robot, *graph, deadline) < deadline;
+            if (!reachable)
+                break;
+        }
+        if (!reachable)
+            continue;
         bool complete = true;
         for (std::size_t robot : tries[k])
         {
