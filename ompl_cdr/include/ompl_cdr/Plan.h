@@ -58,6 +58,9 @@ struct Plan
     double arrivalTime(std::size_t robot) const;
     /// \brief Sum over robots of arrivalTime(): the plan's sum of costs.
     double sumOfCosts() const;
+    /// \brief The latest waypoint time of any robot (0 without waypoints): the makespan of a plan that
+    /// ends at its last waypoints.
+    double lastWaypointTime() const;
 
     /// \brief Times a composite path: robots move in lockstep, each segment lasting as long as its slowest
     /// robot needs (MakespanMetric). Every robot gets one waypoint per path state.

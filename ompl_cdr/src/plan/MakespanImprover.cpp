@@ -29,15 +29,6 @@ std::size_t criticalRobot(const Plan& plan)
             critical = i;
     return critical;
 }
-
-double lastWaypointTime(const Plan& plan)
-{
-    double last = 0.0;
-    for (const RobotPlan& r : plan.robots)
-        if (!r.waypoints.empty())
-            last = std::max(last, r.waypoints.back().time);
-    return last;
-}
 }  // namespace
 
 MakespanImprover::MakespanImprover(Retimer retimer, CollisionCheckerPtr checker,
@@ -132,7 +123,7 @@ Plan MakespanImprover::improve(const Plan& plan, Report& report) const
             work.robots[critical] = std::move(*replanned);
             for (RobotPlan& r : work.robots)
                 r.precedences.clear();  // they belonged to the old timing
-            work.makespan = lastWaypointTime(work);
+            work.makespan = work.lastWaypointTime();
             scheduled = false;
         }
         // Stuck: the makespan is the critical robot's. Scheduling only here (a graph build costs far more

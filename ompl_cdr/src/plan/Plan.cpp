@@ -83,4 +83,13 @@ double Plan::sumOfCosts() const
         total += arrivalTime(i);
     return total;
 }
+
+double Plan::lastWaypointTime() const
+{
+    double last = 0.0;
+    for (const RobotPlan& r : robots)
+        if (!r.waypoints.empty())
+            last = std::max(last, r.waypoints.back().time);
+    return last;
+}
 }  // namespace ompl_cdr

@@ -29,15 +29,6 @@ constexpr int kSlideSteps = 12;
 /// checks of other code (validator, retimer) then see no contact either.
 constexpr double kWallMargin = 0.005;
 
-double lastWaypointTime(const Plan& plan)
-{
-    double last = 0.0;
-    for (const RobotPlan& r : plan.robots)
-        if (!r.waypoints.empty())
-            last = std::max(last, r.waypoints.back().time);
-    return last;
-}
-
 std::int64_t cellKey(const Eigen::Vector3d& p, double size)
 {
     std::int64_t key = 0;
@@ -273,7 +264,7 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
         if (!complete)
             continue;
         ++report.complete;
-        team.makespan = lastWaypointTime(team);
+        team.makespan = team.lastWaypointTime();
         if (team.makespan < deadline)
         {
             deadline = team.makespan - kMinGain;
