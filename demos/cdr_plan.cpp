@@ -56,15 +56,6 @@ void simplify(ompl::geometric::SimpleSetup& ss, const ompl::base::PlannerTermina
         ss.simplifySolution(stop);
 }
 
-/// The makespan of \a path's lockstep plan: Plan::fromPath's, without building its poses.
-double lockstepMakespan(const MultiRobotProblem& problem, const ompl::geometric::PathGeometric& path)
-{
-    double t = 0.0;
-    for (std::size_t k = 1; k < path.getStateCount(); ++k)
-        t += problem.makespan().segmentDuration(*problem.space(), path.getState(k - 1), path.getState(k));
-    return t;
-}
-
 std::string fixed2(double v)
 {
     std::ostringstream s;
@@ -204,7 +195,7 @@ int main(int argc, char** argv)
             {
                 // Its own schedule with the precedences (a retiming of its retimed path may give up). The
                 // path's lockstep plan is only needed for its makespan: at N = 100 it has ~1e6 poses.
-                rawMakespan = lockstepMakespan(*problem, path);
+                rawMakespan = problem->makespan().pathMakespan(*problem->space(), path);
                 plan = *cdr->retimedPlan();
                 plan.scenario = problem->scenario().name;
                 for (std::size_t i = 0; i < plan.robots.size(); ++i)
