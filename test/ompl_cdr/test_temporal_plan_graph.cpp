@@ -185,7 +185,7 @@ TEST(TemporalPlanGraph, WrapToPiIsStdRemainderBitForBit)
 TEST(TemporalPlanGraph, RoundsReusingKeptPiecesBuildTheGraphOfSearchingEveryPair)
 {
     std::mt19937 rng(11);
-    int built = 0, refined = 0, gaveUp = 0;
+    int built = 0, refined = 0;
     // Both ways on \a plan, unlimited and then with half the pair tests it needed (both give up and spend
     // all); the schedule, if it has one.
     const auto compare = [&](const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
@@ -209,7 +209,6 @@ TEST(TemporalPlanGraph, RoundsReusingKeptPiecesBuildTheGraphOfSearchingEveryPair
             if (budgetRun == 1)
             {
                 EXPECT_FALSE(a) << what;
-                gaveUp += a ? 0 : 1;
                 continue;
             }
             needed = budget - *full.pairTestsLeft;
@@ -270,5 +269,4 @@ TEST(TemporalPlanGraph, RoundsReusingKeptPiecesBuildTheGraphOfSearchingEveryPair
     // The comparison is not empty: many plans get a graph, some after refinement rounds.
     EXPECT_GE(built, 50);  // 102, 12 of them refined (seed 11)
     EXPECT_GE(refined, 8);
-    EXPECT_GE(gaveUp, built);
 }

@@ -46,8 +46,8 @@ public:
         /// latest conflicting piece of every other robot (that robot's own order implies the earlier ones).
         std::size_t clockEntries{std::size_t{1} << 24};
         /// A refinement round keeps the precedences between pieces whose moves it cuts as the last round did,
-        /// and searches only the pairs with a piece cut anew (the same graph and pair-test count as
-        /// searching every pair again, which false does).
+        /// and searches only the pairs with a piece cut anew (the same graph and pair-test count as cutting
+        /// every move and searching every pair again, which false does).
         bool reuseRounds{true};
     };
 

@@ -281,7 +281,8 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
     const int lastRound = options_.refinements + kAlignRounds;
     // The rounds' two piece buffers are the thread's from build to build: fresh blocks of tens of
     // thousands of pieces per round cost more in page faults than cutting them. The graph returned gets
-    // its own.
+    // its own. Buffers of more than kKeptPieces pieces are not kept.
+    constexpr std::size_t kKeptPieces = std::size_t{1} << 18;
     thread_local std::vector<Piece> spare[2];
     struct Lend
     {
@@ -291,6 +292,9 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
         ~Lend()
         {
             user.clear();
+            // Beyond this the thread would hold a buffer of the largest plan it ever retimed for good.
+            if (user.capacity() > kKeptPieces)
+                std::vector<Piece>().swap(user);
             pool.swap(user);
         }
         Lend(const Lend&) = delete;
@@ -407,7 +411,7 @@ void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
         {
             const std::size_t id = firstMove_[i] + m;
             const std::size_t first = g.pieces_.size();
-            if (!recut_[id])
+            if (options_.reuseRounds && !recut_[id])
                 for (std::size_t q = firstPiece_[id]; q < endPiece_[id]; ++q)
                 {
                     const Piece& old = previous_[q];
