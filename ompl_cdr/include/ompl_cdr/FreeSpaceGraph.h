@@ -53,8 +53,10 @@ public:
     std::optional<std::size_t> addVertex(const Eigen::Vector3d& p);
     /// \brief Adds the valid points of \a points that are not within \a minDistance (at most
     /// linkRadius()) of a vertex, in their order; how many were added. Extra vertices for one kind of
-    /// search (e.g. places by the walls where a robot can let another pass), kept by truncate().
-    std::size_t addPoints(const std::vector<Eigen::Vector3d>& points, double minDistance);
+    /// search (e.g. places by the walls where a robot can let another pass), kept by truncate(). Stops
+    /// early once \a stop returns true.
+    std::size_t addPoints(const std::vector<Eigen::Vector3d>& points, double minDistance,
+                          const std::function<bool()>& stop = {});
     /// \brief Removes the vertices from id \a count on, and their edges.
     void truncate(std::size_t count);
 

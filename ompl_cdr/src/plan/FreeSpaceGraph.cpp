@@ -62,14 +62,8 @@ FreeSpaceGraph::FreeSpaceGraph(CollisionCheckerPtr checker, std::size_t robot,
         addVertex(points[k]);
     }
     // Guides where the lattice has no vertex near: dense polylines would multiply the edges for nothing.
-    for (const Eigen::Vector3d& g : guides)
-    {
-        bool near = false;
-        forNear(g, [&](std::size_t u) { near = near || (positions_[u] - g).norm() < 0.5 * spacing_; });
-        if (!near)
-            addVertex(g);
-    }
-    complete_ = true;
+    addPoints(guides, 0.5 * spacing_, stop);
+    complete_ = !(stop && stop());
 }
 
 std::int64_t FreeSpaceGraph::cellKey(const Eigen::Vector3d& p) const
@@ -94,12 +88,16 @@ std::optional<std::size_t> FreeSpaceGraph::addVertex(const Eigen::Vector3d& p)
     return v;
 }
 
-std::size_t FreeSpaceGraph::addPoints(const std::vector<Eigen::Vector3d>& points, double minDistance)
+std::size_t FreeSpaceGraph::addPoints(const std::vector<Eigen::Vector3d>& points, double minDistance,
+                                      const std::function<bool()>& stop)
 {
     const double within = std::min(minDistance, linkRadius_);
     std::size_t added = 0;
-    for (const Eigen::Vector3d& q : points)
+    for (std::size_t k = 0; k < points.size(); ++k)
     {
+        if (k % 256 == 0 && stop && stop())
+            break;
+        const Eigen::Vector3d& q = points[k];
         bool near = false;
         forNear(q, [&](std::size_t u) { near = near || (positions_[u] - q).norm() < within; });
         if (!near && addVertex(q))

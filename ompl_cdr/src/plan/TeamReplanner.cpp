@@ -7,15 +7,10 @@
 #include <numeric>
 #include <unordered_map>
 
-#include <ompl/base/spaces/SE2StateSpace.h>
-#include <ompl/base/spaces/SE3StateSpace.h>
-
 #include "ompl_cdr/FreeSpaceGraph.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/RobotReplanner.h"
 #include "ompl_cdr/TemporalPlanGraph.h"
-
-namespace ob = ompl::base;
 
 namespace ompl_cdr
 {
@@ -65,9 +60,9 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
     // Guides closer than a radius to one slid from already give about the same points.
     const double thin = radius;
     std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> taken;
+    const int zr = dimension == 3 ? 1 : 0;
     auto near = [&](const Eigen::Vector3d& g)
     {
-        const int zr = dimension == 3 ? 1 : 0;
         for (int dz = -zr; dz <= zr; ++dz)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx)
@@ -81,7 +76,6 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
         return false;
     };
     std::vector<Eigen::Vector3i> signs;
-    const int zr = dimension == 3 ? 1 : 0;
     for (int sz = -zr; sz <= zr; ++sz)
         for (int sy = -1; sy <= 1; ++sy)
             for (int sx = -1; sx <= 1; ++sx)
@@ -107,14 +101,13 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
                     continue;
                 Eigen::Vector3d direction = Eigen::Vector3d::Zero();
                 direction[a] = s[a];
-                const double room = reach;
-                if (checker.sweptFree(robot, p, p + room * direction))
+                if (checker.sweptFree(robot, p, p + reach * direction))
                 {
-                    p += room * direction;
+                    p += reach * direction;
                     continue;
                 }
                 blocked = true;
-                double lo = 0.0, hi = room;
+                double lo = 0.0, hi = reach;
                 for (int k = 0; k < kSlideSteps; ++k)
                 {
                     const double mid = 0.5 * (lo + hi);
@@ -206,7 +199,7 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
                                .emplace(radius, wallPoints(*checker_, robot, guides_, plan.dimension,
                                                            graph->spacing(), options_.stop))
                                .first;
-                const std::size_t added = graph->addPoints(wall->second, 0.5 * radius);
+                const std::size_t added = graph->addPoints(wall->second, 0.5 * radius, options_.stop);
                 if (report.wallVertices == 0)
                     report.wallVertices = added;
             }
