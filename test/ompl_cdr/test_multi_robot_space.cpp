@@ -199,7 +199,7 @@ TEST(MultiRobotSpacePool, ThreadsAllocatingAndFreeingGetDistinctBlocks)
             stamp(*space, live.back(), thread * 100000 + k);
             if (k % 3 == 2)  // free one of the older ones now and then
             {
-                const std::size_t at = static_cast<std::size_t>(k) % live.size();
+                const std::size_t at = static_cast<std::size_t>(k) / 2;
                 ok = ok && stamped(*space, live[at], thread * 100000 + static_cast<int>(at));
                 space->freeState(live[at]);
                 live[at] = space->allocState();

@@ -270,7 +270,10 @@ ob::State* MultiRobotSpace::allocState() const
 void MultiRobotSpace::freeState(ob::State* state) const
 {
     // The state objects' destructors do nothing (OMPL's are defaulted, the members are pointers and doubles),
-    // so releasing the block ends their lifetimes; the composite state sits at the block's start.
+    // so releasing the block ends their lifetimes; the composite state sits at the block's start. A null
+    // state (a path whose state allocation threw part way) must not enter the free list.
+    if (!state)
+        return;
     pool_->release(static_cast<void*>(state->as<StateType>()));
 }
 
