@@ -99,8 +99,10 @@ int main(int argc, char** argv)
         const auto begin = std::chrono::steady_clock::now();
         const double beginCpu = threadSeconds();
         ompl::RNG rng(static_cast<std::uint32_t>(seed));
-        result =
-            PlanShortener(retimer, problem->spaceInformation(), problem->checker(), {}).shorten(result, rng);
+        PlanShortener::Options options;  // as CDRRRT: the input's graph predicts the first round's
+        options.inputGraphPairTests = retimeTests;
+        result = PlanShortener(retimer, problem->spaceInformation(), problem->checker(), options)
+                     .shorten(result, rng);
         shortenSeconds = tools::secondsSince(begin);
         shortenCpu = threadSeconds() - beginCpu;
     }

@@ -34,12 +34,13 @@ public:
         /// Shortcut tries of one shorten() at most (fewer rounds for larger teams, each of which costs a
         /// retiming): a work limit rather than a time limit, so a seed still fixes the result.
         unsigned int tryBudget{2000};
-        /// Pair tests (Retimer::kPairTestBudget) the rounds' graph builds may spend together. A round is
-        /// begun only if its graph, predicted to cost as many pair tests as the last one (the first round:
-        /// inputGraphPairTests), fits into what is left of this and of the retimer's budget. On large teams
-        /// each graph costs far more than the round's shortcut tries and buys little (track N = 100: ~1e7
-        /// pair tests and 0.3-0.4 s a graph, 0.1-1% of the makespan a round, less after the anytime step);
-        /// the graphs of N = 6 and k = 50 MovingAI maps cost < 1e6 and their rounds several %.
+        /// Pair tests (Retimer::kPairTestBudget) the rounds' graph builds are meant to spend together. A
+        /// round is begun only if its graph, predicted to cost as many pair tests as the last one (the first
+        /// round: inputGraphPairTests), fits into what is left of this and of the retimer's budget; a
+        /// prediction, so the last round's graph may go past this (the retimer's budget still bounds it). On
+        /// large teams each graph costs far more than the round's shortcut tries and buys little (track N =
+        /// 100: ~1e7 pair tests and 0.3-0.4 s a graph, 0.1-1% of the makespan a round, less after the anytime
+        /// step); the graphs of N = 6 and k = 50 MovingAI maps cost < 1e6 and their rounds several %.
         std::uint64_t pairTestBudget{5'000'000};
         /// Pair tests of the graph the input plan was retimed on, if known (else 0): the first round's
         /// prediction.
