@@ -87,14 +87,14 @@ bool checkRetiming(const MultiRobotProblemPtr& problem, const std::string& plann
     const Plan replayed = problem->makePlan(again);
     EXPECT_NEAR(replayed.makespan, retimed->makespan, 1e-6 * std::max(1.0, retimed->makespan));
     EXPECT_TRUE(problem->validator().isValid(replayed));
-    // It only has states where some robot's velocity changes, yet every robot is where the schedule has it
-    // at each of its waypoint times.
+    // It only has states where some robot's velocity changes (fewer than its waypoint times: the graph
+    // cuts straight moves into pieces), yet every robot is where the schedule has it at each waypoint time.
     std::vector<double> times;
     for (const RobotPlan& r : retimed->robots)
         for (const Waypoint& w : r.waypoints)
             times.push_back(w.time);
     std::sort(times.begin(), times.end());
-    EXPECT_LE(again.getStateCount(),
+    EXPECT_LT(again.getStateCount(),
               static_cast<std::size_t>(std::unique(times.begin(), times.end()) - times.begin()));
     for (std::size_t i = 0; i < retimed->robots.size(); ++i)
         for (const Waypoint& w : retimed->robots[i].waypoints)
