@@ -15,6 +15,8 @@
 #include <sys/mman.h>
 #endif
 
+#include "ompl_cdr/Angles.h"
+
 namespace ob = ompl::base;
 
 namespace ompl_cdr
@@ -181,7 +183,7 @@ double rotationAngle(const Pose& a, const Pose& b, int dimension)
 {
     if (dimension == 2)
     {
-        const double d = std::remainder(b.yaw - a.yaw, 2.0 * M_PI);
+        const double d = wrapToPi(b.yaw - a.yaw);
         return std::abs(d);
     }
     const double dot = std::abs(a.orientation.normalized().dot(b.orientation.normalized()));
@@ -345,7 +347,7 @@ double MultiRobotSpace::translation(const ob::State* a, const ob::State* b, unsi
 double MultiRobotSpace::rotation(const ob::State* a, const ob::State* b, unsigned int robot) const
 {
     if (dimension_ == 2)
-        return std::abs(std::remainder(yaw(b, robot) - yaw(a, robot), 2.0 * M_PI));
+        return std::abs(wrapToPi(yaw(b, robot) - yaw(a, robot)));
     const double dot = std::abs(orientation(a, robot).dot(orientation(b, robot)));
     return 2.0 * std::acos(std::min(1.0, dot));
 }
