@@ -32,6 +32,11 @@ constexpr int kSampleTries = 30;
 /// Shortcut cut points this close (composite metric) to a path state snap to it.
 constexpr double kShortcutSnap = 1e-3;
 
+double secondsSince(std::chrono::steady_clock::time_point begin)
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
 const ob::State* component(const ob::State* s, std::size_t i)
 {
     return s->as<ob::CompoundState>()->components[i];
@@ -597,7 +602,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
         const auto t0 = std::chrono::steady_clock::now();
         roadmap_ =
             std::make_shared<SkeletonRoadmap>(*skeleton_, startPositions_, goalPositions_, radii_, options);
-        roadmapSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        roadmapSeconds = secondsSince(t0);
     }
     catch (const std::invalid_argument& e)
     {
@@ -1008,50 +1013,17 @@ void CDRRRT::updateRegion(Mode mode, const Motion* added, const ob::PlannerTermi
 ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
                                          const ob::PlannerTerminationCondition& ptc)
 {
-    bool fresh = false;
-    if (solution != lastGoalMotion_ || !solutionPath_)
+    const bool fresh = solution != lastGoalMotion_ || !solutionPath_;
+    if (fresh)
     {
         lastGoalMotion_ = solution;
         lastGoalSide_ = goalSide;
-        std::vector<Motion*> chain;
-        for (Motion* m = solution; m; m = m->parent)
-            chain.push_back(m);
-        solutionPath_ = std::make_shared<og::PathGeometric>(si_);
-        for (auto it = chain.rbegin(); it != chain.rend(); ++it)
-            solutionPath_->append((*it)->state);
-        // The goal-tree node equals the start-tree one; its parents lead to the goal.
-        for (Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
-            solutionPath_->append(m->state);
-        retimedPlan_.reset();
+        solutionPath_ = treePath(solution, goalSide);
         if (shortcut_)
             shortenPath(*solutionPath_);
+        retimedPlan_.reset();
         if (retime_)
-        {
-            const auto begin = std::chrono::steady_clock::now();
-            retimePath(*solutionPath_, ptc);
-            retimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        }
-        if (retimedPlan_ && anytimeBudget_ > 0)
-        {
-            const auto begin = std::chrono::steady_clock::now();
-            // The critical-robot re-plans first: they converge within a small part of the budget on most
-            // problems. Half the budget at most when the team re-plan follows, which gets the rest: it can
-            // change who waits where (one robot at a time cannot), and a shorter plan prunes its search.
-            const std::uint64_t budget = 1000ull * anytimeBudget_;
-            anytimeExpansions_ = 0;
-            improveMakespan(ptc, teamReplan_ ? budget / 2 : budget);
-            if (teamReplan_)
-                replanTeam(ptc);
-            anytimeSeconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        }
-        if (retimedPlan_)
-        {
-            // Writing the retimed plan into the path is retiming's work, counted there.
-            const auto begin = std::chrono::steady_clock::now();
-            writeRetimedPath(*solutionPath_);
-            retimeSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-        }
-        fresh = true;
+            retimeSolution(ptc);
         OMPL_INFORM(
             "%s: solved after %lu iterations, %u states, %lu composite edges, %lu MAPF calls (%.3f s)",
             getName().c_str(), static_cast<unsigned long>(iterations_.load()), nn_->size(),
@@ -1064,6 +1036,20 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
     pdef_->addSolutionPath(fresh ? solutionPath_ : std::make_shared<og::PathGeometric>(*solutionPath_), false,
                            0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+std::shared_ptr<og::PathGeometric> CDRRRT::treePath(const Motion* solution, const Motion* goalSide) const
+{
+    std::vector<const Motion*> chain;
+    for (const Motion* m = solution; m; m = m->parent)
+        chain.push_back(m);
+    auto path = std::make_shared<og::PathGeometric>(si_);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+        path->append((*it)->state);
+    // The goal-tree node equals the start-tree one; its parents lead to the goal.
+    for (const Motion* m = goalSide ? goalSide->parent : nullptr; m; m = m->parent)
+        path->append(m->state);
+    return path;
 }
 
 void CDRRRT::shortenPath(og::PathGeometric& path)
@@ -1116,48 +1102,72 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     si_->freeState(b);
 }
 
-void CDRRRT::retimePath(const og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
+std::optional<Retimer> CDRRRT::makeRetimer(const ob::PlannerTerminationCondition& ptc) const
 {
     // The speeds come from the makespan objective; without it there is no timing to improve.
     auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
     const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
     if (!space || !objective)
-        return;
+        return std::nullopt;
     Retimer retimer(space, objective->metric(), radii_);
+    retimer.setStopCondition([&ptc] { return ptc.eval(); });
+    return retimer;
+}
+
+void CDRRRT::retimeSolution(const ob::PlannerTerminationCondition& ptc)
+{
+    const std::optional<Retimer> retimer = makeRetimer(ptc);
+    if (!retimer)
+        return;
+    auto begin = std::chrono::steady_clock::now();
+    retimePath(*retimer, *solutionPath_, ptc);
+    retimeSeconds_ = secondsSince(begin);
+    if (!retimedPlan_)
+        return;
+    if (anytimeBudget_ > 0)
+    {
+        begin = std::chrono::steady_clock::now();
+        // The critical-robot re-plans first: they converge within a small part of the budget on most
+        // problems. Half the budget at most when the team re-plan follows, which gets the rest: it can
+        // change who waits where (one robot at a time cannot), and a shorter plan prunes its search.
+        const std::uint64_t budget = 1000ull * anytimeBudget_;
+        anytimeExpansions_ = 0;
+        improveMakespan(*retimer, ptc, teamReplan_ ? budget / 2 : budget);
+        if (teamReplan_)
+            replanTeam(*retimer, ptc);
+        anytimeSeconds_ = secondsSince(begin);
+    }
+    // Once, for the final plan (the anytime steps work on plans, not paths); retiming's work, counted there.
+    begin = std::chrono::steady_clock::now();
+    retimer->toPath(*retimedPlan_, *solutionPath_);
+    retimeSeconds_ += secondsSince(begin);
+}
+
+void CDRRRT::retimePath(const Retimer& retimer, const og::PathGeometric& path,
+                        const ob::PlannerTerminationCondition& ptc)
+{
     // Past the time limit or the retimer's work budget the lockstep path stands: retiming improves, it is
     // not required.
-    const auto stop = [&ptc] { return ptc.eval(); };
-    retimer.setStopCondition(stop);
     const std::uint64_t before = retimer.pairTestsLeft();
     auto plan = retimer.retime(path);
     if (!plan)
         return;
     PlanShortener::Options options;
-    options.stop = stop;
+    options.stop = [&ptc] { return ptc.eval(); };
     options.inputGraphPairTests = before - retimer.pairTestsLeft();
     retimedPlan_ =
         robotShortcut_ ? PlanShortener(retimer, si_, checker_, options).shorten(*plan, rng_) : *plan;
 }
 
-void CDRRRT::writeRetimedPath(og::PathGeometric& path) const
+void CDRRRT::improveMakespan(const Retimer& retimer, const ob::PlannerTerminationCondition& ptc,
+                             std::uint64_t expansions)
 {
-    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
-    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
-    if (space && objective)  // as retimePath, which made retimedPlan_
-        Retimer(space, objective->metric(), radii_).toPath(*retimedPlan_, path);
-}
-
-void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc, std::uint64_t expansions)
-{
-    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
-    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
     makespanBeforeAnytime_ = retimedPlan_->makespan;
-    if (!space || !objective || !checker_)
+    if (!checker_)
         return;
     MakespanImprover::Options options;
     options.expansions = expansions;
     options.stop = [&ptc] { return ptc.eval(); };
-    const Retimer retimer(space, objective->metric(), radii_);
     const MakespanImprover improver(retimer, checker_, detourPoints_, options);
     MakespanImprover::Report report;
     retimedPlan_ = improver.improve(*retimedPlan_, report);
@@ -1171,16 +1181,13 @@ void CDRRRT::improveMakespan(const ob::PlannerTerminationCondition& ptc, std::ui
         static_cast<unsigned long>(report.expansions));
 }
 
-void CDRRRT::replanTeam(const ob::PlannerTerminationCondition& ptc)
+void CDRRRT::replanTeam(const Retimer& retimer, const ob::PlannerTerminationCondition& ptc)
 {
-    auto space = std::dynamic_pointer_cast<MultiRobotSpace>(si_->getStateSpace());
-    const auto* objective = dynamic_cast<const MakespanObjective*>(pdef_->getOptimizationObjective().get());
     const std::uint64_t budget = 1000ull * anytimeBudget_;
     teamAccepted_ = false;
-    if (!space || !objective || !checker_ || !retimedPlan_ || anytimeExpansions_ >= budget || ptc.eval())
+    if (!checker_ || anytimeExpansions_ >= budget || ptc.eval())
         return;
     const auto stop = [&ptc] { return ptc.eval(); };
-    const Retimer retimer(space, objective->metric(), radii_);
     TeamReplanner::Options options;
     options.expansions = budget - anytimeExpansions_;
     options.stop = stop;

@@ -26,7 +26,8 @@
 namespace ompl_cdr
 {
 class MultiRobotProblem;
-}
+class Retimer;
+}  // namespace ompl_cdr
 
 namespace ompl_cdr
 {
@@ -285,10 +286,13 @@ private:
     Motion* extend(Motion* nearest, ompl::base::State* target, Mode mode);
     /// Books the extension's outcome on the region and moves guidance on.
     void updateRegion(Mode mode, const Motion* added, const ompl::base::PlannerTerminationCondition& ptc);
-    /// Adds the path to \a solution (joined to the goal tree at \a goalSide, if any; shortened when
-    /// shortcut is on) to the problem definition.
+    /// Adds the path to \a solution (joined to the goal tree at \a goalSide, if any; shortened and retimed
+    /// as the parameters say) to the problem definition.
     ompl::base::PlannerStatus reportSolution(Motion* solution, Motion* goalSide,
                                              const ompl::base::PlannerTerminationCondition& ptc);
+    /// The tree path from the start to \a solution, on along the goal tree from \a goalSide if not null.
+    std::shared_ptr<ompl::geometric::PathGeometric> treePath(const Motion* solution,
+                                                             const Motion* goalSide) const;
 
     Eigen::Vector3d position(const ompl::base::State* state, std::size_t robot) const;
     void setPosition(ompl::base::State* state, std::size_t robot, const Eigen::Vector3d& p) const;
@@ -299,20 +303,23 @@ private:
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
     /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
     void shortenPath(ompl::geometric::PathGeometric& path);
-    /// Retimes, then shortens the plan of \a path into retimedPlan_ if that shortens its makespan (\a path
-    /// itself is left as it is: writeRetimedPath()).
-    void retimePath(const ompl::geometric::PathGeometric& path,
+    /// The retimer of the robots, stopped by \a ptc; nothing unless the space is a MultiRobotSpace and the
+    /// objective a MakespanObjective.
+    std::optional<Retimer> makeRetimer(const ompl::base::PlannerTerminationCondition& ptc) const;
+    /// Retimes solutionPath_ into retimedPlan_ (retimePath()), improves its makespan (improveMakespan(),
+    /// replanTeam()) and makes solutionPath_ go through the final plan's event times (Retimer::toPath).
+    void retimeSolution(const ompl::base::PlannerTerminationCondition& ptc);
+    /// Retimes, then shortens the plan of \a path into retimedPlan_ if that shortens its makespan.
+    void retimePath(const Retimer& retimer, const ompl::geometric::PathGeometric& path,
                     const ompl::base::PlannerTerminationCondition& ptc);
+    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) within \a expansions and sets
+    /// anytimeExpansions_ to what it spent.
+    void improveMakespan(const Retimer& retimer, const ompl::base::PlannerTerminationCondition& ptc,
+                         std::uint64_t expansions);
     /// Re-plans retimedPlan_'s whole team (TeamReplanner, see setTeamReplan()) with the anytime budget
     /// not spent yet (anytimeExpansions_, which it adds to), polishes a result with the critical-robot
     /// step and keeps it if that arrives earlier.
-    void replanTeam(const ompl::base::PlannerTerminationCondition& ptc);
-    /// Improves retimedPlan_'s makespan (see setAnytimeBudget()) within \a expansions and sets
-    /// anytimeExpansions_ to what it spent.
-    void improveMakespan(const ompl::base::PlannerTerminationCondition& ptc, std::uint64_t expansions);
-    /// Makes \a path go through every event time of retimedPlan_ (Retimer::toPath), once, after the anytime
-    /// step: a path of a 100-robot plan has ~1e4 composite states.
-    void writeRetimedPath(ompl::geometric::PathGeometric& path) const;
+    void replanTeam(const Retimer& retimer, const ompl::base::PlannerTerminationCondition& ptc);
     /// Samples robot \a robot in its region ball (rejection against the workspace when known).
     Eigen::Vector3d sampleInRegion(std::size_t robot);
     /// Robot \a robot's pose uniformly within its subspace's bounds.
