@@ -19,6 +19,7 @@
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/Retimer.h"
 #include "ompl_cdr/TemporalPlanGraph.h"
+#include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
 using namespace ompl_cdr::test;
@@ -184,6 +185,30 @@ TEST(Retime, CdrrrtRetimesInsideSolve)
         EXPECT_LE(again->makespan, plan.makespan + 1e-9);
         EXPECT_TRUE(problem->validator().isValid(*again));
     }
+}
+
+TEST(Retime, CdrrrtKeepsItsPathWhenTheReturnedOneIsChanged)
+{
+    // The problem definition's path is the user's to change (e.g. simplify, here interpolate); the
+    // planner's own stays the one retimedPlan() describes, and a repeated solve() reports that again.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem = ProblemFactory::create(crossing());
+    auto planner = CDRRRT::forProblem(*problem);
+    planner->setSeed(1);
+    problem->setup()->setPlanner(planner);
+    ASSERT_EQ(problem->setup()->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_TRUE(planner->retimedPlan());
+    const ompl::geometric::PathGeometric first = problem->setup()->getSolutionPath();
+    problem->setup()->getSolutionPath().interpolate(3 * static_cast<unsigned int>(first.getStateCount()));
+    ASSERT_GT(problem->setup()->getSolutionPath().getStateCount(), first.getStateCount());
+
+    problem->setup()->getProblemDefinition()->clearSolutionPaths();
+    ASSERT_EQ(planner->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    const ompl::geometric::PathGeometric& again = problem->setup()->getSolutionPath();
+    ASSERT_EQ(again.getStateCount(), first.getStateCount());
+    for (std::size_t k = 0; k < again.getStateCount(); ++k)
+        EXPECT_TRUE(problem->space()->equalStates(again.getState(k), first.getState(k))) << k;
+    EXPECT_NEAR(problem->makePlan(again).makespan, planner->retimedPlan()->makespan, 1e-6);
 }
 
 TEST(Retime, PrecedencesRoundTripThroughThePlanFile)

@@ -1013,8 +1013,7 @@ void CDRRRT::updateRegion(Mode mode, const Motion* added, const ob::PlannerTermi
 ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
                                          const ob::PlannerTerminationCondition& ptc)
 {
-    const bool fresh = solution != lastGoalMotion_ || !solutionPath_;
-    if (fresh)
+    if (solution != lastGoalMotion_ || !solutionPath_)
     {
         lastGoalMotion_ = solution;
         lastGoalSide_ = goalSide;
@@ -1030,11 +1029,10 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
             static_cast<unsigned long>(edgesTraversed_.load()), static_cast<unsigned long>(mapfCalls()),
             mapfSeconds());
     }
-    // A new solution's path is handed over as it is: the planner never changes it again (the next solution
-    // gets a new path), and a copy of ~1e4 composite states of 100 robots is not free. The same solution
-    // reported again gets a copy, as the first may have been changed by its user (e.g. simplified).
-    pdef_->addSolutionPath(fresh ? solutionPath_ : std::make_shared<og::PathGeometric>(*solutionPath_), false,
-                           0.0, getName());
+    // The planner keeps its own path, the one retimedPlan() describes and a repeated solve() reports again:
+    // the problem definition gets a copy for its user to change (e.g. simplify). A copy is cheap next to
+    // the planning: under a millisecond for the 894 composite states of warehouse_1m N = 100's path.
+    pdef_->addSolutionPath(std::make_shared<og::PathGeometric>(*solutionPath_), false, 0.0, getName());
     return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
