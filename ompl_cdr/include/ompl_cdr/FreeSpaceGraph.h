@@ -4,10 +4,10 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "ompl_cdr/CollisionChecker.h"
+#include "ompl_cdr/PointGrid.h"
 
 namespace ompl_cdr
 {
@@ -66,10 +66,6 @@ public:
     std::vector<double> distancesTo(std::size_t goal, double horizon) const;
 
 private:
-    std::int64_t cellKey(const Eigen::Vector3d& p) const;
-    /// Calls \a visit with every vertex in the cells around \a p (all within linkRadius_ among them).
-    template <typename Visit>
-    void forNear(const Eigen::Vector3d& p, Visit visit) const;
     void link(std::size_t v);
 
     CollisionCheckerPtr checker_;
@@ -82,7 +78,7 @@ private:
     std::vector<std::vector<Edge>> edges_;
     /// Per edge id: 0 not checked, 1 free, 2 blocked.
     mutable std::vector<std::int8_t> status_;
-    /// Vertices per cube of side linkRadius_ (the candidates of link()).
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> cells_;
+    /// The vertices by cubes of side linkRadius_ (the candidates of link()).
+    PointGrid cells_;
 };
 }  // namespace ompl_cdr

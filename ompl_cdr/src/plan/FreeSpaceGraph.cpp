@@ -16,6 +16,23 @@ double linkFactor(int dimension)
     return dimension == 2 ? 2.25 : 1.75;
 }
 
+/// \a spacing, or coarser so that the lattice over \a bounds has at most \a maxLattice points.
+double latticeSpacing(const Eigen::AlignedBox3d& bounds, int dimension, double spacing,
+                      std::size_t maxLattice)
+{
+    const Eigen::Vector3d extent = bounds.sizes();
+    auto latticeSize = [&](double h)
+    {
+        double n = 1.0;
+        for (int a = 0; a < dimension; ++a)
+            n *= std::floor(extent[a] / h) + 1.0;
+        return n;
+    };
+    while (latticeSize(spacing) > static_cast<double>(maxLattice))
+        spacing *= std::pow(latticeSize(spacing) / static_cast<double>(maxLattice), 1.0 / dimension) + 1e-3;
+    return spacing;
+}
+
 /// Lattice coordinates on one axis: from the first point >= lo on the lattice through \a anchor.
 std::vector<double> axisPoints(double lo, double hi, double anchor, double spacing)
 {
@@ -30,21 +47,14 @@ FreeSpaceGraph::FreeSpaceGraph(CollisionCheckerPtr checker, std::size_t robot,
                                const Eigen::AlignedBox3d& bounds, int dimension, double spacing,
                                const Eigen::Vector3d& anchor, const std::vector<Eigen::Vector3d>& guides,
                                std::size_t maxLattice, const std::function<bool()>& stop)
-    : checker_(std::move(checker)), robot_(robot), dimension_(dimension), spacing_(spacing)
+    : checker_(std::move(checker)),
+      robot_(robot),
+      dimension_(dimension),
+      spacing_(latticeSpacing(bounds, dimension, spacing, maxLattice)),
+      linkRadius_(linkFactor(dimension) * spacing_),
+      cells_(linkRadius_, dimension)
 {
-    const Eigen::Vector3d extent = bounds.sizes();
     const int axes = dimension_;
-    auto latticeSize = [&](double h)
-    {
-        double n = 1.0;
-        for (int a = 0; a < axes; ++a)
-            n *= std::floor(extent[a] / h) + 1.0;
-        return n;
-    };
-    while (latticeSize(spacing_) > static_cast<double>(maxLattice))
-        spacing_ *= std::pow(latticeSize(spacing_) / static_cast<double>(maxLattice), 1.0 / axes) + 1e-3;
-    linkRadius_ = linkFactor(dimension_) * spacing_;
-
     const std::vector<double> xs = axisPoints(bounds.min().x(), bounds.max().x(), anchor.x(), spacing_);
     const std::vector<double> ys = axisPoints(bounds.min().y(), bounds.max().y(), anchor.y(), spacing_);
     const std::vector<double> zs = axes == 3
@@ -66,16 +76,6 @@ FreeSpaceGraph::FreeSpaceGraph(CollisionCheckerPtr checker, std::size_t robot,
     complete_ = !(stop && stop());
 }
 
-std::int64_t FreeSpaceGraph::cellKey(const Eigen::Vector3d& p) const
-{
-    // 21 bits per axis (the lattice is capped far below 2^21 cells per axis).
-    std::int64_t key = 0;
-    for (int a = 0; a < 3; ++a)
-        key = (key << 21) |
-              ((static_cast<std::int64_t>(std::floor(p[a] / linkRadius_)) + (1 << 20)) & 0x1fffff);
-    return key;
-}
-
 std::optional<std::size_t> FreeSpaceGraph::addVertex(const Eigen::Vector3d& p)
 {
     if (!checker_->sweptFree(robot_, p, p))
@@ -84,7 +84,7 @@ std::optional<std::size_t> FreeSpaceGraph::addVertex(const Eigen::Vector3d& p)
     positions_.push_back(p);
     edges_.emplace_back();
     link(v);
-    cells_[cellKey(p)].push_back(v);
+    cells_.add(p, v);
     return v;
 }
 
@@ -99,42 +99,27 @@ std::size_t FreeSpaceGraph::addPoints(const std::vector<Eigen::Vector3d>& points
             break;
         const Eigen::Vector3d& q = points[k];
         bool near = false;
-        forNear(q, [&](std::size_t u) { near = near || (positions_[u] - q).norm() < within; });
+        cells_.forNear(q, [&](std::size_t u) { near = near || (positions_[u] - q).norm() < within; });
         if (!near && addVertex(q))
             ++added;
     }
     return added;
 }
 
-template <typename Visit>
-void FreeSpaceGraph::forNear(const Eigen::Vector3d& p, Visit visit) const
-{
-    const int zr = dimension_ == 3 ? 1 : 0;
-    for (int dz = -zr; dz <= zr; ++dz)
-        for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
-            {
-                const auto it = cells_.find(cellKey(p + linkRadius_ * Eigen::Vector3d(dx, dy, dz)));
-                if (it != cells_.end())
-                    for (std::size_t u : it->second)
-                        visit(u);
-            }
-}
-
 void FreeSpaceGraph::link(std::size_t v)
 {
     const Eigen::Vector3d p = positions_[v];
-    forNear(p,
-            [&](std::size_t u)
-            {
-                const double length = (positions_[u] - p).norm();
-                if (length > linkRadius_ || length < 1e-12)
-                    return;
-                const std::size_t id = status_.size();
-                status_.push_back(0);
-                edges_[v].push_back({u, length, id});
-                edges_[u].push_back({v, length, id});
-            });
+    cells_.forNear(p,
+                   [&](std::size_t u)
+                   {
+                       const double length = (positions_[u] - p).norm();
+                       if (length > linkRadius_ || length < 1e-12)
+                           return;
+                       const std::size_t id = status_.size();
+                       status_.push_back(0);
+                       edges_[v].push_back({u, length, id});
+                       edges_[u].push_back({v, length, id});
+                   });
 }
 
 bool FreeSpaceGraph::free(const Edge& e) const
@@ -158,8 +143,7 @@ void FreeSpaceGraph::truncate(std::size_t count)
     {
         for (const Edge& e : edges_[v])
             firstEdge = std::min(firstEdge, e.id);
-        auto& cell = cells_[cellKey(positions_[v])];
-        cell.erase(std::remove(cell.begin(), cell.end(), v), cell.end());
+        cells_.remove(positions_[v], v);
         for (const Edge& e : edges_[v])
             if (e.to < count)
             {

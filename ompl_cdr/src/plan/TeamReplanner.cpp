@@ -5,9 +5,9 @@
 #include <map>
 #include <memory>
 #include <numeric>
-#include <unordered_map>
 
 #include "ompl_cdr/FreeSpaceGraph.h"
+#include "ompl_cdr/PointGrid.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/RobotReplanner.h"
 #include "ompl_cdr/TemporalPlanGraph.h"
@@ -23,14 +23,6 @@ constexpr int kSlideSteps = 12;
 /// A slid point stops this fraction of the robot's radius short of where it would touch: the exact
 /// checks of other code (validator, retimer) then see no contact either.
 constexpr double kWallMargin = 0.005;
-
-std::int64_t cellKey(const Eigen::Vector3d& p, double size)
-{
-    std::int64_t key = 0;
-    for (int a = 0; a < 3; ++a)
-        key = (key << 21) | ((static_cast<std::int64_t>(std::floor(p[a] / size)) + (1 << 20)) & 0x1fffff);
-    return key;
-}
 }  // namespace
 
 TeamReplanner::TeamReplanner(Retimer retimer, CollisionCheckerPtr checker,
@@ -59,22 +51,14 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
     const double margin = kWallMargin * radius;
     // Guides closer than a radius to one slid from already give about the same points.
     const double thin = radius;
-    std::unordered_map<std::int64_t, std::vector<Eigen::Vector3d>> taken;
-    const int zr = dimension == 3 ? 1 : 0;
+    PointGrid taken(thin, dimension);
     auto near = [&](const Eigen::Vector3d& g)
     {
-        for (int dz = -zr; dz <= zr; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx)
-                {
-                    const auto it = taken.find(cellKey(g + thin * Eigen::Vector3d(dx, dy, dz), thin));
-                    if (it != taken.end())
-                        for (const Eigen::Vector3d& q : it->second)
-                            if ((q - g).norm() < thin)
-                                return true;
-                }
-        return false;
+        bool found = false;
+        taken.forNear(g, [&](std::size_t k) { found = found || (guides[k] - g).norm() < thin; });
+        return found;
     };
+    const int zr = dimension == 3 ? 1 : 0;
     std::vector<Eigen::Vector3i> signs;
     for (int sz = -zr; sz <= zr; ++sz)
         for (int sy = -1; sy <= 1; ++sy)
@@ -82,13 +66,14 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
                 if (sx != 0 || sy != 0 || sz != 0)
                     signs.emplace_back(sx, sy, sz);
     std::vector<Eigen::Vector3d> points;
-    for (const Eigen::Vector3d& g : guides)
+    for (std::size_t k = 0; k < guides.size(); ++k)
     {
+        const Eigen::Vector3d& g = guides[k];
         if (stop && stop())
             break;
         if (near(g) || !checker.sweptFree(robot, g, g))
             continue;
-        taken[cellKey(g, thin)].push_back(g);
+        taken.add(g, k);
         for (const Eigen::Vector3i& s : signs)
         {
             // Along each axis of the sign vector in turn, as far as the robot goes free (at most reach
