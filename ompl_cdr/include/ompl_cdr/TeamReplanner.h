@@ -25,7 +25,8 @@ class MultiRobotProblem;
 /// needs both to move), which is why MakespanImprover's one-robot step cannot find such plans. The orders
 /// tried: by arrival time in the plan; then the robots that travel like the first to arrive (direction
 /// from start to goal) by arrival, before the others; then those others first. Their graph is a
-/// FreeSpaceGraph per order (its lattice through the start of the order's first robot) with extra
+/// FreeSpaceGraph per order (its lattice through the start of the order's first robot; orders with the
+/// same first robot share it) with extra
 /// vertices by the walls: from every guide point (corridor skeleton) slid along
 /// each axis in turn, in every direction of signs, as far as the robot fits, so that a corridor's corner
 /// cells get their outer corners (where one robot can wait) and their far sides (where another can pass).

@@ -158,30 +158,31 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
     // The wall points per robot size: they come from the guides alone, the same in every order.
     std::map<double, std::vector<Eigen::Vector3d>> walls;
     // One graph per robot size and order, its lattice through the start of the order's first robot of that
-    // size. The lattice's phase against the passages decides which waiting and passing places it offers
-    // (maze_cross_3d N = 6: anchored at the first group's robot the later group passes it at the turns,
-    // anchored at one of the later group it does not), so each order gets the lattice of the robot that
-    // leads it.
-    std::map<double, std::unique_ptr<FreeSpaceGraph>> graphs;
+    // size (its leader). The lattice's phase against the passages decides which waiting and passing places
+    // it offers (maze_cross_3d N = 6: anchored at the first group's robot the later group passes it at the
+    // turns, anchored at one of the later group it does not), so each order gets the lattice of the robot
+    // that leads it. The leader fixes the graph (size and anchor): orders with the same leader (the first
+    // two: the first to arrive leads both) share it.
+    std::map<std::size_t, std::unique_ptr<FreeSpaceGraph>> graphs;  // by leader
+    std::map<double, std::size_t> leaders;                          // of the current order, by radius
     auto graphFor = [&](std::size_t robot) -> FreeSpaceGraph*
     {
         const double radius = checker_->boundingRadius(robot);
-        auto& graph = graphs[radius];
+        const std::size_t leader = leaders.at(radius);
+        auto& graph = graphs[leader];
         if (!graph)
         {
             const double spacing = options_.spacing > 0.0 ? options_.spacing : 2.0 * radius;
-            const Eigen::Vector3d& anchor = plan.robots[robot].waypoints.front().pose.position;
             graph = std::make_unique<FreeSpaceGraph>(
-                checker_, robot, retimer_.space()->positionBounds(static_cast<unsigned int>(robot)),
-                plan.dimension, spacing, anchor, guides_, options_.maxLattice, options_.stop);
-            if (report.anchors.size() < report.orders)
-                report.anchors.push_back(anchor);
+                checker_, leader, retimer_.space()->positionBounds(static_cast<unsigned int>(leader)),
+                plan.dimension, spacing, plan.robots[leader].waypoints.front().pose.position, guides_,
+                options_.maxLattice, options_.stop);
             if (graph->complete())
             {
                 auto wall = walls.find(radius);
                 if (wall == walls.end())
                     wall = walls
-                               .emplace(radius, wallPoints(*checker_, robot, guides_, plan.dimension,
+                               .emplace(radius, wallPoints(*checker_, leader, guides_, plan.dimension,
                                                            graph->spacing(), options_.stop))
                                .first;
                 const std::size_t added = graph->addPoints(wall->second, 0.5 * radius, options_.stop);
@@ -202,7 +203,14 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
     for (std::size_t k = 0; k < tries.size() && expansionsLeft > 0 && !stopped(); ++k)
     {
         ++report.orders;
-        graphs.clear();
+        report.anchors.push_back(plan.robots[tries[k].front()].waypoints.front().pose.position);
+        leaders.clear();
+        for (std::size_t robot : tries[k])
+            leaders.emplace(checker_->boundingRadius(robot), robot);
+        // At most one graph per robot size at a time, as each order needs.
+        for (auto it = graphs.begin(); it != graphs.end();)
+            it = leaders.at(checker_->boundingRadius(it->first)) == it->first ? std::next(it)
+                                                                              : graphs.erase(it);
         // Robots not re-planned yet have no trajectory: the re-planned ones ignore them.
         Plan team = plan;
         for (RobotPlan& r : team.robots)
