@@ -41,6 +41,20 @@ std::vector<char> bytes(const ob::StateSpace& space, const ob::State* state)
     return out;
 }
 
+/// Expects every robot's pose in \a a and \a b (states of \a space, or of any compound space over its
+/// subspaces) to be the same, bit for bit.
+void expectSamePoses(const MultiRobotSpace& space, const ob::State* a, const ob::State* b)
+{
+    for (unsigned int i = 0; i < space.robotCount(); ++i)
+    {
+        EXPECT_EQ(space.position(a, i), space.position(b, i)) << "robot " << i;
+        if (space.dimension() == 2)
+            EXPECT_EQ(space.yaw(a, i), space.yaw(b, i)) << "robot " << i;
+        else
+            EXPECT_EQ(space.orientation(a, i).coeffs(), space.orientation(b, i).coeffs()) << "robot " << i;
+    }
+}
+
 class MultiRobotSpaceLayout : public ::testing::TestWithParam<std::pair<int, int>>
 {
 };
@@ -69,8 +83,15 @@ TEST_P(MultiRobotSpaceLayout, StatesBehaveAsOmplCompoundStatesOverTheSameSubspac
     {
         sampler->sampleUniform(a);
         sampler->sampleUniform(b);
+        // Copies between one-block states and OMPL's own, either way, keep every pose.
         plain->copyState(pa, a);
         plain->copyState(pb, b);
+        expectSamePoses(*space, a, pa);
+        expectSamePoses(*space, b, pb);
+        space->copyState(mid, pb);
+        expectSamePoses(*space, mid, b);
+        space->copyState(mid, a);
+        expectSamePoses(*space, mid, a);
         EXPECT_EQ(bytes(*space, a), bytes(*plain, pa));
         EXPECT_EQ(space->distance(a, b), plain->distance(pa, pb));
         space->interpolate(a, b, 0.3, mid);
@@ -82,9 +103,10 @@ TEST_P(MultiRobotSpaceLayout, StatesBehaveAsOmplCompoundStatesOverTheSameSubspac
         plain->copyToReals(plainReals, pa);
         EXPECT_EQ(reals, plainReals);
         space->copyFromReals(mid, plainReals);
-        EXPECT_TRUE(space->equalStates(mid, a));
+        expectSamePoses(*space, mid, a);
 
         ob::State* clone = space->cloneState(b);
+        expectSamePoses(*space, clone, b);
         EXPECT_EQ(bytes(*space, clone), bytes(*plain, pb));
         space->freeState(clone);
     }
@@ -101,16 +123,17 @@ TEST_P(MultiRobotSpaceLayout, StatesBehaveAsOmplCompoundStatesOverTheSameSubspac
     for (int i = 0; i < robots; ++i)
     {
         const Pose p = space->pose(a, i);
-        EXPECT_DOUBLE_EQ(p.position.x(), 0.01 * i);
-        EXPECT_DOUBLE_EQ(p.position.y(), 0.02 * i);
+        EXPECT_EQ(p.position.x(), 0.01 * i);
+        EXPECT_EQ(p.position.y(), 0.02 * i);
         if (dimension == 2)
-            EXPECT_DOUBLE_EQ(p.yaw, 0.001 * i);
+            EXPECT_EQ(p.yaw, 0.001 * i);
         else
         {
-            EXPECT_DOUBLE_EQ(p.position.z(), 0.03 * i);
-            EXPECT_NEAR(p.orientation.angularDistance(
-                            Eigen::Quaterniond(Eigen::AngleAxisd(0.001 * i, Eigen::Vector3d::UnitX()))),
-                        0.0, 1e-9);
+            EXPECT_EQ(p.position.z(), 0.03 * i);
+            // setPose stores the normalised quaternion.
+            const Eigen::Quaterniond q =
+                Eigen::Quaterniond(Eigen::AngleAxisd(0.001 * i, Eigen::Vector3d::UnitX())).normalized();
+            EXPECT_EQ(p.orientation.coeffs(), q.coeffs());
         }
     }
     for (ob::State* s : {a, b, mid})
