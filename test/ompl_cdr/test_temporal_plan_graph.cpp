@@ -12,6 +12,8 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "FoundationTestUtil.h"
 #include "ompl_cdr/Angles.h"
@@ -269,4 +271,140 @@ TEST(TemporalPlanGraph, RoundsReusingKeptPiecesBuildTheGraphOfSearchingEveryPair
     // The comparison is not empty: many plans get a graph, some after refinement rounds.
     EXPECT_GE(built, 50);  // 102, 12 of them refined (seed 11)
     EXPECT_GE(refined, 8);
+}
+
+namespace
+{
+/// Random plans of teams of 3 to 6 (2D and 3D), each with its radii and metric.
+struct Case
+{
+    Scenario scenario;
+    MakespanMetric metric;
+    Plan plan;
+};
+std::vector<Case> randomCases(unsigned seed, int count)
+{
+    std::mt19937 rng(seed);
+    std::vector<Case> cases;
+    for (int trial = 0; trial < count; ++trial)
+    {
+        const int dimension = trial % 4 == 3 ? 3 : 2;
+        const double side = 6.0 + 0.2 * (trial % 10);
+        Scenario s = randomTeam(rng, dimension, 3 + trial % 4, side);
+        MakespanMetric metric(s);
+        Plan plan = trial % 2 && dimension == 2 ? circlePlan(rng, s, metric, 4 + trial % 5, side)
+                                                : randomLockstepPlan(rng, s, metric, 4 + trial % 4, side);
+        cases.push_back({std::move(s), std::move(metric), std::move(plan)});
+    }
+    return cases;
+}
+
+/// The schedule of \a c's graph (nothing if it has none).
+std::optional<Plan> scheduleOf(const Case& c, const TemporalPlanGraph::Options& options = {})
+{
+    const auto graph = TemporalPlanGraph::build(c.plan, radiiOf(c.scenario), c.metric, options);
+    return graph ? std::optional<Plan>(graph->schedule()) : std::nullopt;
+}
+
+void expectSameSchedule(const std::optional<Plan>& a, const std::optional<Plan>& b, const std::string& what)
+{
+    ASSERT_EQ(a.has_value(), b.has_value()) << what;
+    if (a)
+    {
+        SCOPED_TRACE(what);
+        expectSamePlan(*a, *b);
+    }
+}
+}  // namespace
+
+TEST(TemporalPlanGraph, BuildsOnTheThreadsKeptBuffersGiveWhatAFreshThreadGives)
+{
+    // The builds and schedules keep their arrays per thread from call to call. Each plan's schedule, built
+    // after all the others on one thread (in turn, twice, so buffers left by larger and smaller plans),
+    // and on two threads at once, is the one a thread of its own gives.
+    const std::vector<Case> cases = randomCases(5, 24);
+    std::vector<std::optional<Plan>> fresh(cases.size());
+    for (std::size_t k = 0; k < cases.size(); ++k)
+        std::thread([&, k] { fresh[k] = scheduleOf(cases[k]); }).join();
+    int scheduled = 0;
+    for (const auto& f : fresh)
+        scheduled += f ? 1 : 0;
+    EXPECT_GE(scheduled, 12);  // 15 (seed 5)
+    for (int pass = 0; pass < 2; ++pass)
+        for (std::size_t k = 0; k < cases.size(); ++k)
+            expectSameSchedule(scheduleOf(cases[k]), fresh[k], "case " + std::to_string(k));
+    std::vector<std::optional<Plan>> first(cases.size()), second(cases.size());
+    std::thread a(
+        [&]
+        {
+            for (std::size_t k = 0; k < cases.size(); ++k)
+                first[k] = scheduleOf(cases[k]);
+        });
+    std::thread b(
+        [&]
+        {
+            for (std::size_t k = cases.size(); k-- > 0;)
+                second[k] = scheduleOf(cases[k]);
+        });
+    a.join();
+    b.join();
+    for (std::size_t k = 0; k < cases.size(); ++k)
+    {
+        expectSameSchedule(first[k], fresh[k], "thread 1, case " + std::to_string(k));
+        expectSameSchedule(second[k], fresh[k], "thread 2, case " + std::to_string(k));
+    }
+}
+
+TEST(TemporalPlanGraph, ABuildLeftByAnExceptionOrStartedInsideAnotherChangesNoOtherBuild)
+{
+    const std::vector<Case> cases = randomCases(9, 12);
+    std::vector<std::optional<Plan>> fresh(cases.size());
+    for (std::size_t k = 0; k < cases.size(); ++k)
+        std::thread([&, k] { fresh[k] = scheduleOf(cases[k]); }).join();
+    struct Stop
+    {
+    };
+    int thrown = 0, nested = 0;
+    for (std::size_t k = 0; k < cases.size(); ++k)
+    {
+        // The stop condition throws on its third call: somewhere inside the rounds.
+        TemporalPlanGraph::Options throwing;
+        int calls = 0;
+        throwing.stop = [&calls]
+        {
+            if (++calls == 3)
+                throw Stop{};
+            return false;
+        };
+        try
+        {
+            scheduleOf(cases[k], throwing);
+        }
+        catch (const Stop&)
+        {
+            ++thrown;
+        }
+        expectSameSchedule(scheduleOf(cases[k]), fresh[k], "after a throw, case " + std::to_string(k));
+        // A stop condition that builds another plan's graph (on the thread, while this build holds the
+        // thread's buffers): both come out as alone.
+        const Case& other = cases[(k + 1) % cases.size()];
+        std::optional<Plan> inner;
+        bool innerBuilt = false;
+        TemporalPlanGraph::Options building;
+        building.stop = [&]
+        {
+            if (!innerBuilt)
+            {
+                inner = scheduleOf(other);
+                innerBuilt = true;
+                ++nested;
+            }
+            return false;
+        };
+        expectSameSchedule(scheduleOf(cases[k], building), fresh[k], "outer, case " + std::to_string(k));
+        EXPECT_TRUE(innerBuilt);
+        expectSameSchedule(inner, fresh[(k + 1) % cases.size()], "inner, case " + std::to_string(k));
+    }
+    EXPECT_GE(thrown, 6) << thrown;
+    EXPECT_EQ(nested, static_cast<int>(cases.size()));
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "ompl_cdr/Angles.h"
 #include "ompl_cdr/Makespan.h"
 #include "ompl_cdr/MultiRobotSpace.h"
 #include "ompl_cdr/Scenario.h"
@@ -44,6 +45,16 @@ struct RobotPlan
     Pose poseAt(double t, int dimension) const;
     /// \brief The pose a fraction \a s of the way from \a a to \a b: linear in position, shortest rotation.
     static Pose interpolate(const Pose& a, const Pose& b, double s, int dimension);
+    /// \brief interpolate() in 2D without the orientation (left at its default): the position and the yaw
+    /// only, bit for bit as interpolate() has them, for callers that set millions of poses and read no
+    /// quaternion.
+    static Pose interpolatePositionYaw(const Pose& a, const Pose& b, double s)
+    {
+        Pose p;
+        p.position = a.position + s * (b.position - a.position);
+        p.yaw = wrapToPi(a.yaw + s * wrapToPi(b.yaw - a.yaw));  // std::remainder(., 2 pi), cheaper
+        return p;
+    }
 };
 
 /// \brief A timed multi-robot plan: one trajectory per robot, in the scenario's robot order.

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "ompl_cdr/HugePageAllocator.h"
 #include "ompl_cdr/Makespan.h"
 #include "ompl_cdr/Plan.h"
 
@@ -66,26 +67,30 @@ public:
     Plan schedule() const;
 
     std::size_t pieceCount() const { return pieces_.size(); }
-    std::size_t edgeCount() const;
+    std::size_t edgeCount() const { return after_.size(); }
 
 private:
     class Builder;
+    template <class T>
+    using Buffer = std::vector<T, HugePageAllocator<T>>;
     struct Piece
     {
         std::size_t robot{0};
         double t0{0.0}, t1{0.0};  ///< when the plan had it move
         Pose from, to;
         double duration{0.0};
-        std::size_t interval{0};         ///< the plan interval it came from (pieces of one are collinear)
-        std::vector<std::size_t> after;  ///< pieces of other robots that must end before this starts
-        bool released{false};            ///< some piece of another robot waits for this one's end
+        std::size_t interval{0};  ///< the plan interval it came from (pieces of one are collinear)
+        bool released{false};     ///< some piece of another robot waits for this one's end
         /// 2D, \a to cut from a move: its orientation is left unset (what the yaw gives, set where a waypoint
         /// is written; the build only needs the yaw).
         bool yawOnly{false};
     };
 
     Plan source_;
-    std::vector<Piece> pieces_;
+    Buffer<Piece> pieces_;
+    /// The pieces of other robots that must end before piece p starts: after_[afterStart_[p]] up to
+    /// after_[afterStart_[p + 1]] (one array for all, not a vector per piece).
+    Buffer<std::size_t> afterStart_, after_;
     std::vector<std::vector<std::size_t>> byRobot_;  ///< piece indices in order, per robot
 };
 }  // namespace ompl_cdr

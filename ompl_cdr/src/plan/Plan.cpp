@@ -36,15 +36,15 @@ Plan Plan::fromPath(const Scenario& scenario, const MultiRobotSpace& space, cons
 
 Pose RobotPlan::interpolate(const Pose& a, const Pose& b, double s, int dimension)
 {
-    Pose p;
-    p.position = a.position + s * (b.position - a.position);
     if (dimension == 2)
     {
-        p.yaw = wrapToPi(a.yaw + s * wrapToPi(b.yaw - a.yaw));  // std::remainder(., 2 pi), cheaper
+        Pose p = interpolatePositionYaw(a, b, s);
         p.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()));
+        return p;
     }
-    else
-        p.orientation = a.orientation.normalized().slerp(s, b.orientation.normalized());
+    Pose p;
+    p.position = a.position + s * (b.position - a.position);
+    p.orientation = a.orientation.normalized().slerp(s, b.orientation.normalized());
     return p;
 }
 

@@ -79,12 +79,8 @@ Pose poseAtFrom(const RobotPlan& r, double t, int dimension, std::size_t& next)
     const Waypoint& b = w[next];
     const double span = b.time - a.time;
     const double s = span > 0.0 ? (t - a.time) / span : 1.0;
-    if (dimension != 2)
-        return RobotPlan::interpolate(a.pose, b.pose, s, dimension);
-    Pose p;  // RobotPlan::interpolate's position and yaw
-    p.position = a.pose.position + s * (b.pose.position - a.pose.position);
-    p.yaw = wrapToPi(a.pose.yaw + s * wrapToPi(b.pose.yaw - a.pose.yaw));
-    return p;
+    return dimension == 2 ? RobotPlan::interpolatePositionYaw(a.pose, b.pose, s)
+                          : RobotPlan::interpolate(a.pose, b.pose, s, dimension);
 }
 }  // namespace
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <tuple>
 #include <unordered_map>
@@ -112,9 +113,9 @@ struct Move
 class TemporalPlanGraph::Builder
 {
 public:
-    Builder(const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
-            const Options& options);
-    std::optional<TemporalPlanGraph> build();
+    /// \brief Builds on the thread's kept Workspace (a fresh one if that is in use).
+    static std::optional<TemporalPlanGraph> run(const Plan& plan, const std::vector<double>& radii,
+                                                const MakespanMetric& metric, const Options& options);
 
 private:
     /// A piece as the cell lists hold it: what the searches compare, next to each other in memory.
@@ -126,39 +127,74 @@ private:
         double half;  ///< half its length
         bool fresh;   ///< cut anew this round: its simultaneous pairs are searched
     };
-    /// The pieces of one robot in a cell: [begin, end) of Cell::byRobot, with what the sequential search
-    /// looks at first.
+    /// The pieces of one robot in a cell: [begin, end) of Workspace::byRobot, with what the sequential
+    /// search looks at first.
     struct Run
     {
         std::size_t robot, begin, end;
         int lastLocal;    ///< local index of the run's last piece
         double firstEnd;  ///< end time of its first piece (the earliest)
     };
-    /// Pieces whose midpoints fall in one cell of the spatial hash, by start time, and by robot and end time.
+    /// Pieces whose midpoints fall in one cell of the spatial hash: [begin, end) of Workspace::byStart (by
+    /// start time), ::starts (their start times), ::ends (their end times, sorted) and ::byRobot (by robot
+    /// and end time); its runs, by firstEnd, [runBegin, runEnd) of ::runs; the cells around it and itself,
+    /// [neighbourBegin, neighbourEnd) of ::neighbours.
     struct Cell
     {
-        std::vector<Entry> byStart, byRobot;
-        std::vector<double> starts, ends;     ///< start times in byStart's order; end times, sorted
-        std::vector<Run> runs;                ///< by firstEnd
-        double maxSpan{0.0};                  ///< longest time span of a piece in the cell
-        std::vector<std::size_t> neighbours;  ///< the cells around it and itself (indices into cells_)
+        std::size_t begin, end, runBegin, runEnd, neighbourBegin, neighbourEnd;
+        double maxSpan;  ///< longest time span of a piece in the cell
     };
-    enum class Outcome
+    /// Piece \a piece waits for the end of piece \a after.
+    struct Edge
     {
-        Ordered,  ///< every simultaneous pair ordered, no piece to refine
-        Refine,   ///< some moves cut finer: another round
-        GiveUp    ///< stopped, out of pair tests, or unorderable after the last round
+        std::size_t piece, after;
+    };
+    /// Every array of a build, one of each for all pieces (none per piece or per cell), kept by the thread
+    /// from round to round and build to build: a build makes tens of thousands of pieces per round and
+    /// fresh memory costs more in page faults than what is computed in it (on large blocks, huge pages:
+    /// HugePageAllocator).
+    struct Workspace
+    {
+        Buffer<Piece> pieces, previous;  ///< this round's and the last round's pieces
+        /// This round's simultaneous precedences as found; per piece (afterStart/after, as
+        /// TemporalPlanGraph::afterStart_/after_), once all are found; the last round's.
+        Buffer<Edge> edges;
+        Buffer<std::size_t> afterStart, after, previousAfterStart, previousAfter;
+        Buffer<Edge> sequential;  ///< the precedences linkSequential adds, as found
+        /// Per piece, its index among the last round's pieces (kNone: cut anew); per last round's piece, its
+        /// index now (kNone: its move was cut anew).
+        Buffer<std::size_t> oldIndex, newIndex;
+        Buffer<std::pair<std::size_t, std::size_t>> origin;  ///< (robot, move) of every piece
+        Buffer<std::size_t> local;                           ///< index of every piece in its robot's chain
+        Buffer<std::size_t> cellOf;                          ///< the cell of every piece
+        Buffer<char> refine;  ///< per piece: its move is cut finer (orderSimultaneous)
+        Buffer<Cell> cells;
+        Buffer<CellKey> keys;  ///< of every cell
+        std::unordered_map<CellKey, std::size_t, CellHash> index;
+        Buffer<Entry> byStart, byRobot;
+        Buffer<double> starts, ends;
+        Buffer<Run> runs;
+        Buffer<std::size_t> neighbours;
+        Buffer<std::size_t> counts;  ///< counting sorts' scratch
+        Buffer<std::size_t> order;   ///< linkSequential's visiting order
+        Buffer<char> visited;
+        /// Per piece and robot (linkSequential); read only where written in the same build.
+        Buffer<int> clocks;
+        bool busy{false};
     };
 
+    Builder(const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
+            const Options& options, Workspace& workspace);
+    std::optional<TemporalPlanGraph> build();
     double travel(std::size_t robot, const Pose& a, const Pose& b) const;
     /// The pose a fraction \a s along \a move, as RobotPlan::interpolate has it; in 2D without the
     /// orientation (Piece::yawOnly).
     Pose along(const Move& move, double s) const;
     void collectMoves();
-    /// The pieces of every move into \a g (which holds the last round's); a move cut as in the last round
-    /// keeps its pieces.
-    void cutPieces(TemporalPlanGraph& g);
-    void buildGrid(const TemporalPlanGraph& g);
+    /// The pieces of every move into Workspace::pieces (the last round's go to ::previous); a move cut as in
+    /// the last round keeps its pieces, and precedences between two kept pieces stay (Workspace::edges).
+    void cutPieces();
+    void buildGrid();
     CellKey keyOf(const Piece& p) const;
     bool stopped() const { return options_.stop && options_.stop(); }
     /// Counts \a count pair tests; false once the shared budget is spent. The build gives up iff its tests
@@ -187,29 +223,40 @@ private:
         const double bound = radii_[a.robot] + radii_[b.robot] + options_.clearance + a.half + b.half + 1e-6;
         return (a.middle - b.middle).squaredNorm() <= bound * bound;
     }
-    Outcome orderSimultaneous(TemporalPlanGraph& g, int round);
-    /// What one round's simultaneous pairs ask for.
+    enum class Outcome
+    {
+        Ordered,  ///< every simultaneous pair ordered, no piece to refine
+        Refine,   ///< some moves cut finer: another round
+        GiveUp    ///< stopped, out of pair tests, or unorderable after the last round
+    };
+    Outcome orderSimultaneous(int round);
+    /// What one round's simultaneous pairs ask for (besides Workspace::refine).
     struct Refinement
     {
-        std::vector<char> refine;  ///< per piece: its move is cut finer
         int round{0};
         bool unorderable{false}, refinable{false};
     };
     /// Orders the simultaneous conflicting pairs between the pieces of \a home and \a other; false once
     /// out of pair tests.
-    bool orderCellPairs(TemporalPlanGraph& g, const Cell& home, const Cell& other, Refinement& r);
-    void orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r);
-    bool linkSequential(TemporalPlanGraph& g) const;
+    bool orderCellPairs(const Cell& home, const Cell& other, Refinement& r);
+    void orderPair(std::size_t p, std::size_t q, Refinement& r);
+    /// Workspace::edges per piece, in the order found, into \a start and \a list (as
+    /// TemporalPlanGraph::afterStart_ and after_).
+    void group(const Buffer<Edge>& edges, Buffer<std::size_t>& start, Buffer<std::size_t>& list);
+    bool linkSequential();
     /// Of every robot whose pieces near b's ended before b started, the latest one conflicting with b that
     /// \a clock does not cover, in \a found (and the robot in \a latest); false once out of pair tests.
-    bool findLatestConflicts(const TemporalPlanGraph& g, std::size_t b, const std::vector<int>& clock,
-                             std::vector<int>& found, std::vector<std::size_t>& latest) const;
-    static void keepLatestPerRobot(TemporalPlanGraph& g);
+    bool findLatestConflicts(std::size_t b, const std::vector<int>& clock, std::vector<int>& found,
+                             std::vector<std::size_t>& latest) const;
+    /// The graph: the pieces, and per piece and other robot only the latest piece waited for (the robot's
+    /// own order implies the earlier ones).
+    TemporalPlanGraph finish();
 
     const Plan& plan_;
     const std::vector<double>& radii_;
     const MakespanMetric& metric_;
     const Options& options_;
+    Workspace& ws_;
     const std::size_t n_;
     const int dim_;
     double maxRadius_{0.0}, maxStep_{0.0}, finest_{0.0}, cell_{1.0};
@@ -225,23 +272,51 @@ private:
     /// changed), and its pieces' range in the last round.
     std::vector<char> recut_;
     std::vector<std::size_t> firstPiece_, endPiece_;
-    std::vector<Piece> previous_;  ///< the last round's pieces
-    /// Per piece, its index among the last round's pieces (kNone: cut anew); per last round's piece, its
-    /// index now (kNone: its move was cut anew).
-    std::vector<std::size_t> oldIndex_, newIndex_;
-    std::vector<double> fractionsAt_, kept_;                   ///< cutFractions' buffers
-    std::vector<std::pair<std::size_t, std::size_t>> origin_;  ///< (robot, move) of every piece
-    std::vector<std::size_t> local_;                           ///< index of every piece in its robot's chain
-    std::vector<Cell> cells_;
-    std::vector<std::size_t> cellOf_;  ///< the cell of every piece
+    std::vector<double> fractionsAt_, kept_;         ///< cutFractions' buffers
+    std::vector<std::vector<std::size_t>> byRobot_;  ///< piece indices in order, per robot
 };
 
+std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::run(const Plan& plan,
+                                                                 const std::vector<double>& radii,
+                                                                 const MakespanMetric& metric,
+                                                                 const Options& options)
+{
+    // Beyond this many pieces the thread would hold the buffers of the largest plan it ever retimed for
+    // good: they are freed after the build.
+    constexpr std::size_t kKeptPieces = std::size_t{1} << 18;
+    thread_local Workspace kept;
+    std::unique_ptr<Workspace> own;  // a build inside a build (from options.stop) gets its own
+    Workspace* ws = &kept;
+    if (kept.busy)
+    {
+        own = std::make_unique<Workspace>();
+        ws = own.get();
+    }
+    struct Hold
+    {
+        Workspace& ws;
+        explicit Hold(Workspace& w) : ws(w) { ws.busy = true; }
+        ~Hold()
+        {
+            if (ws.pieces.capacity() > kKeptPieces || ws.previous.capacity() > kKeptPieces)
+                ws = Workspace{};
+            ws.busy = false;
+        }
+        Hold(const Hold&) = delete;
+        Hold& operator=(const Hold&) = delete;
+    };
+    const Hold hold(*ws);
+    return Builder(plan, radii, metric, options, *ws).build();
+}
+
 TemporalPlanGraph::Builder::Builder(const Plan& plan, const std::vector<double>& radii,
-                                    const MakespanMetric& metric, const Options& options)
+                                    const MakespanMetric& metric, const Options& options,
+                                    Workspace& workspace)
     : plan_(plan),
       radii_(radii),
       metric_(metric),
       options_(options),
+      ws_(workspace),
       n_(plan.robots.size()),
       dim_(plan.dimension)
 {
@@ -264,14 +339,9 @@ double TemporalPlanGraph::Builder::travel(std::size_t robot, const Pose& a, cons
 
 Pose TemporalPlanGraph::Builder::along(const Move& move, double s) const
 {
-    if (dim_ != 2)
-        return RobotPlan::interpolate(move.from, move.to, s, dim_);
-    // RobotPlan::interpolate's arithmetic; the orientation (sin and cos of the yaw) only where schedule()
-    // writes the pose.
-    Pose p;
-    p.position = move.from.position + s * (move.to.position - move.from.position);
-    p.yaw = wrapToPi(move.from.yaw + s * wrapToPi(move.to.yaw - move.from.yaw));
-    return p;
+    // The orientation (sin and cos of the yaw) only where schedule() writes the pose.
+    return dim_ == 2 ? RobotPlan::interpolatePositionYaw(move.from, move.to, s)
+                     : RobotPlan::interpolate(move.from, move.to, s, dim_);
 }
 
 std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
@@ -279,49 +349,24 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
     collectMoves();
     // After the refinements, rounds that only align the moves of unorderable pairs.
     const int lastRound = options_.refinements + kAlignRounds;
-    // The rounds' two piece buffers are the thread's from build to build: fresh blocks of tens of
-    // thousands of pieces per round cost more in page faults than cutting them. The graph returned gets
-    // its own. Buffers of more than kKeptPieces pieces are not kept.
-    constexpr std::size_t kKeptPieces = std::size_t{1} << 18;
-    thread_local std::vector<Piece> spare[2];
-    struct Lend
-    {
-        std::vector<Piece>& pool;
-        std::vector<Piece>& user;
-        Lend(std::vector<Piece>& p, std::vector<Piece>& u) : pool(p), user(u) { user.swap(pool); }
-        ~Lend()
-        {
-            user.clear();
-            // Beyond this the thread would hold a buffer of the largest plan it ever retimed for good.
-            if (user.capacity() > kKeptPieces)
-                std::vector<Piece>().swap(user);
-            pool.swap(user);
-        }
-        Lend(const Lend&) = delete;
-        Lend& operator=(const Lend&) = delete;
-    };
-    TemporalPlanGraph g;
-    const Lend lendCurrent(spare[0], g.pieces_), lendPrevious(spare[1], previous_);
+    ws_.pieces.clear();
+    ws_.afterStart.assign(1, 0);
+    ws_.after.clear();
     for (int round = 0; round <= lastRound; ++round)
     {
         if (stopped())
             return std::nullopt;
-        cutPieces(g);
-        buildGrid(g);
-        const Outcome outcome = orderSimultaneous(g, round);
+        cutPieces();
+        buildGrid();
+        const Outcome outcome = orderSimultaneous(round);
         if (outcome == Outcome::GiveUp)
             return std::nullopt;
+        group(ws_.edges, ws_.afterStart, ws_.after);
         if (outcome == Outcome::Refine)
             continue;
-        if (!linkSequential(g))
+        if (!linkSequential())
             return std::nullopt;
-        keepLatestPerRobot(g);
-        TemporalPlanGraph out;
-        out.pieces_.assign(std::make_move_iterator(g.pieces_.begin()),
-                           std::make_move_iterator(g.pieces_.end()));
-        out.byRobot_ = std::move(g.byRobot_);
-        out.source_ = plan_;
-        return out;
+        return finish();
     }
     return std::nullopt;
 }
@@ -370,11 +415,14 @@ void TemporalPlanGraph::Builder::collectMoves()
     endPiece_.assign(firstMove_[n_], 0);
 }
 
-void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
+void TemporalPlanGraph::Builder::cutPieces()
 {
     // Every move cut into its pieces; a piece keeps the time span it had in the plan. A move cut as in the
     // last round gets the same pieces again, so they are copied (without the last round's precedences).
-    std::swap(g.pieces_, previous_);
+    Workspace& w = ws_;
+    std::swap(w.pieces, w.previous);
+    std::swap(w.afterStart, w.previousAfterStart);
+    std::swap(w.after, w.previousAfter);
     std::size_t expected = 0;
     for (std::size_t i = 0; i < n_; ++i)
         for (std::size_t m = 0; m < moves_[i].size(); ++m)
@@ -382,48 +430,39 @@ void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
             const std::size_t id = firstMove_[i] + m;
             expected += recut_[id] ? cuts_[i][m] + aligned_[i][m].size() : endPiece_[id] - firstPiece_[id];
         }
-    g.pieces_.clear();
-    g.pieces_.reserve(expected);
-    g.byRobot_.resize(n_);
-    origin_.clear();
-    origin_.reserve(expected);
-    local_.clear();
-    local_.reserve(expected);
-    oldIndex_.clear();
-    oldIndex_.reserve(expected);
-    newIndex_.assign(previous_.size(), kNone);
+    w.pieces.clear();
+    w.pieces.reserve(expected);
+    byRobot_.resize(n_);
+    w.origin.clear();
+    w.origin.reserve(expected);
+    w.local.clear();
+    w.local.reserve(expected);
+    w.oldIndex.clear();
+    w.oldIndex.reserve(expected);
+    w.newIndex.assign(w.previous.size(), kNone);
     double step = 0.0;
     auto keep = [&](std::size_t i, std::size_t m, std::size_t old)
     {
-        const Piece& p = g.pieces_.back();
+        const Piece& p = w.pieces.back();
         step = std::max(step, (p.to.position - p.from.position).norm());
-        local_.push_back(g.byRobot_[i].size());
-        g.byRobot_[i].push_back(g.pieces_.size() - 1);
-        origin_.push_back({i, m});
-        oldIndex_.push_back(old);
+        w.local.push_back(byRobot_[i].size());
+        byRobot_[i].push_back(w.pieces.size() - 1);
+        w.origin.push_back({i, m});
+        w.oldIndex.push_back(old);
         if (old != kNone)
-            newIndex_[old] = g.pieces_.size() - 1;
+            w.newIndex[old] = w.pieces.size() - 1;
     };
     for (std::size_t i = 0; i < n_; ++i)
     {
-        g.byRobot_[i].clear();
+        byRobot_[i].clear();
         for (std::size_t m = 0; m < moves_[i].size(); ++m)
         {
             const std::size_t id = firstMove_[i] + m;
-            const std::size_t first = g.pieces_.size();
+            const std::size_t first = w.pieces.size();
             if (options_.reuseRounds && !recut_[id])
                 for (std::size_t q = firstPiece_[id]; q < endPiece_[id]; ++q)
                 {
-                    const Piece& old = previous_[q];
-                    Piece& p = g.pieces_.emplace_back();
-                    p.robot = old.robot;
-                    p.t0 = old.t0;
-                    p.t1 = old.t1;
-                    p.from = old.from;
-                    p.to = old.to;
-                    p.duration = old.duration;
-                    p.interval = old.interval;
-                    p.yawOnly = old.yawOnly;
+                    w.pieces.push_back(w.previous[q]);  // no piece is released before finish()
                     keep(i, m, q);
                 }
             else
@@ -435,7 +474,7 @@ void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
                 {
                     const double s0 = at[k], s1 = at[k + 1];
                     const bool last = k + 2 == at.size();
-                    Piece& p = g.pieces_.emplace_back();
+                    Piece& p = w.pieces.emplace_back();
                     p.robot = i;
                     p.interval = m;
                     p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
@@ -446,7 +485,7 @@ void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
                     p.duration = metric_.robotDuration(i, p.from, p.to);
                     if (p.duration <= kMinDuration)
                     {
-                        g.pieces_.pop_back();
+                        w.pieces.pop_back();
                         continue;
                     }
                     keep(i, m, kNone);
@@ -454,19 +493,20 @@ void TemporalPlanGraph::Builder::cutPieces(TemporalPlanGraph& g)
                 recut_[id] = 0;
             }
             firstPiece_[id] = first;
-            endPiece_[id] = g.pieces_.size();
+            endPiece_[id] = w.pieces.size();
         }
     }
     // A simultaneous pair of pieces both kept was ordered as it is now (same poses and times; pieces are
     // numbered robot by robot, so in the same order), and did not ask for a finer cut (its moves would be
     // cut anew) or only where no round cuts finer any more: its precedence is kept, and the search of
     // orderSimultaneous is left with the pairs of a piece cut anew.
+    w.edges.clear();
     if (options_.reuseRounds)
-        for (std::size_t p = 0; p < g.pieces_.size(); ++p)
-            if (oldIndex_[p] != kNone)
-                for (std::size_t q : previous_[oldIndex_[p]].after)
-                    if (newIndex_[q] != kNone)
-                        g.pieces_[p].after.push_back(newIndex_[q]);
+        for (std::size_t p = 0; p < w.pieces.size(); ++p)
+            if (const std::size_t old = w.oldIndex[p]; old != kNone)
+                for (std::size_t k = w.previousAfterStart[old]; k < w.previousAfterStart[old + 1]; ++k)
+                    if (const std::size_t q = w.newIndex[w.previousAfter[k]]; q != kNone)
+                        w.edges.push_back({p, q});
     // Two sweeps within collision distance have midpoints within one cell of each other.
     cell_ = std::max(1e-6, step + 2.0 * maxRadius_ + options_.clearance);
 }
@@ -478,62 +518,95 @@ CellKey TemporalPlanGraph::Builder::keyOf(const Piece& p) const
                    dim_ == 3 ? static_cast<long long>(std::floor(c.z())) : 0};
 }
 
-void TemporalPlanGraph::Builder::buildGrid(const TemporalPlanGraph& g)
+void TemporalPlanGraph::Builder::buildGrid()
 {
-    std::unordered_map<CellKey, std::size_t, CellHash> index;
-    cells_.clear();
-    cellOf_.resize(g.pieces_.size());
-    for (std::size_t p = 0; p < g.pieces_.size(); ++p)
+    Workspace& w = ws_;
+    const auto& pieces = w.pieces;
+    const std::size_t count = pieces.size();
+    // Cells numbered in the order their first piece comes.
+    w.index.clear();
+    w.keys.clear();
+    w.cellOf.resize(count);
+    for (std::size_t p = 0; p < count; ++p)
     {
-        const Piece& piece = g.pieces_[p];
-        const auto [it, added] = index.try_emplace(keyOf(piece), cells_.size());
+        const CellKey key = keyOf(pieces[p]);
+        const auto [it, added] = w.index.try_emplace(key, w.keys.size());
         if (added)
-            cells_.emplace_back();
-        Cell& c = cells_[it->second];
-        c.byStart.push_back({piece.t0, piece.t1, piece.robot, local_[p], p,
-                             0.5 * (piece.from.position + piece.to.position),
-                             0.5 * (piece.to.position - piece.from.position).norm(),
-                             !options_.reuseRounds || oldIndex_[p] == kNone});
-        c.maxSpan = std::max(c.maxSpan, piece.t1 - piece.t0);
-        cellOf_[p] = it->second;
+            w.keys.push_back(key);
+        w.cellOf[p] = it->second;
     }
-    const long long zr = dim_ == 3 ? 1 : 0;
-    for (const auto& [key, at] : index)
+    const std::size_t cells = w.keys.size();
+    w.counts.assign(cells + 1, 0);
+    for (std::size_t p = 0; p < count; ++p)
+        ++w.counts[w.cellOf[p] + 1];
+    std::partial_sum(w.counts.begin(), w.counts.end(), w.counts.begin());
+    w.cells.resize(cells);
+    for (std::size_t c = 0; c < cells; ++c)
+        w.cells[c] = Cell{w.counts[c], w.counts[c + 1], 0, 0, 0, 0, 0.0};
+    // Pieces are numbered robot by robot, each robot's in its time order: in piece order, a cell's entries
+    // are by robot and local index.
+    w.byRobot.resize(count);
+    for (std::size_t p = 0; p < count; ++p)
     {
-        Cell& c = cells_[at];
-        // Pieces are numbered robot by robot, each robot's in its time order: in piece order, the entries
-        // are by robot and local index already.
-        c.byRobot = c.byStart;
-        std::sort(c.byStart.begin(), c.byStart.end(),
+        const Piece& piece = pieces[p];
+        const std::size_t c = w.cellOf[p];
+        w.byRobot[w.counts[c]++] = {piece.t0,
+                                    piece.t1,
+                                    piece.robot,
+                                    w.local[p],
+                                    p,
+                                    0.5 * (piece.from.position + piece.to.position),
+                                    0.5 * (piece.to.position - piece.from.position).norm(),
+                                    !options_.reuseRounds || w.oldIndex[p] == kNone};
+        w.cells[c].maxSpan = std::max(w.cells[c].maxSpan, piece.t1 - piece.t0);
+    }
+    w.byStart.assign(w.byRobot.begin(), w.byRobot.end());
+    w.starts.resize(count);
+    w.ends.resize(count);
+    w.runs.clear();
+    w.neighbours.clear();
+    const long long zr = dim_ == 3 ? 1 : 0;
+    const auto from = [](auto& buffer, std::size_t k)
+    { return buffer.begin() + static_cast<std::ptrdiff_t>(k); };
+    for (std::size_t at = 0; at < cells; ++at)
+    {
+        Cell& c = w.cells[at];
+        std::sort(from(w.byStart, c.begin), from(w.byStart, c.end),
                   [](const Entry& a, const Entry& b)
                   { return std::tie(a.t0, a.piece) < std::tie(b.t0, b.piece); });
-        c.starts.reserve(c.byStart.size());
-        c.ends.reserve(c.byStart.size());
-        for (const Entry& e : c.byStart)
+        for (std::size_t k = c.begin; k < c.end; ++k)
         {
-            c.starts.push_back(e.t0);
-            c.ends.push_back(e.t1);
+            w.starts[k] = w.byStart[k].t0;
+            w.ends[k] = w.byStart[k].t1;
         }
-        std::sort(c.ends.begin(), c.ends.end());
-        for (std::size_t k = 0; k < c.byRobot.size(); ++k)
-            if (k == 0 || c.byRobot[k].robot != c.byRobot[k - 1].robot)
-                c.runs.push_back(
-                    {c.byRobot[k].robot, k, k + 1, static_cast<int>(c.byRobot[k].local), c.byRobot[k].t1});
+        std::sort(from(w.ends, c.begin), from(w.ends, c.end));
+        c.runBegin = w.runs.size();
+        for (std::size_t k = c.begin; k < c.end; ++k)
+        {
+            const Entry& e = w.byRobot[k];
+            if (k == c.begin || e.robot != w.byRobot[k - 1].robot)
+                w.runs.push_back({e.robot, k, k + 1, static_cast<int>(e.local), e.t1});
             else
             {
-                c.runs.back().end = k + 1;
-                c.runs.back().lastLocal = static_cast<int>(c.byRobot[k].local);
+                w.runs.back().end = k + 1;
+                w.runs.back().lastLocal = static_cast<int>(e.local);
             }
+        }
+        c.runEnd = w.runs.size();
         // The sequential search stops at the first run whose pieces all ended too late (one run per robot,
         // so their order changes nothing else).
-        std::sort(c.runs.begin(), c.runs.end(),
+        std::sort(from(w.runs, c.runBegin), from(w.runs, c.runEnd),
                   [](const Run& a, const Run& b)
                   { return std::tie(a.firstEnd, a.robot) < std::tie(b.firstEnd, b.robot); });
+        c.neighbourBegin = w.neighbours.size();
+        const CellKey key = w.keys[at];
         for (long long dx = -1; dx <= 1; ++dx)
             for (long long dy = -1; dy <= 1; ++dy)
                 for (long long dz = -zr; dz <= zr; ++dz)
-                    if (const auto it = index.find({key.x + dx, key.y + dy, key.z + dz}); it != index.end())
-                        c.neighbours.push_back(it->second);
+                    if (const auto it = w.index.find({key.x + dx, key.y + dy, key.z + dz});
+                        it != w.index.end())
+                        w.neighbours.push_back(it->second);
+        c.neighbourEnd = w.neighbours.size();
     }
 }
 
@@ -543,23 +616,22 @@ bool TemporalPlanGraph::Builder::conflict(const Piece& a, const Piece& b) const
     return segmentDistance(a.from.position, a.to.position, b.from.position, b.to.position) < reach;
 }
 
-TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneous(TemporalPlanGraph& g,
-                                                                                  int round)
+TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneous(int round)
 {
     // Pairs of pieces that moved at the same time in the plan and come within collision distance: ordered
     // so that the one waiting stands clear, or marked for refinement.
-    const auto& pieces = g.pieces_;
+    Workspace& w = ws_;
+    const std::size_t count = w.pieces.size();
     Refinement r;
-    r.refine.assign(pieces.size(), 0);
+    w.refine.assign(count, 0);
     r.round = round;
     bool spent = false;
-    for (std::size_t home = 0; home < cells_.size() && !spent; ++home)
+    for (std::size_t home = 0; home < w.cells.size() && !spent; ++home)
     {
         if (stopped())
             return Outcome::GiveUp;
-        for (std::size_t at : cells_[home].neighbours)
-            if (!spent)
-                spent = !orderCellPairs(g, cells_[home], cells_[at], r);
+        for (std::size_t k = w.cells[home].neighbourBegin; k < w.cells[home].neighbourEnd && !spent; ++k)
+            spent = !orderCellPairs(w.cells[home], w.cells[w.neighbours[k]], r);
     }
     if (spent)
         return Outcome::GiveUp;
@@ -573,9 +645,9 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
         std::vector<std::vector<char>> finer(n_);
         for (std::size_t i = 0; i < n_; ++i)
             finer[i].assign(moves_[i].size(), 0);
-        for (std::size_t p = 0; p < pieces.size(); ++p)
-            if (r.refine[p])
-                finer[origin_[p].first][origin_[p].second] = 1;
+        for (std::size_t p = 0; p < count; ++p)
+            if (w.refine[p])
+                finer[w.origin[p].first][w.origin[p].second] = 1;
         for (std::size_t i = 0; i < n_; ++i)
             for (std::size_t m = 0; m < moves_[i].size(); ++m)
                 if (finer[i][m])
@@ -587,8 +659,7 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     return Outcome::Refine;
 }
 
-bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell& home, const Cell& other,
-                                                Refinement& r)
+bool TemporalPlanGraph::Builder::orderCellPairs(const Cell& home, const Cell& other, Refinement& r)
 {
     // A sweep over both cells in start-time order: the pieces of \a other that started before a home piece
     // ends and ended after it starts. Each pair once (from its lower piece index).
@@ -599,12 +670,16 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
     // The candidates of a home piece a are the pieces of other that started in [a.t0 - maxSpan - slack,
     // a.t1): those that started before a.t1 less those that started before the window, both summed over
     // the home pieces by a merge (start times and end times in order).
-    const std::vector<double>& starts = other.starts;
-    const std::size_t m = starts.size();
+    const Workspace& w = ws_;
+    const double* starts = w.starts.data() + other.begin;
+    const Entry* others = w.byStart.data() + other.begin;
+    const Entry* homes = w.byStart.data() + home.begin;
+    const std::size_t m = other.end - other.begin, h = home.end - home.begin;
     std::uint64_t startedBeforeEnd = 0, startedBeforeWindow = 0;
     std::size_t j = 0;
-    for (double end : home.ends)
+    for (std::size_t k = home.begin; k < home.end; ++k)
     {
+        const double end = w.ends[k];
         while (j < m && starts[j] < end)
             ++j;
         startedBeforeEnd += j;
@@ -615,71 +690,91 @@ bool TemporalPlanGraph::Builder::orderCellPairs(TemporalPlanGraph& g, const Cell
             ++first;
     };
     std::size_t first = 0;
-    for (const Entry& a : home.byStart)
+    for (std::size_t k = 0; k < h; ++k)
     {
-        windowStart(first, a);
+        windowStart(first, homes[k]);
         startedBeforeWindow += first;
     }
     if (!spendPairTests(startedBeforeEnd - startedBeforeWindow))
         return false;
     first = 0;
-    for (const Entry& a : home.byStart)
+    for (std::size_t i = 0; i < h; ++i)
     {
+        const Entry& a = homes[i];
         windowStart(first, a);
         if (!a.fresh)
             continue;
         for (std::size_t k = first; k < m && starts[k] < a.t1; ++k)
         {
-            const Entry& b = other.byStart[k];
+            const Entry& b = others[k];
             // Each pair once: from its lower piece, or from the one cut anew.
             if ((b.fresh && b.piece <= a.piece) || b.robot == a.robot || a.t1 <= b.t0 + kTimeSlack ||
                 b.t1 <= a.t0 + kTimeSlack)
                 continue;
-            if (mayConflict(a, b) && conflict(g.pieces_[a.piece], g.pieces_[b.piece]))
-                orderPair(g, std::min(a.piece, b.piece), std::max(a.piece, b.piece), r);
+            if (mayConflict(a, b) && conflict(w.pieces[a.piece], w.pieces[b.piece]))
+                orderPair(std::min(a.piece, b.piece), std::max(a.piece, b.piece), r);
         }
     }
     return true;
 }
 
-void TemporalPlanGraph::Builder::orderPair(TemporalPlanGraph& g, std::size_t p, std::size_t q, Refinement& r)
+void TemporalPlanGraph::Builder::orderPair(std::size_t p, std::size_t q, Refinement& r)
 {
     // They overlapped in time: one waits where it stands while the other moves. (Off the other's bounding
     // disc is enough: the plan itself may pass closer than reach, so requiring reach here would leave such
     // pairs unorderable.)
-    Piece& a = g.pieces_[p];
-    Piece& b = g.pieces_[q];
+    Workspace& w = ws_;
+    const Piece& a = w.pieces[p];
+    const Piece& b = w.pieces[q];
     const double contact = radii_[a.robot] + radii_[b.robot];
     auto clear = [&](const Piece& mover, const Pose& stand)
     { return pointSegmentDistance(stand.position, mover.from.position, mover.to.position) >= contact; };
     const bool coarse = std::max(travel(a.robot, a.from, a.to), travel(b.robot, b.from, b.to)) > finest_;
     bool ordered = true;
     if (clear(a, b.from) && clear(b, a.to))
-        b.after.push_back(p);
+        w.edges.push_back({q, p});
     else if (clear(b, a.from) && clear(a, b.to))
-        a.after.push_back(q);
+        w.edges.push_back({p, q});
     else
         ordered = false;
     if (!ordered)
     {
         r.unorderable = true;
-        auto& atA = aligned_[origin_[p].first][origin_[p].second];
-        auto& atB = aligned_[origin_[q].first][origin_[q].second];
+        const auto [robotP, moveP] = w.origin[p];
+        const auto [robotQ, moveQ] = w.origin[q];
+        auto& atA = aligned_[robotP][moveP];
+        auto& atB = aligned_[robotQ][moveQ];
         atA.insert(atA.end(), {b.t0, b.t1});
         atB.insert(atB.end(), {a.t0, a.t1});
-        recut_[firstMove_[origin_[p].first] + origin_[p].second] = 1;
-        recut_[firstMove_[origin_[q].first] + origin_[q].second] = 1;
+        recut_[firstMove_[robotP] + moveP] = 1;
+        recut_[firstMove_[robotQ] + moveQ] = 1;
     }
     // Coarse pieces are cut finer (also ordered ones: a follower may trail by a piece); unorderable ones are
     // also cut at each other's times (aligned).
     if (coarse || (!ordered && r.round < options_.refinements))
     {
-        r.refine[p] = r.refine[q] = 1;
+        w.refine[p] = w.refine[q] = 1;
         r.refinable = true;
     }
 }
 
-bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
+void TemporalPlanGraph::Builder::group(const Buffer<Edge>& edges, Buffer<std::size_t>& start,
+                                       Buffer<std::size_t>& list)
+{
+    // A counting sort by piece that keeps the order found within a piece.
+    const std::size_t count = ws_.pieces.size();
+    start.assign(count + 1, 0);
+    for (const Edge& e : edges)
+        ++start[e.piece + 1];
+    std::partial_sum(start.begin(), start.end(), start.begin());
+    Buffer<std::size_t>& next = ws_.counts;
+    next.assign(start.begin(), start.end() - 1);
+    list.resize(edges.size());
+    for (const Edge& e : edges)
+        list[next[e.piece]++] = e.after;
+}
+
+bool TemporalPlanGraph::Builder::linkSequential()
 {
     // Pairs that came within collision distance at different times: the later one waits for the earlier.
     // Pieces are visited in the plan's time order, each with a vector clock: per robot, the last piece of
@@ -687,46 +782,48 @@ bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
     // earlier conflicting piece of a robot the clock already covers needs no precedence and no test; of the
     // others, only the latest per robot, latest first (their clocks cover the rest). The schedule is the
     // same as with every conflicting pair linked, with a small fraction of the precedences.
-    auto& pieces = g.pieces_;
+    Workspace& w = ws_;
+    const auto& pieces = w.pieces;
     const std::size_t count = pieces.size();
-    std::vector<std::size_t> order(count);
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
+    w.order.resize(count);
+    std::iota(w.order.begin(), w.order.end(), 0);
+    std::sort(w.order.begin(), w.order.end(),
               [&pieces](std::size_t a, std::size_t b)
               { return std::tie(pieces[a].t0, pieces[a].t1, a) < std::tie(pieces[b].t0, pieces[b].t1, b); });
     // Clocks of all pieces are kept while they fit in options_.clockEntries; else each piece only knows the
     // precedences found for it.
     const bool keepClocks = count * n_ <= options_.clockEntries;
-    // Kept by the thread from build to build: they are large (pieces x robots), read only where written,
-    // and a fresh zeroed block costs more than the search itself.
-    thread_local std::vector<int> clocks;
-    if (keepClocks && clocks.size() < count * n_)
-        clocks.resize(count * n_);
-    std::vector<char> visited(count, 0);
+    if (keepClocks && w.clocks.size() < count * n_)
+    {
+        w.clocks.clear();  // nothing to keep: a build reads only what it wrote
+        w.clocks.resize(count * n_);
+    }
+    w.visited.assign(count, 0);
+    w.sequential.clear();
     std::vector<int> clock(n_), found(n_, -1);
     std::vector<std::size_t> latest;  // robots with a conflicting piece not covered by the clock
     auto absorb = [&](std::size_t q)
     {
-        if (keepClocks && visited[q])
+        if (keepClocks && w.visited[q])
             for (std::size_t k = 0; k < n_; ++k)
-                clock[k] = std::max(clock[k], clocks[q * n_ + k]);
+                clock[k] = std::max(clock[k], w.clocks[q * n_ + k]);
         int& own = clock[pieces[q].robot];
-        own = std::max(own, static_cast<int>(local_[q]));
+        own = std::max(own, static_cast<int>(w.local[q]));
     };
     for (std::size_t step = 0; step < count; ++step)
     {
         if (step % 256 == 0 && stopped())
             return false;
-        const std::size_t b = order[step];
-        Piece& piece = pieces[b];
+        const std::size_t b = w.order[step];
+        const Piece& piece = pieces[b];
         std::fill(clock.begin(), clock.end(), -1);
-        if (local_[b] > 0)
-            absorb(g.byRobot_[piece.robot][local_[b] - 1]);
-        for (std::size_t q : piece.after)  // the simultaneous pairs' precedences
-            absorb(q);
-        if (!findLatestConflicts(g, b, clock, found, latest))
+        if (w.local[b] > 0)
+            absorb(byRobot_[piece.robot][w.local[b] - 1]);
+        for (std::size_t k = w.afterStart[b]; k < w.afterStart[b + 1]; ++k)  // the simultaneous pairs'
+            absorb(w.after[k]);
+        if (!findLatestConflicts(b, clock, found, latest))
             return false;
-        const auto pieceOf = [&](std::size_t robot) { return g.byRobot_[robot][found[robot]]; };
+        const auto pieceOf = [&](std::size_t robot) { return byRobot_[robot][found[robot]]; };
         std::sort(latest.begin(), latest.end(),
                   [&](std::size_t x, std::size_t y)
                   { return std::tie(pieces[pieceOf(y)].t1, y) < std::tie(pieces[pieceOf(x)].t1, x); });
@@ -734,31 +831,32 @@ bool TemporalPlanGraph::Builder::linkSequential(TemporalPlanGraph& g) const
         {
             if (found[robot] > clock[robot])
             {
-                piece.after.push_back(pieceOf(robot));
+                w.sequential.push_back({b, pieceOf(robot)});
                 absorb(pieceOf(robot));
             }
             found[robot] = -1;
         }
         latest.clear();
         if (keepClocks)
-            std::copy(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
-        visited[b] = 1;
+            std::copy(clock.begin(), clock.end(), w.clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
+        w.visited[b] = 1;
     }
     return true;
 }
 
-bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g, std::size_t b,
-                                                     const std::vector<int>& clock, std::vector<int>& found,
+bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const std::vector<int>& clock,
+                                                     std::vector<int>& found,
                                                      std::vector<std::size_t>& latest) const
 {
     // Per other robot, its pieces in the cells around b that ended before b started and that b's clock does
     // not cover, latest first, up to the first that conflicts with b.
-    const Piece& piece = g.pieces_[b];
+    const Workspace& w = ws_;
+    const Piece& piece = w.pieces[b];
     const double limit = piece.t0 + kTimeSlack;
     const Entry self{piece.t0,
                      piece.t1,
                      piece.robot,
-                     local_[b],
+                     w.local[b],
                      b,
                      0.5 * (piece.from.position + piece.to.position),
                      0.5 * (piece.to.position - piece.from.position).norm(),
@@ -766,28 +864,30 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
     // One test per run, whether or not it is looked at, and one per piece compared, counted when the
     // search is done.
     std::uint64_t tested = 0;
-    for (std::size_t at : cells_[cellOf_[b]].neighbours)
+    const Cell& home = w.cells[w.cellOf[b]];
+    for (std::size_t n = home.neighbourBegin; n < home.neighbourEnd; ++n)
     {
-        const Cell& c = cells_[at];
-        tested += c.runs.size();
-        for (const Run& run : c.runs)
+        const Cell& c = w.cells[w.neighbours[n]];
+        tested += c.runEnd - c.runBegin;
+        for (std::size_t at = c.runBegin; at < c.runEnd; ++at)
         {
+            const Run& run = w.runs[at];
             if (run.firstEnd > limit)
                 break;
             const std::size_t robot = run.robot;
             const int floor = std::max(clock[robot], found[robot]);
             if (robot == piece.robot || run.lastLocal <= floor)
                 continue;
-            auto k = static_cast<std::size_t>(
-                std::upper_bound(c.byRobot.begin() + static_cast<std::ptrdiff_t>(run.begin),
-                                 c.byRobot.begin() + static_cast<std::ptrdiff_t>(run.end), limit,
-                                 [](double t, const Entry& e) { return t < e.t1; }) -
-                c.byRobot.begin());
-            for (; k > run.begin && static_cast<int>(c.byRobot[k - 1].local) > floor; --k)
+            const Entry* entries = w.byRobot.data();
+            auto k =
+                static_cast<std::size_t>(std::upper_bound(entries + run.begin, entries + run.end, limit,
+                                                          [](double t, const Entry& e) { return t < e.t1; }) -
+                                         entries);
+            for (; k > run.begin && static_cast<int>(entries[k - 1].local) > floor; --k)
             {
-                const Entry& e = c.byRobot[k - 1];
+                const Entry& e = entries[k - 1];
                 ++tested;
-                if (mayConflict(self, e) && conflict(piece, g.pieces_[e.piece]))
+                if (mayConflict(self, e) && conflict(piece, w.pieces[e.piece]))
                 {
                     if (found[robot] < 0)
                         latest.push_back(robot);
@@ -800,63 +900,121 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(const TemporalPlanGraph& g,
     return spendPairTests(tested);
 }
 
-void TemporalPlanGraph::Builder::keepLatestPerRobot(TemporalPlanGraph& g)
+TemporalPlanGraph TemporalPlanGraph::Builder::finish()
 {
-    // Per piece and other robot, only the latest piece waited for (the robot's own order implies the
-    // earlier ones).
-    for (Piece& p : g.pieces_)
+    Workspace& w = ws_;
+    const std::size_t count = w.pieces.size();
+    TemporalPlanGraph out;
+    out.pieces_.assign(w.pieces.begin(), w.pieces.end());
+    // Per piece: its simultaneous pairs' precedences, then those linkSequential found (the last round's
+    // buffers hold the latter grouped by piece).
+    group(w.sequential, w.previousAfterStart, w.previousAfter);
+    out.afterStart_.resize(count + 1);
+    out.afterStart_[0] = 0;
+    out.after_.reserve(w.after.size() + w.previousAfter.size());
+    const auto& pieces = out.pieces_;
+    for (std::size_t p = 0; p < count; ++p)
     {
-        std::sort(p.after.begin(), p.after.end(),
-                  [&](std::size_t x, std::size_t y) {
-                      return g.pieces_[x].robot != g.pieces_[y].robot
-                                 ? g.pieces_[x].robot < g.pieces_[y].robot
-                                 : x > y;
-                  });
-        p.after.erase(std::unique(p.after.begin(), p.after.end(),
-                                  [&](std::size_t x, std::size_t y)
-                                  { return g.pieces_[x].robot == g.pieces_[y].robot; }),
-                      p.after.end());
-        for (std::size_t q : p.after)
-            g.pieces_[q].released = true;
+        const auto begin = static_cast<std::ptrdiff_t>(out.after_.size());
+        out.after_.insert(out.after_.end(), w.after.begin() + static_cast<std::ptrdiff_t>(w.afterStart[p]),
+                          w.after.begin() + static_cast<std::ptrdiff_t>(w.afterStart[p + 1]));
+        out.after_.insert(out.after_.end(),
+                          w.previousAfter.begin() + static_cast<std::ptrdiff_t>(w.previousAfterStart[p]),
+                          w.previousAfter.begin() + static_cast<std::ptrdiff_t>(w.previousAfterStart[p + 1]));
+        // Per other robot only the latest piece waited for (the robot's own order implies the earlier ones).
+        std::sort(out.after_.begin() + begin, out.after_.end(),
+                  [&](std::size_t x, std::size_t y)
+                  { return pieces[x].robot != pieces[y].robot ? pieces[x].robot < pieces[y].robot : x > y; });
+        out.after_.erase(
+            std::unique(out.after_.begin() + begin, out.after_.end(),
+                        [&](std::size_t x, std::size_t y) { return pieces[x].robot == pieces[y].robot; }),
+            out.after_.end());
+        out.afterStart_[p + 1] = out.after_.size();
     }
+    for (std::size_t q : out.after_)
+        out.pieces_[q].released = true;
+    out.byRobot_ = std::move(byRobot_);
+    out.source_ = plan_;
+    return out;
 }
 
 std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, const std::vector<double>& radii,
                                                           const MakespanMetric& metric,
                                                           const Options& options)
 {
-    return Builder(plan, radii, metric, options).build();
-}
-
-std::size_t TemporalPlanGraph::edgeCount() const
-{
-    std::size_t e = 0;
-    for (const Piece& p : pieces_)
-        e += p.after.size();
-    return e;
+    return Builder::run(plan, radii, metric, options);
 }
 
 Plan TemporalPlanGraph::schedule() const
 {
-    // Earliest start of every piece (Kahn's order over own-robot order and the precedence edges).
+    // Earliest start of every piece (Kahn's order over own-robot order and the precedence edges). The
+    // per-piece arrays are the thread's from call to call (as a build's Workspace).
     const std::size_t count = pieces_.size();
-    std::vector<std::size_t> ownPrev(count, count), indegree(count, 0);
-    std::vector<std::vector<std::size_t>> successors(count);
+    struct Scratch
+    {
+        Buffer<std::size_t> ownPrev, indegree, successorStart, successors, next, ready, departs, arrives;
+        Buffer<double> start, end;
+        bool busy{false};
+    };
+    thread_local Scratch kept;
+    std::unique_ptr<Scratch> own;
+    Scratch* s = &kept;
+    if (kept.busy)
+    {
+        own = std::make_unique<Scratch>();
+        s = own.get();
+    }
+    struct Hold
+    {
+        Scratch& s;
+        explicit Hold(Scratch& scratch) : s(scratch) { s.busy = true; }
+        ~Hold()
+        {
+            // As a build's Workspace: the arrays of a very large graph are not kept.
+            if (s.ownPrev.capacity() > (std::size_t{1} << 18))
+                s = Scratch{};
+            s.busy = false;
+        }
+        Hold(const Hold&) = delete;
+        Hold& operator=(const Hold&) = delete;
+    };
+    const Hold hold(*s);
+    auto& ownPrev = s->ownPrev;
+    auto& indegree = s->indegree;
+    ownPrev.assign(count, count);
+    indegree.assign(count, 0);
+    // Successors per piece, one array: its own next piece first, then the pieces waiting for it.
+    auto& successorStart = s->successorStart;
+    successorStart.assign(count + 1, 0);
+    for (const auto& chain : byRobot_)
+        for (std::size_t k = 1; k < chain.size(); ++k)
+            ++successorStart[chain[k - 1] + 1];
+    for (std::size_t q : after_)
+        ++successorStart[q + 1];
+    std::partial_sum(successorStart.begin(), successorStart.end(), successorStart.begin());
+    auto& next = s->next;
+    next.assign(successorStart.begin(), successorStart.end() - 1);
+    auto& successors = s->successors;
+    successors.resize(successorStart[count]);
     for (const auto& chain : byRobot_)
         for (std::size_t k = 1; k < chain.size(); ++k)
         {
             ownPrev[chain[k]] = chain[k - 1];
-            successors[chain[k - 1]].push_back(chain[k]);
+            successors[next[chain[k - 1]]++] = chain[k];
             ++indegree[chain[k]];
         }
     for (std::size_t p = 0; p < count; ++p)
-        for (std::size_t q : pieces_[p].after)
+        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
         {
-            successors[q].push_back(p);
+            successors[next[after_[k]]++] = p;
             ++indegree[p];
         }
-    std::vector<double> start(count, 0.0), end(count, 0.0);
-    std::vector<std::size_t> ready;
+    auto& start = s->start;
+    auto& end = s->end;
+    start.assign(count, 0.0);
+    end.assign(count, 0.0);
+    auto& ready = s->ready;
+    ready.clear();
     for (std::size_t p = 0; p < count; ++p)
         if (indegree[p] == 0)
             ready.push_back(p);
@@ -866,14 +1024,14 @@ Plan TemporalPlanGraph::schedule() const
         const std::size_t p = ready.back();
         ready.pop_back();
         ++done;
-        double s = ownPrev[p] < count ? end[ownPrev[p]] : 0.0;
-        for (std::size_t q : pieces_[p].after)
-            s = std::max(s, end[q]);
-        start[p] = s;
-        end[p] = s + pieces_[p].duration;
-        for (std::size_t q : successors[p])
-            if (--indegree[q] == 0)
-                ready.push_back(q);
+        double t = ownPrev[p] < count ? end[ownPrev[p]] : 0.0;
+        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
+            t = std::max(t, end[after_[k]]);
+        start[p] = t;
+        end[p] = t + pieces_[p].duration;
+        for (std::size_t k = successorStart[p]; k < successorStart[p + 1]; ++k)
+            if (--indegree[successors[k]] == 0)
+                ready.push_back(successors[k]);
     }
     if (done != count)
         throw std::logic_error("TemporalPlanGraph: the precedence edges form a cycle");
@@ -891,7 +1049,10 @@ Plan TemporalPlanGraph::schedule() const
     out.scenario = source_.scenario;
     out.dimension = source_.dimension;
     out.robots.resize(byRobot_.size());
-    std::vector<std::size_t> departs(count), arrives(count);
+    auto& departs = s->departs;
+    auto& arrives = s->arrives;
+    departs.resize(count);
+    arrives.resize(count);
     for (std::size_t i = 0; i < byRobot_.size(); ++i)
     {
         RobotPlan& r = out.robots[i];
@@ -901,7 +1062,8 @@ Plan TemporalPlanGraph::schedule() const
         for (std::size_t p : byRobot_[i])
         {
             const Piece& piece = pieces_[p];
-            const bool merge = last < count && !pieces_[last].released && piece.after.empty() &&
+            const bool merge = last < count && !pieces_[last].released &&
+                               afterStart_[p] == afterStart_[p + 1] &&
                                pieces_[last].interval == piece.interval && start[p] <= end[last];
             if (merge)
             {
@@ -925,8 +1087,9 @@ Plan TemporalPlanGraph::schedule() const
         out.makespan = std::max(out.makespan, r.waypoints.back().time);
     }
     for (std::size_t p = 0; p < count; ++p)
-        for (std::size_t q : pieces_[p].after)
-            out.robots[pieces_[p].robot].precedences.push_back({departs[p], pieces_[q].robot, arrives[q]});
+        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
+            out.robots[pieces_[p].robot].precedences.push_back(
+                {departs[p], pieces_[after_[k]].robot, arrives[after_[k]]});
     for (RobotPlan& r : out.robots)
         std::sort(
             r.precedences.begin(), r.precedences.end(),
