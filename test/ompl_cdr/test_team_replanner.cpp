@@ -1,6 +1,7 @@
 // Team re-planning (prioritized planning in space-time in orders taken from the plan): a robot of the
 // later group waits in a bay while the first group passes, instead of the groups going one after the
-// other; always valid, executable with delays, deterministic.
+// other; always valid, executable with delays, deterministic; its graphs stop with the stop
+// condition.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <sstream>
 
 #include "FoundationTestUtil.h"
+#include "ompl_cdr/FreeSpaceGraph.h"
 #include "ompl_cdr/PlanIO.h"
 #include "ompl_cdr/PlanReplay.h"
 #include "ompl_cdr/ProblemFactory.h"
@@ -183,4 +185,35 @@ TEST(TeamReplanner, AGainBelowTheBarIsNotSearchedFor)
     ASSERT_TRUE(team);
     EXPECT_LT(team->makespan, 0.9 * plan.makespan);
     expectValid(*problem, *team);
+}
+
+TEST(FreeSpaceGraph, StopEndsTheGuidesAndTheAddedPoints)
+{
+    // The team re-plan builds its graphs under the planner's stop condition, which must also end the guide
+    // and wall points (each a swept check and a neighbour search; thousands on a big map), not only the
+    // lattice.
+    const Scenario s = bayCorridor();
+    auto problem = ProblemFactory::create(s);
+    const Eigen::AlignedBox3d bounds = problem->space()->positionBounds(0);
+    const Eigen::Vector3d anchor = s.robots[0].start.position;
+    const auto guides = skeletonPoints();
+    const std::size_t maxLattice = 1000;
+    const FreeSpaceGraph lattice(problem->checker(), 0, bounds, 2, 0.6, anchor, {}, maxLattice, {});
+    FreeSpaceGraph full(problem->checker(), 0, bounds, 2, 0.6, anchor, guides, maxLattice, {});
+    ASSERT_TRUE(full.complete());
+    ASSERT_GT(full.size(), lattice.size());  // the bay's guide points are off the lattice
+
+    // The lattice (about 140 points) asks once; stopped from the next question on, no guide is added.
+    int calls = 0;
+    const FreeSpaceGraph stopped(problem->checker(), 0, bounds, 2, 0.6, anchor, guides, maxLattice,
+                                 [&calls] { return ++calls > 1; });
+    EXPECT_FALSE(stopped.complete());
+    EXPECT_EQ(stopped.size(), lattice.size());
+
+    const auto walls = TeamReplanner::wallPoints(*problem->checker(), 0, guides, 2, full.spacing());
+    ASSERT_FALSE(walls.empty());
+    const std::size_t before = full.size();
+    EXPECT_EQ(full.addPoints(walls, 0.3, [] { return true; }), 0u);
+    EXPECT_EQ(full.size(), before);
+    EXPECT_GT(full.addPoints(walls, 0.3, {}), 0u);
 }
