@@ -1,7 +1,7 @@
 // Team re-planning (prioritized planning in space-time in orders taken from the plan): a robot of the
 // later group waits in a bay while the first group passes, instead of the groups going one after the
-// other; always valid, executable with delays, deterministic; its graphs stop with the stop
-// condition.
+// other; always valid, executable with delays, deterministic; a robot that stays put is one of the team; its
+// graphs stop with the stop condition.
 
 #include <gtest/gtest.h>
 
@@ -185,6 +185,40 @@ TEST(TeamReplanner, AGainBelowTheBarIsNotSearchedFor)
     ASSERT_TRUE(team);
     EXPECT_LT(team->makespan, 0.9 * plan.makespan);
     expectValid(*problem, *team);
+}
+
+TEST(TeamReplanner, ARobotThatStaysPutIsAMemberOfTheTeam)
+{
+    // The bay corridor with a fourth robot C parked out of the way, start = goal: its plan is its one
+    // waypoint at t = 0 (as cdr_plan writes a robot that never moves). It used to turn the team re-plan
+    // off for everyone; now the others are re-planned as without it and C stays where it is.
+    Scenario s = bayCorridor();
+    s.robots.push_back(robot("C", disc(0.3), pose2(13.5, 0.5), pose2(13.5, 0.5)));
+    auto problem = ProblemFactory::create(s);
+    const Plan base = oneGroupAfterTheOther(bayCorridor());
+    RobotPlan c;
+    c.name = "C";
+    c.waypoints.push_back({0.0, pose2(13.5, 0.5)});
+    Plan plan = planOf(s, {base.robots[0], base.robots[1], base.robots[2], c});
+    expectValid(*problem, plan);
+
+    TeamReplanner::Report report;
+    const auto team = TeamReplanner::forProblem(*problem, skeletonPoints(), {}).replan(plan, report);
+    ASSERT_TRUE(team);
+    expectValid(*problem, *team);
+    EXPECT_LT(team->makespan, plan.makespan - 3.0);
+    // The same two orders on the same lattices as without C: C, arriving at t = 0, neither leads an
+    // order nor anchors its lattice.
+    ASSERT_EQ(report.orders, 2u);
+    ASSERT_EQ(report.anchors.size(), 2u);
+    EXPECT_EQ(report.anchors[0], s.robots[0].start.position);
+    EXPECT_EQ(report.anchors[1], s.robots[2].start.position);
+    // Nobody passes C, so it never leaves its place (no detour out and back to "arrive").
+    const RobotPlan& parked = team->robots[3];
+    ASSERT_FALSE(parked.waypoints.empty());
+    for (const Waypoint& w : parked.waypoints)
+        EXPECT_EQ(w.pose.position, s.robots[3].start.position) << w.time;
+    EXPECT_EQ(team->arrivalTime(3), 0.0);
 }
 
 TEST(FreeSpaceGraph, StopEndsTheGuidesAndTheAddedPoints)

@@ -24,7 +24,8 @@ class MultiRobotProblem;
 /// can pass it. One robot re-planned against another that is not, would keep the other's waiting (a pass
 /// needs both to move), which is why MakespanImprover's one-robot step cannot find such plans. The orders
 /// tried: by arrival time in the plan; then the robots that travel like the first to arrive (direction
-/// from start to goal) by arrival, before the others; then those others first. Their graph is a
+/// from start to goal) by arrival, before the others; then those others first; robots that end where they
+/// start last in each (then they step aside for the others rather than block them). Their graph is a
 /// FreeSpaceGraph per order (its lattice through the start of the order's first robot; orders with the
 /// same first robot share it) with extra
 /// vertices by the walls: from every guide point (corridor skeleton) slid along

@@ -7,6 +7,7 @@
 #include <limits>
 #include <queue>
 #include <unordered_set>
+#include <utility>
 
 namespace ompl_cdr
 {
@@ -16,6 +17,20 @@ namespace
 constexpr double kMinGain = 1e-6;
 /// Default clearance from the other robots, as a fraction of the robot's bounding radius.
 constexpr double kClearanceFactor = 0.05;
+
+/// The start and goal vertices of \a old's query, added to \a graph; one vertex when the robot ends where
+/// it starts (a second one there would get no edge to the first, and the robot would have to leave and
+/// come back to arrive).
+std::pair<std::optional<std::size_t>, std::optional<std::size_t>> queryVertices(const RobotPlan& old,
+                                                                                FreeSpaceGraph& graph)
+{
+    const Eigen::Vector3d& from = old.waypoints.front().pose.position;
+    const Eigen::Vector3d& to = old.waypoints.back().pose.position;
+    const auto start = graph.addVertex(from);
+    if (!start || to == from)
+        return {start, start};
+    return {start, graph.addVertex(to)};
+}
 }  // namespace
 
 RobotReplanner::RobotReplanner(CollisionCheckerPtr checker, MakespanMetric metric, Options options)
@@ -32,11 +47,10 @@ std::optional<RobotPlan> RobotReplanner::replan(const Plan& plan, std::size_t ro
                                                 double deadline, std::uint64_t& expansions) const
 {
     const RobotPlan& old = plan.robots[robot];
-    if (old.waypoints.size() < 2)
+    if (old.waypoints.empty())
         return std::nullopt;
     const std::size_t base = graph.size();
-    const auto start = graph.addVertex(old.waypoints.front().pose.position);
-    const auto goal = start ? graph.addVertex(old.waypoints.back().pose.position) : std::nullopt;
+    const auto [start, goal] = queryVertices(old, graph);
     std::optional<std::vector<Waypoint>> path;
     const TimedObstacles others(*apart_, plan, robot, graph.linkRadius() / metric_.speed(robot));
     if (start && goal)
@@ -65,12 +79,11 @@ double RobotReplanner::earliestArrival(const Plan& plan, std::size_t robot, Free
                                        double horizon) const
 {
     const RobotPlan& old = plan.robots[robot];
-    if (old.waypoints.size() < 2)
+    if (old.waypoints.empty())
         return std::numeric_limits<double>::infinity();
     const double speed = metric_.speed(robot);
     const std::size_t base = graph.size();
-    const auto start = graph.addVertex(old.waypoints.front().pose.position);
-    const auto goal = start ? graph.addVertex(old.waypoints.back().pose.position) : std::nullopt;
+    const auto [start, goal] = queryVertices(old, graph);
     double arrival = std::numeric_limits<double>::infinity();
     if (start && goal)
         arrival = graph.distancesTo(*goal, horizon * speed)[*start] / speed;

@@ -110,28 +110,38 @@ std::vector<Eigen::Vector3d> TeamReplanner::wallPoints(const CollisionChecker& c
 std::vector<std::vector<std::size_t>> TeamReplanner::orders(const Plan& plan) const
 {
     const std::size_t n = plan.robots.size();
-    std::vector<std::size_t> byArrival(n);
-    std::iota(byArrival.begin(), byArrival.end(), 0);
-    std::stable_sort(byArrival.begin(), byArrival.end(),
-                     [&plan](std::size_t a, std::size_t b)
-                     { return plan.arrivalTime(a) < plan.arrivalTime(b); });
-    std::vector<std::vector<std::size_t>> result{byArrival};
-    // Robots that travel like the first to arrive (positive projection of start-to-goal) form one
-    // group: going first as a train, or letting the other group go first.
     auto travel = [&plan](std::size_t i)
     {
         const auto& w = plan.robots[i].waypoints;
         return Eigen::Vector3d(w.back().pose.position - w.front().pose.position);
     };
+    // Robots that end where they start come last in every order: planned first they would stay put in
+    // the others' way (and, arriving at t = 0, lead the arrival order and anchor the lattice); planned
+    // last they step aside where the others pass.
+    auto stays = [&travel](std::size_t i) { return travel(i).isZero(0.0); };
+    std::vector<std::size_t> byArrival(n);
+    std::iota(byArrival.begin(), byArrival.end(), 0);
+    std::stable_sort(byArrival.begin(), byArrival.end(),
+                     [&](std::size_t a, std::size_t b)
+                     {
+                         if (stays(a) != stays(b))
+                             return stays(b);
+                         return plan.arrivalTime(a) < plan.arrivalTime(b);
+                     });
+    std::vector<std::vector<std::size_t>> result{byArrival};
+    // Robots that travel like the first to arrive (positive projection of start-to-goal) form one
+    // group: going first as a train, or letting the other group go first.
     const Eigen::Vector3d lead = travel(byArrival.front());
-    std::vector<std::size_t> with, against;
+    std::vector<std::size_t> with, against, still;
     for (std::size_t i : byArrival)
-        (lead.norm() > 0.0 && travel(i).dot(lead) > 0.0 ? with : against).push_back(i);
+        (stays(i) ? still : lead.norm() > 0.0 && travel(i).dot(lead) > 0.0 ? with : against).push_back(i);
     if (!against.empty())
     {
         std::vector<std::size_t> first = with, second = against;
         first.insert(first.end(), against.begin(), against.end());
         second.insert(second.end(), with.begin(), with.end());
+        first.insert(first.end(), still.begin(), still.end());
+        second.insert(second.end(), still.begin(), still.end());
         for (auto& order : {first, second})
             if (std::find(result.begin(), result.end(), order) == result.end())
                 result.push_back(order);
@@ -150,7 +160,7 @@ std::optional<Plan> TeamReplanner::replan(const Plan& plan, Report& report) cons
         return std::nullopt;
     const MakespanMetric& metric = retimer_.metric();
     for (std::size_t i = 0; i < plan.robots.size(); ++i)
-        if (metric.countsRotation(i) || plan.robots[i].waypoints.size() < 2)
+        if (metric.countsRotation(i) || plan.robots[i].waypoints.empty())
             return std::nullopt;
     RobotReplanner::Options replanOptions;
     replanOptions.stop = options_.stop;
