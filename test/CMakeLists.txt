@@ -3,15 +3,17 @@ include(GoogleTest)
 set(OMPL_CDR_TEST_DEFINITIONS OMPL_CDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OMPL_CDR_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared" OMPL_CDR_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# One test executable per folder: test_skeleton, test_mapf, test_ompl_cdr.
+# One test executable per folder: test_skeleton, test_mapf, test_ompl_cdr, test_alloc (tests that replace
+# the global operator new, apart so that no other test runs with it).
 # Each links only the library it tests, so one part builds while another is broken.
 set(test_skeleton_libs ompl_cdr_skeleton)
 if(OMPL_CDR_WITH_CGAL)
   list(APPEND test_skeleton_libs ompl_cdr_skeleton_cgal)
 endif()
 set(test_mapf_libs ompl_cdr_mapf)
+set(test_alloc_libs ompl_cdr)
 set(test_ompl_cdr_libs ompl_cdr ompl_cdr_tools PNG::PNG)  # PNG: the map tests write images
-foreach(part skeleton mapf ompl_cdr)
+foreach(part skeleton mapf ompl_cdr alloc)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/*.cpp)
   if(sources)
     add_executable(test_${part} ${sources})

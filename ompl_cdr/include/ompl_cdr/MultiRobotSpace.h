@@ -79,8 +79,11 @@ public:
     /// ompl_cdr use copies into components and frees whole composite states. The blocks come from the space's
     /// own pool (thread-safe): chunks of transparent huge pages where Linux grants them, freed blocks reused,
     /// all returned when the space is destroyed (not under AddressSanitizer, which then sees each block).
+    /// A state must therefore be freed by the space that allocated it (not by another MultiRobotSpace,
+    /// even one of the same robots) and before that space is destroyed.
     ompl::base::State* allocState() const override;
-    /// \brief Frees a state of allocState() (one block, kept for the next allocState()).
+    /// \brief Frees a state of this space's allocState() (one block, kept for the next allocState());
+    /// allocates nothing and does not throw.
     void freeState(ompl::base::State* state) const override;
 
     /// \brief Writes every robot's start (or goal) pose of the scenario into \a state.
@@ -92,8 +95,6 @@ private:
     class StatePool;
     unsigned int robotCount_;
     int dimension_;
-    /// Bytes of one allocState() block (fixed by the robot count and dimension).
-    std::size_t blockSize_{0};
     /// Where allocState()'s blocks come from: a composite path of a 100-robot plan has ~1e4 states of ~9 kB,
     /// whose fresh 4 kB pages' faults made most of Retimer::toPath's time.
     std::unique_ptr<StatePool> pool_;

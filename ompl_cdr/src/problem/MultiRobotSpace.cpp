@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <mutex>
 #include <new>
 #include <stdexcept>
@@ -93,11 +94,17 @@ constexpr bool kPooled = true;
 // Blocks of one size carved from chunks (2 MB, doubling up to 64 MB) that are asked to be transparent huge
 // pages: first touching a chunk then faults once per 2 MB instead of once per 4 kB page (~20x less time
 // for 115 MB of states on this machine, measured with a stand-alone loop); freed blocks are kept on a stack
-// and handed out first.
+// and handed out first. The stack is threaded through the freed blocks themselves (each holds the next
+// one's address), so releasing a block allocates nothing and cannot throw: OMPL frees states in
+// destructors.
 class MultiRobotSpace::StatePool
 {
 public:
-    explicit StatePool(std::size_t blockSize) : blockSize_(blockSize) {}
+    /// Blocks of \a robotCount robots' pieces \a piece after the composite state.
+    StatePool(unsigned int robotCount, const RobotPiece& piece)
+        : piece_(piece), blockSize_(firstPiece(robotCount) + robotCount * piece.stride)
+    {
+    }
     StatePool(const StatePool&) = delete;
     StatePool& operator=(const StatePool&) = delete;
     ~StatePool()
@@ -106,15 +113,18 @@ public:
             std::free(chunk);
     }
 
+    /// The layout of one robot's piece of a block.
+    const RobotPiece& piece() const { return piece_; }
+
     void* allocate()
     {
-        if (!kPooled)
+        if constexpr (!kPooled)
             return ::operator new(blockSize_);
         std::lock_guard<std::mutex> lock(mutex_);
-        if (!free_.empty())
+        if (freed_)
         {
-            void* block = free_.back();
-            free_.pop_back();
+            void* block = freed_;
+            std::memcpy(&freed_, block, sizeof freed_);
             return block;
         }
         if (next_ + blockSize_ > end_)
@@ -124,15 +134,16 @@ public:
         return block;
     }
 
-    void release(void* block)
+    void release(void* block) noexcept
     {
-        if (!kPooled)
+        if constexpr (!kPooled)
         {
             ::operator delete(block);
             return;
         }
         std::lock_guard<std::mutex> lock(mutex_);
-        free_.push_back(block);
+        std::memcpy(block, &freed_, sizeof freed_);
+        freed_ = block;
     }
 
 private:
@@ -142,6 +153,8 @@ private:
     void addChunk()
     {
         const std::size_t bytes = std::max(chunkBytes_, (blockSize_ + kHugePage - 1) / kHugePage * kHugePage);
+        // Reserved before the chunk exists, so a failure leaks nothing.
+        chunks_.reserve(chunks_.size() + 1);
         char* chunk = static_cast<char*>(std::aligned_alloc(kHugePage, bytes));
         if (!chunk)
             throw std::bad_alloc();
@@ -154,9 +167,11 @@ private:
         chunkBytes_ = std::min(2 * chunkBytes_, kMaxChunk);
     }
 
-    const std::size_t blockSize_;  // a multiple of alignof(std::max_align_t)
+    const RobotPiece piece_;
+    const std::size_t blockSize_;  // a multiple of alignof(std::max_align_t), at least a pointer
     std::mutex mutex_;
-    std::vector<void*> free_;
+    /// The last block released (its first bytes: the one released before it), or null.
+    void* freed_{nullptr};
     std::vector<void*> chunks_;
     char* next_{nullptr};
     char* end_{nullptr};
@@ -229,8 +244,7 @@ MultiRobotSpace::MultiRobotSpace(const Scenario& scenario)
         addSubspace(sub, 1.0);
     }
     lock();
-    blockSize_ = firstPiece(robotCount_) + robotCount_ * robotPiece(dimension_).stride;
-    pool_ = std::make_unique<StatePool>(blockSize_);
+    pool_ = std::make_unique<StatePool>(robotCount_, robotPiece(dimension_));
 }
 
 MultiRobotSpace::~MultiRobotSpace() = default;
@@ -242,7 +256,7 @@ MultiRobotSpace::~MultiRobotSpace() = default;
 // CompoundStateSpace / SE2 / SE3 / RealVector / SO2 / SO3 operation sees the layout it expects.
 ob::State* MultiRobotSpace::allocState() const
 {
-    const RobotPiece piece = robotPiece(dimension_);
+    const RobotPiece& piece = pool_->piece();
     char* block = static_cast<char*>(pool_->allocate());
     auto* state = new (block) StateType();
     auto** robots = reinterpret_cast<ob::State**>(block + componentArray());
