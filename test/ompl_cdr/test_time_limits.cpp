@@ -5,6 +5,8 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include <atomic>
+#include <memory>
 #include <string>
 
 #include "ompl_cdr/PlannerFactory.h"
@@ -65,4 +67,47 @@ TEST(TimeLimits, CdrRrtReturnsWhenTheTerminationConditionHoldsDuringTheRoadmap)
     planner->setup();
     const auto status = planner->solve(ompl::base::PlannerTerminationCondition([] { return true; }));
     EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+}
+
+namespace
+{
+/// The problem's validity checker, counting its calls.
+class CountingChecker : public ompl::base::StateValidityChecker
+{
+public:
+    CountingChecker(const ompl::base::SpaceInformationPtr& si, ompl::base::StateValidityCheckerPtr checker)
+        : StateValidityChecker(si), checker_(std::move(checker))
+    {
+    }
+    bool isValid(const ompl::base::State* state) const override
+    {
+        ++calls;
+        return checker_->isValid(state);
+    }
+    mutable std::atomic<std::size_t> calls{0};
+
+private:
+    ompl::base::StateValidityCheckerPtr checker_;
+};
+}  // namespace
+
+TEST(TimeLimits, CdrRrtStopsCheckingTheRoadmapAgainstTheValidityChecker)
+{
+    // After the roadmap, CDR-RRT puts a robot on every roadmap vertex through the space information's
+    // validity checker (a whole team's check each: 1.4 s past --time 2 on a MovingAI warehouse at 0.5 m
+    // cells). A condition that holds from the validity checker's 5th call on must end that within a few
+    // dozen more calls, not after every vertex.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto problem = ProblemFactory::fromFile(test::shippedScenario("warehouse_1m"), 16);
+    const auto& si = problem->setup()->getSpaceInformation();
+    auto counting = std::make_shared<CountingChecker>(si, si->getStateValidityChecker());
+    si->setStateValidityChecker(counting);
+    auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
+    planner->setProblemDefinition(problem->setup()->getProblemDefinition());
+    planner->setup();
+    counting->calls = 0;
+    const auto status =
+        planner->solve(ompl::base::PlannerTerminationCondition([&] { return counting->calls >= 5; }));
+    EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_LT(counting->calls.load(), 5u + 64u + 8u);
 }

@@ -627,7 +627,7 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
             roadmap_->startVertex(i), s.x(), s.y(), s.z(), roadmap_->goalVertex(i), g.x(), g.y(), g.z(),
             goalPositions_[i].x(), goalPositions_[i].y(), goalPositions_[i].z());
     }
-    checkRoadmapAgainstValidity();
+    checkRoadmapAgainstValidity(ptc);
     detourPoints_.clear();
     for (mapf::EdgeId e = 0; e < roadmap_->numEdges(); ++e)
     {
@@ -653,11 +653,13 @@ bool CDRRRT::initGuidance(const ob::PlannerTerminationCondition& ptc)
     return true;
 }
 
-void CDRRRT::checkRoadmapAgainstValidity() const
+void CDRRRT::checkRoadmapAgainstValidity(const ob::PlannerTerminationCondition& ptc) const
 {
     // The skeleton is pruned to the smallest diameter, so the smallest robot fits on every roadmap vertex
     // unless the skeleton's world and the validity checker's differ. It is put on each vertex with the
-    // others at their starts (vertices next to another robot's start are skipped).
+    // others at their starts (vertices next to another robot's start are skipped). A diagnostic only, it
+    // stops with the planner: each check is a whole team's (warehouse-10-20-10-2-1 k = 80 at 0.5 m cells:
+    // 11112 vertices, 0.34 s alone, 1.4 s past --time 2 under load).
     const std::size_t n = radii_.size();
     const std::size_t k =
         static_cast<std::size_t>(std::min_element(radii_.begin(), radii_.end()) - radii_.begin());
@@ -665,6 +667,8 @@ void CDRRRT::checkRoadmapAgainstValidity() const
     std::size_t tested = 0, invalid = 0;
     for (mapf::VertexId v = 0; v < roadmap_->numVertices(); ++v)
     {
+        if (v % 64 == 0 && ptc.eval())
+            break;
         const Eigen::Vector3d& p = roadmap_->position(v);
         bool nearOther = false;
         for (std::size_t j = 0; j < n && !nearOther; ++j)

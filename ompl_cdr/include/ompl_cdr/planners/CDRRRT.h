@@ -269,8 +269,8 @@ private:
     /// Largest per-robot travel (metres, a rotation counts by its arc at the bounding radius).
     double longestTravel(const ompl::base::State* a, const ompl::base::State* b) const;
     /// Warns when roadmap vertices are invalid for the space information's validity checker (skeleton
-    /// and checker describe different worlds).
-    void checkRoadmapAgainstValidity() const;
+    /// and checker describe different worlds); stops when \a ptc holds.
+    void checkRoadmapAgainstValidity(const ompl::base::PlannerTerminationCondition& ptc) const;
 
     // The steps of one solve() iteration.
     bool guided() const { return region_ && phase_ != Phase::None && phase_ != Phase::Done; }
