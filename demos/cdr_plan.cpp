@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "PathSimplify.h"
 #include "ToolSupport.h"
 #include "ViewerSupport.h"
 #include "ompl_cdr/CommandLine.h"
@@ -41,20 +42,9 @@ constexpr double kLowerBoundSlack = 0.85;
 constexpr double kSimplifySlack = 0.3;
 // OMPL's simplify() includes collapseCloseVertices, cubic in the path's states and deaf to the termination
 // condition (an RRTConnect path of 3974 states through a 2 km hall kept it busy for minutes). Longer paths
-// are first cut down by reduceVertices and shortcutPath alone (one motion check per step).
+// are first cut down by reduceVertices and shortcutPath alone (one motion check per step); shorter ones get
+// it only when it fits in the time left (tools::simplifyWithin).
 constexpr std::size_t kFullSimplifyStates = 200;
-
-void simplify(ompl::geometric::SimpleSetup& ss, const ompl::base::PlannerTerminationCondition& stop)
-{
-    const MultiRobotMotionValidator::ScopedStop stopChecks(ss.getSpaceInformation(), stop);
-    auto& path = ss.getSolutionPath();
-    const auto& simplifier = ss.getPathSimplifier();
-    while (path.getStateCount() > kFullSimplifyStates && !stop &&
-           (simplifier->reduceVertices(path) || simplifier->shortcutPath(path)))
-        ;
-    if (path.getStateCount() <= kFullSimplifyStates)
-        ss.simplifySolution(stop);
-}
 
 std::string fixed2(double v)
 {
@@ -186,8 +176,12 @@ int main(int argc, char** argv)
         if (solved)
         {
             if (cli.flag("simplify"))
-                simplify(ss, ompl::base::PlannerTerminationCondition(
-                                 tools::deadline(toolStart, timeLimit + kSimplifySlack)));
+                tools::simplifyWithin(
+                    ss,
+                    ompl::base::PlannerTerminationCondition(
+                        tools::deadline(toolStart, timeLimit + kSimplifySlack)),
+                    [&] { return timeLimit + kSimplifySlack - tools::secondsSince(toolStart); },
+                    kFullSimplifyStates);
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
             const auto cdr = std::dynamic_pointer_cast<CDRRRT>(planner);
