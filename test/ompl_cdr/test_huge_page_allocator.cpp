@@ -86,6 +86,60 @@ TEST(HugePageAllocator, BlocksOfEverySizeAreAlignedWritableAndApart)
     hugepages::deallocate(again, 3 * kHuge);
 }
 
+TEST(HugePageAllocator, AThreadsFreedMappingsServeItsNextRequestsOfTheirSize)
+{
+    if (!hugepages::mapsLargeBlocks())
+        GTEST_SKIP() << "blocks come from operator new here";
+    // A freed block comes back for a request of its size class (3 MB and 3.5 MB: both 4 MB mappings).
+    void* a = hugepages::allocate(3 * kHuge / 2);
+    stamp(a, 3 * kHuge / 2, 0x31);
+    hugepages::deallocate(a, 3 * kHuge / 2);
+    void* b = hugepages::allocate(7 * kHuge / 4);
+    EXPECT_EQ(b, a);
+    void* c = hugepages::allocate(7 * kHuge / 4);  // a second one while the first is live: a new mapping
+    EXPECT_NE(c, b);
+    stamp(b, 7 * kHuge / 4, 0x32);
+    stamp(c, 7 * kHuge / 4, 0x33);
+    EXPECT_TRUE(stamped(b, 7 * kHuge / 4, 0x32));
+    hugepages::deallocate(b, 7 * kHuge / 4);
+    hugepages::deallocate(c, 7 * kHuge / 4);
+    // More freed than the thread keeps (8 blocks, 64 MB): the rest is unmapped, and what is handed out
+    // again is whole and apart.
+    std::vector<void*> blocks;
+    for (int k = 0; k < 24; ++k)
+        blocks.push_back(hugepages::allocate(static_cast<std::size_t>(1 + k % 3) * 5 * kHuge));
+    for (void*& block : blocks)
+    {
+        hugepages::deallocate(block, static_cast<std::size_t>(1 + (&block - blocks.data()) % 3) * 5 * kHuge);
+        block = nullptr;
+    }
+    for (int k = 0; k < 24; ++k)
+    {
+        const std::size_t bytes = static_cast<std::size_t>(1 + k % 3) * 5 * kHuge;
+        blocks[static_cast<std::size_t>(k)] = hugepages::allocate(bytes);
+        stamp(blocks[static_cast<std::size_t>(k)], bytes, static_cast<unsigned char>(k + 1));
+    }
+    for (int k = 0; k < 24; ++k)
+    {
+        const std::size_t bytes = static_cast<std::size_t>(1 + k % 3) * 5 * kHuge;
+        EXPECT_TRUE(stamped(blocks[static_cast<std::size_t>(k)], bytes, static_cast<unsigned char>(k + 1)))
+            << k;
+        hugepages::deallocate(blocks[static_cast<std::size_t>(k)], bytes);
+    }
+    // A block freed by another thread (kept by that one until it ends, then unmapped).
+    void* moved = hugepages::allocate(3 * kHuge);
+    stamp(moved, 3 * kHuge, 0x44);
+    bool intact = false;
+    std::thread(
+        [&]
+        {
+            intact = stamped(moved, 3 * kHuge, 0x44);
+            hugepages::deallocate(moved, 3 * kHuge);
+        })
+        .join();
+    EXPECT_TRUE(intact);
+}
+
 TEST(HugePageAllocator, VectorsGrowCopyAndAreRefilledInPlace)
 {
     // 2^20 elements of 8 bytes: the vector passes from operator new blocks to mapped ones as it grows.

@@ -5,12 +5,13 @@
 
 namespace ompl_cdr
 {
-/// \brief Memory for large scratch buffers that are filled soon after they are allocated (the temporal plan
-/// graph builds' per-piece arrays): blocks of at least kHugePageMinBytes are mapped on their own, aligned
-/// to 2 MB and asked to be transparent huge pages (madvise(MADV_HUGEPAGE)), so that first touching them
-/// faults once per 2 MB instead of once per 4 kB page; smaller blocks come from operator new. Nothing
-/// process-wide is changed (no malloc tunables). Under AddressSanitizer every block comes from operator new,
-/// which the sanitizer checks.
+/// \brief Memory for large buffers that are filled soon after they are allocated (the temporal plan graph
+/// builds' per-piece arrays): blocks of at least kHugePageMinBytes are mapped on their own (2 MB times a
+/// power of two), aligned to 2 MB and asked to be transparent huge pages (madvise(MADV_HUGEPAGE)), so that
+/// first touching them faults once per 2 MB instead of once per 4 kB page; a thread keeps up to 8 of its
+/// freed mappings (64 MB) and hands them out again for requests of their size class, which then do not
+/// fault at all; smaller blocks come from operator new. Nothing process-wide is changed (no malloc
+/// tunables). Under AddressSanitizer every block comes from operator new, which the sanitizer checks.
 namespace hugepages
 {
 /// Blocks from this size on are mapped on their own.

@@ -21,22 +21,102 @@ constexpr bool kMapped = true;
 constexpr bool kMapped = true;
 #endif
 
+#ifdef __linux__
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-#ifdef __linux__
 bool mapped(std::size_t bytes)
 {
     return kMapped && bytes >= kHugePageMinBytes;
 }
 
-std::size_t roundUp(std::size_t bytes)
+/// The mapping of a block of \a bytes: 2 MB times a power of two (0 if there is none that large). Only
+/// the huge pages touched take memory, and blocks of one class are interchangeable, so a freed one can be
+/// handed out again for the next request of about its size.
+std::size_t mappingSize(std::size_t bytes)
 {
-    return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    std::size_t size = kHugePage;
+    while (size < bytes)
+    {
+        if (size > (static_cast<std::size_t>(-1) >> 2))
+            return 0;
+        size *= 2;
+    }
+    return size;
 }
-#else
-bool mapped(std::size_t)
+
+/// Freed mappings kept by the thread for its next requests: a graph build's result and the scratch of
+/// schedule() are blocks of the same few sizes build after build, and memory touched before does not
+/// fault again. Plain data (no destructor), so that it can be used while other thread-locals are being
+/// destroyed; Reaper unmaps what it holds at the thread's end.
+struct Cache
 {
-    return false;
+    static constexpr int kBlocks = 8;
+    static constexpr std::size_t kMaxBytes = std::size_t{64} << 20;
+    void* block[kBlocks];
+    std::size_t size[kBlocks];
+    int count;
+    std::size_t bytes;
+    bool closed;  ///< the thread is ending: nothing is kept any more
+};
+thread_local Cache cache{};
+
+struct Reaper
+{
+    Reaper() = default;
+    Reaper(const Reaper&) = delete;
+    Reaper& operator=(const Reaper&) = delete;
+    ~Reaper()
+    {
+        for (int k = 0; k < cache.count; ++k)
+            munmap(cache.block[k], cache.size[k]);
+        cache.count = 0;
+        cache.bytes = 0;
+        cache.closed = true;
+    }
+};
+
+void* take(std::size_t size)
+{
+    for (int k = cache.count; k-- > 0;)  // the most recently freed first: its pages are the warmest
+        if (cache.size[k] == size)
+        {
+            void* block = cache.block[k];
+            for (int j = k + 1; j < cache.count; ++j)
+            {
+                cache.block[j - 1] = cache.block[j];
+                cache.size[j - 1] = cache.size[j];
+            }
+            --cache.count;
+            cache.bytes -= size;
+            return block;
+        }
+    return nullptr;
+}
+
+bool keep(void* block, std::size_t size)
+{
+    if (cache.closed || size > Cache::kMaxBytes)
+        return false;
+    // Room is made by unmapping the oldest.
+    while (cache.count > 0 && (cache.count == Cache::kBlocks || cache.bytes + size > Cache::kMaxBytes))
+    {
+        munmap(cache.block[0], cache.size[0]);
+        cache.bytes -= cache.size[0];
+        for (int j = 1; j < cache.count; ++j)
+        {
+            cache.block[j - 1] = cache.block[j];
+            cache.size[j - 1] = cache.size[j];
+        }
+        --cache.count;
+    }
+    thread_local Reaper reaper;  // constructed with the first block kept: destroyed before older locals
+    if (cache.closed)
+        return false;
+    cache.block[cache.count] = block;
+    cache.size[cache.count] = size;
+    ++cache.count;
+    cache.bytes += size;
+    return true;
 }
 #endif
 }  // namespace
@@ -46,10 +126,12 @@ void* allocate(std::size_t bytes)
 #ifdef __linux__
     if (mapped(bytes))
     {
-        // A 2 MB aligned range: map one huge page more than needed and unmap the unaligned ends.
-        const std::size_t size = roundUp(bytes);
-        if (size < bytes || size + kHugePage < size)
+        const std::size_t size = mappingSize(bytes);
+        if (size == 0)
             throw std::bad_alloc();
+        if (void* block = take(size))
+            return block;
+        // A 2 MB aligned range: map one huge page more than needed and unmap the unaligned ends.
         void* raw =
             mmap(nullptr, size + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
         if (raw == MAP_FAILED)
@@ -74,7 +156,9 @@ void deallocate(void* block, std::size_t bytes) noexcept
 #ifdef __linux__
     if (mapped(bytes))
     {
-        munmap(block, roundUp(bytes));
+        const std::size_t size = mappingSize(bytes);
+        if (!keep(block, size))
+            munmap(block, size);
         return;
     }
 #endif
