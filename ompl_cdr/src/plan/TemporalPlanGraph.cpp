@@ -27,6 +27,8 @@ constexpr int kAlignRounds = 2;
 constexpr double kTimeSlack = 1e-9;
 /// No piece.
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+/// Neighbour offsets of a grid cell (3 x 3 x 3; in 2D the first 9).
+constexpr std::size_t kSlots = 27;
 
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b)
 {
@@ -142,7 +144,11 @@ private:
     struct Cell
     {
         std::size_t begin, end, runBegin, runEnd, neighbourBegin, neighbourEnd;
-        double maxSpan;  ///< longest time span of a piece in the cell
+        double maxSpan;     ///< longest time span of a piece in the cell
+        std::size_t fresh;  ///< pieces cut anew this round
+        /// The last round's cell of the same pieces (kNone: none, some piece is new or gone), whose pair
+        /// test counts hold for this one.
+        std::size_t previous;
     };
     /// Piece \a piece waits for the end of piece \a after.
     struct Edge
@@ -168,13 +174,17 @@ private:
         Buffer<std::size_t> local;                           ///< index of every piece in its robot's chain
         Buffer<std::size_t> cellOf;                          ///< the cell of every piece
         Buffer<char> refine;  ///< per piece: its move is cut finer (orderSimultaneous)
-        Buffer<Cell> cells;
+        Buffer<Cell> cells, previousCells;
         Buffer<CellKey> keys;  ///< of every cell
-        std::unordered_map<CellKey, std::size_t, CellHash> index;
+        std::unordered_map<CellKey, std::size_t, CellHash> index, previousIndex;
         Buffer<Entry> byStart, byRobot;
         Buffer<double> starts, ends;
         Buffer<Run> runs;
         Buffer<std::size_t> neighbours;
+        /// Per cell and neighbour slot (kSlots, by offset), the pair tests orderCellPairs counted; the last
+        /// round's.
+        Buffer<std::uint64_t> pairTests, previousPairTests;
+        Buffer<std::size_t> slots;   ///< the slot of every neighbour
         Buffer<std::size_t> counts;  ///< counting sorts' scratch
         Buffer<std::size_t> order;   ///< linkSequential's visiting order
         Buffer<char> visited;
@@ -238,7 +248,11 @@ private:
     };
     /// Orders the simultaneous conflicting pairs between the pieces of \a home and \a other; false once
     /// out of pair tests.
-    bool orderCellPairs(const Cell& home, const Cell& other, Refinement& r);
+    /// The pair tests orderCellPairs counts for \a home and \a other (each candidate pair once).
+    std::uint64_t candidatePairs(const Cell& home, const Cell& other) const;
+    /// Orders the simultaneous conflicting pairs between the pieces of \a home and \a other after spending
+    /// their \a tests (candidatePairs); false once out of pair tests.
+    bool orderCellPairs(const Cell& home, const Cell& other, std::uint64_t tests, Refinement& r);
     void orderPair(std::size_t p, std::size_t q, Refinement& r);
     /// Workspace::edges per piece, in the order found, into \a start and \a list (as
     /// TemporalPlanGraph::afterStart_ and after_).
@@ -260,6 +274,7 @@ private:
     const std::size_t n_;
     const int dim_;
     double maxRadius_{0.0}, maxStep_{0.0}, finest_{0.0}, cell_{1.0};
+    double gridCell_{-1.0};  ///< cell_ of the last round's grid (none yet: -1)
     std::vector<std::vector<Move>> moves_;
     /// Pieces per move; a move's pieces are cut finer where a pair cannot be ordered or one trails another.
     std::vector<std::vector<std::size_t>> cuts_;
@@ -524,6 +539,12 @@ void TemporalPlanGraph::Builder::buildGrid()
     const auto& pieces = w.pieces;
     const std::size_t count = pieces.size();
     // Cells numbered in the order their first piece comes.
+    // The last round's cells, for the pair test counts of cells whose pieces stay (same cell size).
+    const bool sameGrid = gridCell_ == cell_;
+    gridCell_ = cell_;
+    std::swap(w.index, w.previousIndex);
+    std::swap(w.cells, w.previousCells);
+    std::swap(w.pairTests, w.previousPairTests);
     w.index.clear();
     w.keys.clear();
     w.cellOf.resize(count);
@@ -542,7 +563,7 @@ void TemporalPlanGraph::Builder::buildGrid()
     std::partial_sum(w.counts.begin(), w.counts.end(), w.counts.begin());
     w.cells.resize(cells);
     for (std::size_t c = 0; c < cells; ++c)
-        w.cells[c] = Cell{w.counts[c], w.counts[c + 1], 0, 0, 0, 0, 0.0};
+        w.cells[c] = Cell{w.counts[c], w.counts[c + 1], 0, 0, 0, 0, 0.0, 0, kNone};
     // Pieces are numbered robot by robot, each robot's in its time order: in piece order, a cell's entries
     // are by robot and local index.
     w.byRobot.resize(count);
@@ -559,12 +580,15 @@ void TemporalPlanGraph::Builder::buildGrid()
                                     0.5 * (piece.to.position - piece.from.position).norm(),
                                     !options_.reuseRounds || w.oldIndex[p] == kNone};
         w.cells[c].maxSpan = std::max(w.cells[c].maxSpan, piece.t1 - piece.t0);
+        w.cells[c].fresh += !options_.reuseRounds || w.oldIndex[p] == kNone ? 1 : 0;
     }
     w.byStart.assign(w.byRobot.begin(), w.byRobot.end());
     w.starts.resize(count);
     w.ends.resize(count);
     w.runs.clear();
     w.neighbours.clear();
+    w.slots.clear();
+    w.pairTests.resize(cells * kSlots);
     const long long zr = dim_ == 3 ? 1 : 0;
     const auto from = [](auto& buffer, std::size_t k)
     { return buffer.begin() + static_cast<std::ptrdiff_t>(k); };
@@ -600,13 +624,26 @@ void TemporalPlanGraph::Builder::buildGrid()
                   { return std::tie(a.firstEnd, a.robot) < std::tie(b.firstEnd, b.robot); });
         c.neighbourBegin = w.neighbours.size();
         const CellKey key = w.keys[at];
+        std::size_t slot = 0;
         for (long long dx = -1; dx <= 1; ++dx)
             for (long long dy = -1; dy <= 1; ++dy)
-                for (long long dz = -zr; dz <= zr; ++dz)
+                for (long long dz = -zr; dz <= zr; ++dz, ++slot)
                     if (const auto it = w.index.find({key.x + dx, key.y + dy, key.z + dz});
                         it != w.index.end())
+                    {
                         w.neighbours.push_back(it->second);
+                        w.slots.push_back(slot);
+                    }
         c.neighbourEnd = w.neighbours.size();
+        // All its pieces kept and as many as in the last round's cell of its key: the same pieces (a kept
+        // piece keeps its midpoint, so its cell).
+        if (sameGrid && c.fresh == 0)
+            if (const auto it = w.previousIndex.find(key); it != w.previousIndex.end())
+            {
+                const Cell& old = w.previousCells[it->second];
+                if (old.end - old.begin == c.end - c.begin)
+                    c.previous = it->second;
+            }
     }
 }
 
@@ -630,8 +667,18 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     {
         if (stopped())
             return Outcome::GiveUp;
-        for (std::size_t k = w.cells[home].neighbourBegin; k < w.cells[home].neighbourEnd && !spent; ++k)
-            spent = !orderCellPairs(w.cells[home], w.cells[w.neighbours[k]], r);
+        const Cell& c = w.cells[home];
+        for (std::size_t k = c.neighbourBegin; k < c.neighbourEnd && !spent; ++k)
+        {
+            const Cell& other = w.cells[w.neighbours[k]];
+            // Two cells of the last round's pieces: the last round's count (the merge is most of the work
+            // of the rounds after the first, which cut few moves anew).
+            std::uint64_t& tests = w.pairTests[home * kSlots + w.slots[k]];
+            tests = c.previous != kNone && other.previous != kNone
+                        ? w.previousPairTests[c.previous * kSlots + w.slots[k]]
+                        : candidatePairs(c, other);
+            spent = !orderCellPairs(c, other, tests, r);
+        }
     }
     if (spent)
         return Outcome::GiveUp;
@@ -659,22 +706,22 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     return Outcome::Refine;
 }
 
-bool TemporalPlanGraph::Builder::orderCellPairs(const Cell& home, const Cell& other, Refinement& r)
+std::uint64_t TemporalPlanGraph::Builder::candidatePairs(const Cell& home, const Cell& other) const
 {
-    // A sweep over both cells in start-time order: the pieces of \a other that started before a home piece
-    // ends and ended after it starts. Each pair once (from its lower piece index).
-    // Every candidate counts as a pair test, also those of a kept piece, which are only counted: a pair of
-    // kept pieces keeps its precedence (cutPieces), one with a piece cut anew is searched from that piece.
-    // They are counted before the sweep (a build out of tests gives up, whatever it would find), so that
-    // the budget also bounds the time of one crowded pair of cells.
-    // The candidates of a home piece a are the pieces of other that started in [a.t0 - maxSpan - slack,
-    // a.t1): those that started before a.t1 less those that started before the window, both summed over
-    // the home pieces by a merge (start times and end times in order).
+    // The candidates of orderCellPairs' sweep: the pieces of \a other that started before a home piece ends
+    // and ended after it starts. Every candidate counts as a pair test, also those of a kept piece, which are
+    // only counted: a pair of kept pieces keeps its precedence (cutPieces), one with a piece cut anew is
+    // searched from that piece. They are counted before the sweep (a build out of tests gives up, whatever it
+    // would find), so that the budget also bounds the time of one crowded pair of cells. The candidates of a
+    // home piece a are the pieces of other that started in [a.t0 - maxSpan - slack, a.t1): those that started
+    // before a.t1 less those that started before the window, both summed over the home pieces by a merge
+    // (start times and end times in order).
     const Workspace& w = ws_;
+    // Start times (of either cell) from the compact arrays.
     const double* starts = w.starts.data() + other.begin;
-    const Entry* others = w.byStart.data() + other.begin;
-    const Entry* homes = w.byStart.data() + home.begin;
+    const double* homeStarts = w.starts.data() + home.begin;
     const std::size_t m = other.end - other.begin, h = home.end - home.begin;
+    const double span = other.maxSpan;
     std::uint64_t startedBeforeEnd = 0, startedBeforeWindow = 0;
     std::size_t j = 0;
     for (std::size_t k = home.begin; k < home.end; ++k)
@@ -684,24 +731,46 @@ bool TemporalPlanGraph::Builder::orderCellPairs(const Cell& home, const Cell& ot
             ++j;
         startedBeforeEnd += j;
     }
-    auto windowStart = [&](std::size_t& first, const Entry& a)
+    auto windowStart = [&](std::size_t& first, double t0)
     {
-        while (first < m && starts[first] < a.t0 - other.maxSpan - kTimeSlack)
+        while (first < m && starts[first] < t0 - span - kTimeSlack)
             ++first;
     };
     std::size_t first = 0;
     for (std::size_t k = 0; k < h; ++k)
     {
-        windowStart(first, homes[k]);
+        windowStart(first, homeStarts[k]);
         startedBeforeWindow += first;
     }
-    if (!spendPairTests(startedBeforeEnd - startedBeforeWindow))
+    return startedBeforeEnd - startedBeforeWindow;
+}
+
+bool TemporalPlanGraph::Builder::orderCellPairs(const Cell& home, const Cell& other, std::uint64_t tests,
+                                                Refinement& r)
+{
+    // A sweep over both cells in start-time order (candidatePairs' window) from the home pieces cut anew;
+    // each pair once (from its lower piece index, or from the one cut anew).
+    if (!spendPairTests(tests))
         return false;
-    first = 0;
+    if (home.fresh == 0)
+        return true;
+    const Workspace& w = ws_;
+    const double* starts = w.starts.data() + other.begin;
+    const double* homeStarts = w.starts.data() + home.begin;
+    const Entry* others = w.byStart.data() + other.begin;
+    const Entry* homes = w.byStart.data() + home.begin;
+    const std::size_t m = other.end - other.begin, h = home.end - home.begin;
+    const double span = other.maxSpan;
+    auto windowStart = [&](std::size_t& first, double t0)
+    {
+        while (first < m && starts[first] < t0 - span - kTimeSlack)
+            ++first;
+    };
+    std::size_t first = 0;
     for (std::size_t i = 0; i < h; ++i)
     {
+        windowStart(first, homeStarts[i]);
         const Entry& a = homes[i];
-        windowStart(first, a);
         if (!a.fresh)
             continue;
         for (std::size_t k = first; k < m && starts[k] < a.t1; ++k)
