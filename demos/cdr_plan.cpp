@@ -120,7 +120,8 @@ int main(int argc, char** argv)
     {
         return tools::reportBadProblem("cdr_plan", scenarioFile);
     }
-    const Scenario& scenario = problem->scenario();
+    // A copy: the problem is freed before the lower bound (below).
+    const Scenario scenario = problem->scenario();
     if (cli.has("dump-scenario"))
     {
         try
@@ -293,6 +294,10 @@ int main(int argc, char** argv)
     out.addOptional("lockstep_makespan_s", rawMakespan).addOptional("retime_time_s", retimeTime);
     out.addOptional("anytime_time_s", anytimeTime).addOptional("first_makespan_s", anytimeFirst);
     out.add("precedences", static_cast<unsigned long>(precedences));
+    // The planner and the problem are freed here, before the lower bound's deadline, not after it at exit:
+    // MAPFC's roadmaps and the checker of warehouse_4m N = 256 took 0.25 s of CPU to free (0.4 s under
+    // load), past --time + 1 s.
+    problem.reset();
     LowerBound::Options boundOptions;
     // Within --time + 1 s: the bound gets what is left (then straight lines, which take no time).
     boundOptions.timeLimit = std::max(
