@@ -110,14 +110,19 @@ void PlanShortener::setStopCondition(std::function<bool()> stop)
 
 Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
 {
+    const std::size_t perRound = std::max<std::size_t>(1, plan.robots.size() * options_.triesPerRobot);
+    const auto rounds = static_cast<unsigned int>(
+        std::min<std::size_t>(options_.rounds, std::max<std::size_t>(1, options_.tryBudget / perRound)));
+    // Where the first round's graph would not fit (as the loop finds first), the plan as it is, without
+    // the working copies (track N = 100: ~3.5e4 waypoints and precedences each).
+    if (rounds == 0 ||
+        options_.inputGraphPairTests > std::min(retimer_.pairTestsLeft(), options_.pairTestBudget))
+        return plan;
     Plan best = plan;
     double bestSoc = best.sumOfCosts();
     Plan work = plan;
     std::vector<std::size_t> order(plan.robots.size());
     unsigned int fruitless = 0;
-    const std::size_t perRound = std::max<std::size_t>(1, plan.robots.size() * options_.triesPerRobot);
-    const auto rounds = static_cast<unsigned int>(
-        std::min<std::size_t>(options_.rounds, std::max<std::size_t>(1, options_.tryBudget / perRound)));
     std::uint64_t spent = 0;                                 // pair tests of the rounds' graphs so far
     std::uint64_t lastGraph = options_.inputGraphPairTests;  // pair tests of the last graph (0: not known)
     for (unsigned int round = 0; round < rounds && fruitless < kFruitlessRounds && !stopped(); ++round)
