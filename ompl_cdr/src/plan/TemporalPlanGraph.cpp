@@ -7,7 +7,6 @@
 #include <memory>
 #include <numeric>
 #include <tuple>
-#include <unordered_map>
 
 #include "ompl_cdr/Angles.h"
 
@@ -100,6 +99,63 @@ struct CellHash
     }
 };
 
+/// Cell keys to cell numbers, by open addressing (linear probing) in one array kept from round to round:
+/// no node per cell, as a std::unordered_map would allocate round after round.
+class CellIndex
+{
+public:
+    /// Empty, sized for about as many cells as the last time.
+    void clear()
+    {
+        std::size_t size = 16;
+        while (size < 4 * count_)
+            size *= 2;
+        slots_.assign(size, Slot{CellKey{0, 0, 0}, kNone});
+        count_ = 0;
+    }
+    /// The number of \a key, and whether it was added with number \a next.
+    std::pair<std::size_t, bool> insert(const CellKey& key, std::size_t next)
+    {
+        if (2 * (count_ + 1) > slots_.size())
+            grow();
+        Slot& slot = slots_[probe(key)];
+        if (slot.cell != kNone)
+            return {slot.cell, false};
+        slot = {key, next};
+        ++count_;
+        return {next, true};
+    }
+    /// The number of \a key (kNone: none).
+    std::size_t find(const CellKey& key) const { return slots_.empty() ? kNone : slots_[probe(key)].cell; }
+
+private:
+    struct Slot
+    {
+        CellKey key;
+        std::size_t cell;  ///< kNone: empty
+    };
+    /// The slot holding \a key, or the empty one where it would go.
+    std::size_t probe(const CellKey& key) const
+    {
+        const std::size_t mask = slots_.size() - 1;
+        std::size_t at = (CellHash{}(key)*0x9E3779B97F4A7C15ull >> 20) & mask;
+        while (slots_[at].cell != kNone && !(slots_[at].key == key))
+            at = (at + 1) & mask;
+        return at;
+    }
+    void grow()
+    {
+        std::vector<Slot, HugePageAllocator<Slot>> old(std::max<std::size_t>(16, 2 * slots_.size()),
+                                                       Slot{CellKey{0, 0, 0}, kNone});
+        old.swap(slots_);
+        for (const Slot& slot : old)
+            if (slot.cell != kNone)
+                slots_[probe(slot.key)] = slot;
+    }
+    std::vector<Slot, HugePageAllocator<Slot>> slots_;
+    std::size_t count_{0};
+};
+
 /// A robot's own straight move (waits left out) with the time span it had in the plan.
 struct Move
 {
@@ -176,7 +232,7 @@ private:
         Buffer<char> refine;  ///< per piece: its move is cut finer (orderSimultaneous)
         Buffer<Cell> cells, previousCells;
         Buffer<CellKey> keys;  ///< of every cell
-        std::unordered_map<CellKey, std::size_t, CellHash> index, previousIndex;
+        CellIndex index, previousIndex;
         Buffer<Entry> byStart, byRobot;
         Buffer<double> starts, ends;
         Buffer<Run> runs;
@@ -551,10 +607,10 @@ void TemporalPlanGraph::Builder::buildGrid()
     for (std::size_t p = 0; p < count; ++p)
     {
         const CellKey key = keyOf(pieces[p]);
-        const auto [it, added] = w.index.try_emplace(key, w.keys.size());
+        const auto [cell, added] = w.index.insert(key, w.keys.size());
         if (added)
             w.keys.push_back(key);
-        w.cellOf[p] = it->second;
+        w.cellOf[p] = cell;
     }
     const std::size_t cells = w.keys.size();
     w.counts.assign(cells + 1, 0);
@@ -628,21 +684,21 @@ void TemporalPlanGraph::Builder::buildGrid()
         for (long long dx = -1; dx <= 1; ++dx)
             for (long long dy = -1; dy <= 1; ++dy)
                 for (long long dz = -zr; dz <= zr; ++dz, ++slot)
-                    if (const auto it = w.index.find({key.x + dx, key.y + dy, key.z + dz});
-                        it != w.index.end())
+                    if (const std::size_t cell = w.index.find({key.x + dx, key.y + dy, key.z + dz});
+                        cell != kNone)
                     {
-                        w.neighbours.push_back(it->second);
+                        w.neighbours.push_back(cell);
                         w.slots.push_back(slot);
                     }
         c.neighbourEnd = w.neighbours.size();
         // All its pieces kept and as many as in the last round's cell of its key: the same pieces (a kept
         // piece keeps its midpoint, so its cell).
         if (sameGrid && c.fresh == 0)
-            if (const auto it = w.previousIndex.find(key); it != w.previousIndex.end())
+            if (const std::size_t last = w.previousIndex.find(key); last != kNone)
             {
-                const Cell& old = w.previousCells[it->second];
+                const Cell& old = w.previousCells[last];
                 if (old.end - old.begin == c.end - c.begin)
-                    c.previous = it->second;
+                    c.previous = last;
             }
     }
 }
