@@ -20,6 +20,11 @@ inline double collapseSecondsBound(std::size_t states)
     return 3e-7 * n * n * n;
 }
 
+/// \brief Paths of more states get OMPL's full simplification only after reduceVertices and shortcutPath
+/// alone have cut them down to this many (an RRTConnect path of 3974 states through a 2 km hall kept
+/// collapseCloseVertices busy for minutes).
+constexpr std::size_t kFullSimplifyStates = 200;
+
 /// \brief Shortcuts \a ss's solution path until \a stop: OMPL's full simplifySolution() (reduceVertices,
 /// collapseCloseVertices, shortcutPath, B-spline smoothing) when the path has at most \a fullStates states
 /// and collapseSecondsBound() is less than \a secondsLeft() (the seconds before \a stop), else reduceVertices

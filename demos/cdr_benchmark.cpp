@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 
+#include "PathSimplify.h"
 #include "ProgressLine.h"
 #include "StoppablePlanner.h"
 #include "ToolSupport.h"
@@ -40,6 +41,30 @@ constexpr double kValidationSeconds = 3.0;
 constexpr double kOmplChecksSeconds = 0.3;
 /// Seconds Benchmark's setup report may spend checking motions.
 constexpr double kSetupChecksSeconds = 0.1;
+
+/// --simplify: the solution of \a ss simplified within \a stop (tools::simplifyWithin, \a secondsLeft until
+/// it), and the columns Benchmark writes for its own simplification. Benchmark's (Request::simplify) has no
+/// time limit, and its collapseCloseVertices is cubic in the path's states and never asks a condition:
+/// CDR-RRT's 653-state path of maze_cross_3d N = 6 took 14.5 s after a --time 3 run.
+void simplifyRun(ompl::geometric::SimpleSetup& ss, const ompl::base::PlannerTerminationCondition& stop,
+                 const std::function<double()>& secondsLeft, ot::Benchmark::RunProperties& run)
+{
+    const auto begin = std::chrono::steady_clock::now();
+    tools::simplifyWithin(ss, stop, secondsLeft, tools::kFullSimplifyStates);
+    run["simplification time REAL"] = JsonObject::number(tools::secondsSince(begin));
+    const auto& path = ss.getSolutionPath();
+    run["simplified solution length REAL"] = JsonObject::number(path.length());
+    run["simplified solution smoothness REAL"] = JsonObject::number(path.smoothness());
+    run["simplified solution clearance REAL"] = JsonObject::number(path.clearance());
+    run["simplified solution segments INTEGER"] = std::to_string(path.getStateCount() - 1);
+    run["simplified correct solution BOOLEAN"] = path.check() ? "1" : "0";
+    // As Benchmark: again at 4x the checking resolution.
+    const auto& space = ss.getStateSpace();
+    const unsigned int factor = space->getValidSegmentCountFactor();
+    space->setValidSegmentCountFactor(4 * factor);
+    run["simplified correct solution strict BOOLEAN"] = path.check() ? "1" : "0";
+    space->setValidSegmentCountFactor(factor);
+}
 
 /// Debian's ompl/config.h leaves OMPL_VERSION empty; the numeric macros are right.
 std::string omplVersion()
@@ -179,19 +204,29 @@ int main(int argc, char** argv)
         benchmark.addExperimentParameter("retime", "BOOLEAN", "1");
     unsigned int validated = 0, solvedRuns = 0, stoppedRuns = 0;
     tools::ProgressLine progress("cdr_benchmark", runs * static_cast<unsigned int>(planners.size()), "runs");
-    // Benchmark checks each solution path twice (once at 4x the resolution), and simplifies it with
-    // --simplify, without a time limit: a run's motion checks stop kOmplChecksSeconds past its time limit
-    // (the planner's own ones at the limit, StoppablePlanner). A path cut there reads "correct solution" 0;
-    // column motion_checks_stopped says so, and the validator's column stays the verdict.
+    // Benchmark checks each solution path twice (once at 4x the resolution), and --simplify simplifies it
+    // (simplifyRun, in the post-run event): a run's motion checks stop kOmplChecksSeconds past its time limit
+    // (the planner's own ones at the limit, StoppablePlanner), the simplification too. A path cut there
+    // reads "correct solution" 0; column motion_checks_stopped says so, and the validator's column stays the
+    // verdict.
+    const bool simplify = cli.flag("simplify");
+    std::chrono::steady_clock::time_point runStart;
     benchmark.setPreRunEvent(
         [&](const ompl::base::PlannerPtr&)
         {
+            runStart = std::chrono::steady_clock::now();
             problem->motionValidator()->setStopCondition(ompl::base::PlannerTerminationCondition(
-                tools::deadline(std::chrono::steady_clock::now(), timeLimit + kOmplChecksSeconds)));
+                tools::deadline(runStart, timeLimit + kOmplChecksSeconds)));
         });
     benchmark.setPostRunEvent(
         [&](const ompl::base::PlannerPtr& planner, ot::Benchmark::RunProperties& run)
         {
+            if (simplify && planner->getProblemDefinition()->hasExactSolution())
+                simplifyRun(
+                    *problem->setup(),
+                    ompl::base::PlannerTerminationCondition(
+                        tools::deadline(runStart, timeLimit + kOmplChecksSeconds)),
+                    [&] { return timeLimit + kOmplChecksSeconds - tools::secondsSince(runStart); }, run);
             run["motion_checks_stopped BOOLEAN"] = problem->motionValidator()->stopRequested() ? "1" : "0";
             problem->motionValidator()->setStopCondition(std::nullopt);
             bool valid = false;
@@ -252,8 +287,9 @@ int main(int argc, char** argv)
             progress.step(planner->getName());
         });
 
-    // Progress comes from ProgressLine (runs done, elapsed, ETA on stderr), not Benchmark's bar.
-    ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, false, false, cli.flag("simplify"));
+    // Progress comes from ProgressLine (runs done, elapsed, ETA on stderr), not Benchmark's bar; the
+    // simplification from simplifyRun, not Benchmark's.
+    ot::Benchmark::Request request(timeLimit, memory, runs, 0.05, false, false, false);
     // Before the runs, Benchmark logs the space's "average length of a valid motion" from 100 random
     // motions, each checked from its start to the first invalid state: 9 s in a 10 km hall. Its checks stop
     // after kSetupChecksSeconds (the logged figure is then too short); the runs set their own stops.

@@ -38,13 +38,8 @@ std::string defaultPlanner()
 // the lower bound at --time + kLowerBoundSlack; writing the files takes milliseconds.
 constexpr double kValidationSlack = 0.7;
 constexpr double kLowerBoundSlack = 0.85;
-// --simplify ends at --time + kSimplifySlack, its motion checks too.
+// --simplify ends at --time + kSimplifySlack, its motion checks too (tools::simplifyWithin).
 constexpr double kSimplifySlack = 0.3;
-// OMPL's simplify() includes collapseCloseVertices, cubic in the path's states and deaf to the termination
-// condition (an RRTConnect path of 3974 states through a 2 km hall kept it busy for minutes). Longer paths
-// are first cut down by reduceVertices and shortcutPath alone (one motion check per step); shorter ones get
-// it only when it fits in the time left (tools::simplifyWithin).
-constexpr std::size_t kFullSimplifyStates = 200;
 
 std::string fixed2(double v)
 {
@@ -182,7 +177,7 @@ int main(int argc, char** argv)
                     ompl::base::PlannerTerminationCondition(
                         tools::deadline(toolStart, timeLimit + kSimplifySlack)),
                     [&] { return timeLimit + kSimplifySlack - tools::secondsSince(toolStart); },
-                    kFullSimplifyStates);
+                    tools::kFullSimplifyStates);
             const auto& path = ss.getSolutionPath();
             pathStates = static_cast<unsigned int>(path.getStateCount());
             const auto cdr = std::dynamic_pointer_cast<CDRRRT>(planner);
