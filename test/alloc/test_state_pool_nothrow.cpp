@@ -8,23 +8,16 @@
 #include <new>
 #include <vector>
 
+#include "../../ompl_cdr/src/detail/AddressSanitizer.h"
 #include "../ompl_cdr/FoundationTestUtil.h"
 #include "ompl_cdr/MultiRobotSpace.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define OMPL_CDR_SANITIZED 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define OMPL_CDR_SANITIZED 1
-#endif
-#endif
 
 namespace
 {
 thread_local bool failAllocations = false;
 }  // namespace
 
-#ifndef OMPL_CDR_SANITIZED
+#if !OMPL_CDR_ADDRESS_SANITIZER
 // The sanitizers bring their own operator new; there the pool is off and freeState is operator delete.
 void* operator new(std::size_t bytes)
 {
@@ -51,7 +44,7 @@ using namespace ompl_cdr::test;
 
 TEST(StatePool, FreeingStatesAllocatesNothing)
 {
-#ifdef OMPL_CDR_SANITIZED
+#if OMPL_CDR_ADDRESS_SANITIZER
     GTEST_SKIP() << "operator new is the sanitizer's";
 #endif
     Scenario s = room2(10, 10);

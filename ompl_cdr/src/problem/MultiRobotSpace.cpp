@@ -16,6 +16,7 @@
 #include <sys/mman.h>
 #endif
 
+#include "detail/AddressSanitizer.h"
 #include "ompl_cdr/Angles.h"
 
 namespace ob = ompl::base;
@@ -78,17 +79,7 @@ std::size_t firstPiece(unsigned int robotCount)
 {
     return alignUp(componentArray() + robotCount * sizeof(ob::State*), alignof(std::max_align_t));
 }
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kPooled = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kPooled = false;
-#else
-constexpr bool kPooled = true;
-#endif
-#else
-constexpr bool kPooled = true;
-#endif
+constexpr bool kPooled = !OMPL_CDR_ADDRESS_SANITIZER;
 }  // namespace
 
 // Blocks of one size carved from chunks (2 MB, doubling up to 64 MB) that are asked to be transparent huge
