@@ -5,21 +5,13 @@
 #include <sys/mman.h>
 #endif
 
+#include "detail/AddressSanitizer.h"
+
 namespace ompl_cdr::hugepages
 {
 namespace
 {
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kMapped = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kMapped = false;
-#else
-constexpr bool kMapped = true;
-#endif
-#else
-constexpr bool kMapped = true;
-#endif
+constexpr bool kMapped = !OMPL_CDR_ADDRESS_SANITIZER;
 
 #ifdef __linux__
 constexpr std::size_t kHugePage = std::size_t{2} << 20;
