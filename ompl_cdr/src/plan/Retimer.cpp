@@ -107,6 +107,8 @@ Plan Retimer::lockstepPlan(const og::PathGeometric& path) const
     Plan plan;
     plan.dimension = space_->dimension();
     plan.robots.resize(space_->robotCount());
+    for (RobotPlan& r : plan.robots)
+        r.waypoints.reserve(path.getStateCount());
     double t = 0.0;
     for (std::size_t k = 0; k < path.getStateCount(); ++k)
     {

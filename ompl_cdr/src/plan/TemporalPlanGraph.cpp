@@ -1211,6 +1211,11 @@ Plan TemporalPlanGraph::schedule() const
             r.waypoints.back().pose = final;
         out.makespan = std::max(out.makespan, r.waypoints.back().time);
     }
+    std::vector<std::size_t> perRobot(byRobot_.size(), 0);  // each robot's precedences in one allocation
+    for (std::size_t p = 0; p < count; ++p)
+        perRobot[pieces_[p].robot] += afterStart_[p + 1] - afterStart_[p];
+    for (std::size_t i = 0; i < byRobot_.size(); ++i)
+        out.robots[i].precedences.reserve(perRobot[i]);
     for (std::size_t p = 0; p < count; ++p)
         for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
             out.robots[pieces_[p].robot].precedences.push_back(
