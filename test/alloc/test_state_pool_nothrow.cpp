@@ -28,12 +28,14 @@ void* operator new(std::size_t bytes)
     throw std::bad_alloc();
 }
 
-void operator delete(void* p) noexcept
+// Not inlined: GCC 12 at -O1 would see std::free of a block from operator new (in gtest's code) and warn
+// (-Wmismatched-new-delete), not knowing that this operator new is malloc.
+[[gnu::noinline]] void operator delete(void* p) noexcept
 {
     std::free(p);
 }
 
-void operator delete(void* p, std::size_t) noexcept
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept
 {
     std::free(p);
 }
