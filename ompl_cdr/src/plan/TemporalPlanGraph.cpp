@@ -28,6 +28,38 @@ constexpr double kTimeSlack = 1e-9;
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 /// Neighbour offsets of a grid cell (3 x 3 x 3; in 2D the first 9).
 constexpr std::size_t kSlots = 27;
+/// Beyond this many pieces the thread would hold the arrays of the largest plan it ever retimed for good:
+/// they are freed after the call (ThreadKept).
+constexpr std::size_t kKeptPieces = std::size_t{1} << 18;
+
+/// The thread's kept \a T for one call (a build's Workspace, schedule()'s scratch), whose arrays stay from
+/// call to call: fresh memory costs more in page faults than the work done in it. A call inside a call (from
+/// a stop condition) gets a fresh \a T of its own; after the call, a \a T that held more than kKeptPieces
+/// pieces (T::pieceCapacity()) is freed. \a T has a member `bool busy`.
+template <class T>
+class ThreadKept
+{
+public:
+    ThreadKept() : data_(kept().busy ? *(own_ = std::make_unique<T>()) : kept()) { data_.busy = true; }
+    ~ThreadKept()
+    {
+        if (data_.pieceCapacity() > kKeptPieces)
+            data_ = T{};
+        data_.busy = false;
+    }
+    ThreadKept(const ThreadKept&) = delete;
+    ThreadKept& operator=(const ThreadKept&) = delete;
+    T& get() const { return data_; }
+
+private:
+    static T& kept()
+    {
+        thread_local T t;
+        return t;
+    }
+    std::unique_ptr<T> own_;
+    T& data_;
+};
 
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b)
 {
@@ -247,6 +279,7 @@ private:
         /// Per piece and robot (linkSequential); read only where written in the same build.
         Buffer<int> clocks;
         bool busy{false};
+        std::size_t pieceCapacity() const { return std::max(pieces.capacity(), previous.capacity()); }
     };
 
     Builder(const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
@@ -352,32 +385,8 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::run(const Plan& pla
                                                                  const MakespanMetric& metric,
                                                                  const Options& options)
 {
-    // Beyond this many pieces the thread would hold the buffers of the largest plan it ever retimed for
-    // good: they are freed after the build.
-    constexpr std::size_t kKeptPieces = std::size_t{1} << 18;
-    thread_local Workspace kept;
-    std::unique_ptr<Workspace> own;  // a build inside a build (from options.stop) gets its own
-    Workspace* ws = &kept;
-    if (kept.busy)
-    {
-        own = std::make_unique<Workspace>();
-        ws = own.get();
-    }
-    struct Hold
-    {
-        Workspace& ws;
-        explicit Hold(Workspace& w) : ws(w) { ws.busy = true; }
-        ~Hold()
-        {
-            if (ws.pieces.capacity() > kKeptPieces || ws.previous.capacity() > kKeptPieces)
-                ws = Workspace{};
-            ws.busy = false;
-        }
-        Hold(const Hold&) = delete;
-        Hold& operator=(const Hold&) = delete;
-    };
-    const Hold hold(*ws);
-    return Builder(plan, radii, metric, options, *ws).build();
+    const ThreadKept<Workspace> workspace;
+    return Builder(plan, radii, metric, options, workspace.get()).build();
 }
 
 TemporalPlanGraph::Builder::Builder(const Plan& plan, const std::vector<double>& radii,
@@ -1080,30 +1089,10 @@ Plan TemporalPlanGraph::schedule() const
         Buffer<std::size_t> ownPrev, indegree, successorStart, successors, next, ready, departs, arrives;
         Buffer<double> start, end;
         bool busy{false};
+        std::size_t pieceCapacity() const { return ownPrev.capacity(); }
     };
-    thread_local Scratch kept;
-    std::unique_ptr<Scratch> own;
-    Scratch* s = &kept;
-    if (kept.busy)
-    {
-        own = std::make_unique<Scratch>();
-        s = own.get();
-    }
-    struct Hold
-    {
-        Scratch& s;
-        explicit Hold(Scratch& scratch) : s(scratch) { s.busy = true; }
-        ~Hold()
-        {
-            // As a build's Workspace: the arrays of a very large graph are not kept.
-            if (s.ownPrev.capacity() > (std::size_t{1} << 18))
-                s = Scratch{};
-            s.busy = false;
-        }
-        Hold(const Hold&) = delete;
-        Hold& operator=(const Hold&) = delete;
-    };
-    const Hold hold(*s);
+    const ThreadKept<Scratch> scratch;
+    Scratch* s = &scratch.get();
     auto& ownPrev = s->ownPrev;
     auto& indegree = s->indegree;
     ownPrev.assign(count, count);
