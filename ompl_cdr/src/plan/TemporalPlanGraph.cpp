@@ -118,6 +118,14 @@ void cutFractions(std::size_t parts, const std::vector<double>& times, double t0
     kept.push_back(1.0);
 }
 
+/// Moves \a first past the start times before \a from (\a count of them, ascending): the first piece of a
+/// sweep window that opens at \a from.
+void skipStartsBefore(const double* starts, std::size_t count, double from, std::size_t& first)
+{
+    while (first < count && starts[first] < from)
+        ++first;
+}
+
 struct CellKey
 {
     long long x, y, z;
@@ -796,15 +804,10 @@ std::uint64_t TemporalPlanGraph::Builder::candidatePairs(const Cell& home, const
             ++j;
         startedBeforeEnd += j;
     }
-    auto windowStart = [&](std::size_t& first, double t0)
-    {
-        while (first < m && starts[first] < t0 - span - kTimeSlack)
-            ++first;
-    };
     std::size_t first = 0;
     for (std::size_t k = 0; k < h; ++k)
     {
-        windowStart(first, homeStarts[k]);
+        skipStartsBefore(starts, m, homeStarts[k] - span - kTimeSlack, first);
         startedBeforeWindow += first;
     }
     return startedBeforeEnd - startedBeforeWindow;
@@ -826,15 +829,10 @@ bool TemporalPlanGraph::Builder::orderCellPairs(const Cell& home, const Cell& ot
     const Entry* homes = w.byStart.data() + home.begin;
     const std::size_t m = other.end - other.begin, h = home.end - home.begin;
     const double span = other.maxSpan;
-    auto windowStart = [&](std::size_t& first, double t0)
-    {
-        while (first < m && starts[first] < t0 - span - kTimeSlack)
-            ++first;
-    };
     std::size_t first = 0;
     for (std::size_t i = 0; i < h; ++i)
     {
-        windowStart(first, homeStarts[i]);
+        skipStartsBefore(starts, m, homeStarts[i] - span - kTimeSlack, first);
         const Entry& a = homes[i];
         if (!a.fresh)
             continue;
