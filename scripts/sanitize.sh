@@ -3,15 +3,23 @@
 # build directory (default build-asan/, never build/) and runs every test with ctest. Any sanitizer report
 # aborts the test that triggered it, so "100% tests passed" means no report.
 #   scripts/sanitize.sh [CTEST_ARGS...]     e.g. scripts/sanitize.sh -R ScenarioLoader
-# Environment: SANITIZE_BUILD_DIR (default build-asan), JOBS (default 2), SANITIZE_CGAL: ON (default) instruments
+# Environment: SANITIZE=address,undefined (default) or undefined: UBSan alone, which also runs the code that
+# ASan turns off (MultiRobotSpace's state pool, HugePageAllocator's mappings: under ASan both hand out operator new
+# blocks so that ASan checks them); SANITIZE_BUILD_DIR (default build-asan, build-ubsan for SANITIZE=undefined),
+# JOBS (default 2), SANITIZE_CGAL: ON (default) instruments
 # everything; "uninstrumented" compiles the two CGAL translation units (by far the slowest to compile with ASan)
 # without sanitizers but still links and runs them in every test; OFF leaves CGAL and the 3D skeleton tests out.
 # Debug info is -g1 (functions and line tables, enough for sanitizer stack traces), which keeps the ASan build smaller than full -g.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-dir=${SANITIZE_BUILD_DIR:-build-asan}
+case "${SANITIZE:-address,undefined}" in
+  address,undefined) default_dir=build-asan ;;
+  undefined) default_dir=build-ubsan ;;
+  *) echo "sanitize.sh: SANITIZE must be address,undefined or undefined (got '$SANITIZE')" >&2; exit 2 ;;
+esac
+dir=${SANITIZE_BUILD_DIR:-$default_dir}
 jobs=${JOBS:-2}
-sanitizers="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+sanitizers="-fsanitize=${SANITIZE:-address,undefined} -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
 cgal=${SANITIZE_CGAL:-ON}
 cgal_options=(-DOMPL_CDR_WITH_CGAL=ON -DOMPL_CDR_CGAL_UNINSTRUMENTED=OFF)
 case "$cgal" in
