@@ -26,8 +26,11 @@ if(OMPL_CDR_WITH_CGAL)
     target_compile_options(ompl_cdr_skeleton_cgal PRIVATE -fno-sanitize=all -g0)
     # Eigen trusts malloc's alignment except under ASan, so its inline allocation functions differ between
     # instrumented and uninstrumented units; the linker keeps one copy of each, and a buffer realloc'ed by
-    # one copy was freed by the other (ASan: bad-free in SimplicialLDLT). Both sides now take the ASan one.
-    target_compile_definitions(ompl_cdr_skeleton_cgal PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
+    # one copy was freed by the other (ASan: bad-free in SimplicialLDLT). Both sides now take the ASan one;
+    # without ASan (UBSan alone) both take the default one.
+    if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+      target_compile_definitions(ompl_cdr_skeleton_cgal PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=0)
+    endif()
   endif()
   install(TARGETS ompl_cdr_skeleton_cgal EXPORT ompl_cdrTargets)
 endif()
