@@ -87,6 +87,10 @@ int main(int argc, char** argv)
                   "RRT,RRTConnect,PRM");
     cli.addOption("runs", "R", "runs per planner", "10");
     cli.addOption("time", "SECONDS", "time limit per run", "60");
+    cli.addOption(
+        "setup-time", "SECONDS",
+        "time limit of building the planners before the runs (the workspace skeleton, shared by all "
+        "runs; default: the --time)");
     cli.addOption("memory", "MB", "memory limit per run", "4096");
     cli.addOption("out", "LOG", "benchmark log file (default: <scenario>_<N>robots.log)");
     cli.addOption("seed", "K", "random seed set once before the first run", "1");
@@ -98,7 +102,10 @@ int main(int argc, char** argv)
                   "stop a planner after K failed runs in a row (unsolved or invalid): its remaining runs are "
                   "recorded unsolved at the time cap without running (column cell_stopped); 0: never",
                   "0");
-    cli.addFlag("simplify", "let Benchmark simplify each solution (makespan is then the simplified one's)");
+    cli.addFlag(
+        "simplify",
+        "simplify each solution (OMPL's PathSimplifier) within the run's --time + 0.3 s, into Benchmark's "
+        "simplified-solution columns (makespan is then the simplified one's)");
     cli.addFlag("retime",
                 "retime every solution along its temporal plan graph (column retime_time; makespan and soc "
                 "are then the retimed plan's, lockstep_makespan the path's)");
@@ -108,7 +115,7 @@ int main(int argc, char** argv)
     ProblemOptions options;
     std::vector<std::string> planners;
     unsigned int runs = 0, stopAfter = 0;
-    double timeLimit = 0.0, memory = 0.0;
+    double timeLimit = 0.0, setupLimit = 0.0, memory = 0.0;
     long long seed = 1;
     const auto readOptions = [&]
     {
@@ -124,8 +131,9 @@ int main(int argc, char** argv)
         memory = cli.getDouble("memory", 1.0, 1e7);
         seed = cli.getInt("seed", 1, 4294967295LL);
         options = tools::readProblemOptions(cli);
-        // Building the planners (the skeleton) gets one run's time limit.
-        options.stopPreparation = tools::deadline(std::chrono::steady_clock::now(), timeLimit);
+        // Building the planners (the skeleton) gets one run's time limit unless given its own.
+        setupLimit = cli.has("setup-time") ? cli.getDouble("setup-time", 1e-3, 1e7) : timeLimit;
+        options.stopPreparation = tools::deadline(std::chrono::steady_clock::now(), setupLimit);
     };
     if (const auto exitCode = cli.parseOrExit(argc, argv, readOptions))
         return *exitCode;
@@ -167,7 +175,8 @@ int main(int argc, char** argv)
     }
     catch (const skeleton::SkeletonTerminated& e)
     {
-        std::cerr << "cdr_benchmark: " << e.what() << " (--time " << timeLimit << ")\n";
+        std::cerr << "cdr_benchmark: " << e.what() << " (within " << setupLimit
+                  << " s; give building the planners more with --setup-time)\n";
         return 1;
     }
     catch (const std::exception&)

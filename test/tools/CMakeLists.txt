@@ -96,7 +96,13 @@ tool_case(benchmark_long_hall cdr_benchmark 0 "" INPUT ${long_hall} SECONDS 10
           ARGS "--scenario|@INPUT@|--time|0.5|--runs|1|--planners|RRT,RRTConnect,MRdRRT|--out|${scratch}/long_hall.log")
 # cdr_benchmark --simplify within each run's time limit: Benchmark's own simplification has none, and its
 # collapseCloseVertices took 14.5 s on CDR-RRT's 653-state path after a --time 3 run here (three runs:
-# 47.5 s). Now about 11 s in all (Release). Exit 1 too: under the sanitizers on a busy machine the one
-# skeleton before the runs may not finish within the per-run --time (then no run, and nothing to time).
-tool_case(benchmark_simplify_maze_cross_3d cdr_benchmark "0|1" "" SECONDS 25
-          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|6|--planners|CDRRRT|--runs|3|--time|3|--simplify|--out|${scratch}/simplify.log")
+# 47.5 s). Now about 11 s in all (Release); the skeleton before the runs gets its own --setup-time, which
+# the sanitizers on a busy machine need (it took 3.8 s there).
+tool_case(benchmark_simplify_maze_cross_3d cdr_benchmark 0 "" SECONDS 35
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|6|--planners|CDRRRT|--runs|3|--time|3|--setup-time|20|--simplify|--out|${scratch}/simplify.log")
+# The skeleton shared by the runs: within one run's --time it cannot be built for short runs (the message
+# says what to do); with --setup-time it can, and the runs go on with their own limit.
+tool_case(benchmark_setup_within_run_time cdr_benchmark 1 "give building the planners more with --setup-time" SECONDS 10
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|2|--planners|CDRRRT|--runs|1|--time|0.01|--out|${scratch}/setup_short.log")
+tool_case(benchmark_setup_time cdr_benchmark 0 "" SECONDS 40
+          ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|2|--planners|CDRRRT|--runs|1|--time|0.05|--setup-time|30|--out|${scratch}/setup_long.log")
