@@ -120,6 +120,16 @@ void cutFractions(std::size_t parts, const std::vector<double>& times, double t0
 
 /// Moves \a first past the start times before \a from (\a count of them, ascending): the first piece of a
 /// sweep window that opens at \a from.
+/// Room for \a count elements in \a buffer, twice that when it must grow: a build's rounds cut finer and
+/// finer, and each new block is memory touched for the first time, which costs more than the round's work
+/// on it.
+template <typename Buffer>
+void makeRoom(Buffer& buffer, std::size_t count)
+{
+    if (count > buffer.capacity())
+        buffer.reserve(2 * count);
+}
+
 void skipStartsBefore(const double* starts, std::size_t count, double from, std::size_t& first)
 {
     while (first < count && starts[first] < from)
@@ -284,8 +294,10 @@ private:
         Buffer<std::size_t> counts;  ///< counting sorts' scratch
         Buffer<std::size_t> order;   ///< linkSequential's visiting order
         Buffer<char> visited;
-        /// Per piece and robot (linkSequential); read only where written in the same build.
+        /// Per piece and robot, local index plus one (linkSequential); read only where written in the same
+        /// build. 16 bits while every chain is shorter than that.
         Buffer<int> clocks;
+        Buffer<std::uint16_t> shortClocks;
         bool busy{false};
         std::size_t pieceCapacity() const { return std::max(pieces.capacity(), previous.capacity()); }
     };
@@ -355,6 +367,8 @@ private:
     /// TemporalPlanGraph::afterStart_ and after_).
     void group(const Buffer<Edge>& edges, Buffer<std::size_t>& start, Buffer<std::size_t>& list);
     bool linkSequential();
+    template <typename Stored>
+    bool linkSequential(Buffer<Stored>& clocks);
     /// Of every robot whose pieces near b's ended before b started, the latest one conflicting with b that
     /// \a clock does not cover, in \a found (and the robot in \a latest); false once out of pair tests.
     bool findLatestConflicts(std::size_t b, const std::vector<int>& clock, std::vector<int>& found,
@@ -384,6 +398,7 @@ private:
     /// changed), and its pieces' range in the last round.
     std::vector<char> recut_;
     std::vector<std::size_t> firstPiece_, endPiece_;
+    std::vector<std::size_t> robotPieces_;           ///< cutPieces' bound on each robot's piece count
     std::vector<double> fractionsAt_, kept_;         ///< cutFractions' buffers
     std::vector<std::vector<std::size_t>> byRobot_;  ///< piece indices in order, per robot
 };
@@ -467,6 +482,7 @@ void TemporalPlanGraph::Builder::collectMoves()
     {
         const auto& w = plan_.robots[i].waypoints;
         auto& list = moves_[i];
+        list.reserve(w.size());
         for (std::size_t k = 0; k + 1 < w.size(); ++k)
         {
             if (metric_.robotDuration(i, w[k].pose, w[k + 1].pose) <= kMinDuration)
@@ -490,6 +506,7 @@ void TemporalPlanGraph::Builder::collectMoves()
     aligned_.assign(n_, {});
     for (std::size_t i = 0; i < n_; ++i)
     {
+        cuts_[i].reserve(moves_[i].size());
         for (const Move& m : moves_[i])
             cuts_[i].push_back(std::max<std::size_t>(
                 1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep_))));
@@ -511,22 +528,26 @@ void TemporalPlanGraph::Builder::cutPieces()
     std::swap(w.pieces, w.previous);
     std::swap(w.afterStart, w.previousAfterStart);
     std::swap(w.after, w.previousAfter);
-    std::size_t expected = 0;
+    // At most this many pieces per robot (cuts closer than kMinPieceSeconds make none).
+    robotPieces_.assign(n_, 0);
     for (std::size_t i = 0; i < n_; ++i)
         for (std::size_t m = 0; m < moves_[i].size(); ++m)
         {
             const std::size_t id = firstMove_[i] + m;
-            expected += recut_[id] ? cuts_[i][m] + aligned_[i][m].size() : endPiece_[id] - firstPiece_[id];
+            robotPieces_[i] +=
+                recut_[id] ? cuts_[i][m] + aligned_[i][m].size() : endPiece_[id] - firstPiece_[id];
         }
+    const std::size_t expected = std::accumulate(robotPieces_.begin(), robotPieces_.end(), std::size_t{0});
     w.pieces.clear();
-    w.pieces.reserve(expected);
+    makeRoom(w.pieces, expected);
     byRobot_.resize(n_);
     w.origin.clear();
-    w.origin.reserve(expected);
+    makeRoom(w.origin, expected);
     w.local.clear();
-    w.local.reserve(expected);
+    makeRoom(w.local, expected);
     w.oldIndex.clear();
-    w.oldIndex.reserve(expected);
+    makeRoom(w.oldIndex, expected);
+    makeRoom(w.newIndex, w.previous.size());
     w.newIndex.assign(w.previous.size(), kNone);
     double step = 0.0;
     auto keep = [&](std::size_t i, std::size_t m, std::size_t old)
@@ -543,6 +564,7 @@ void TemporalPlanGraph::Builder::cutPieces()
     for (std::size_t i = 0; i < n_; ++i)
     {
         byRobot_[i].clear();
+        byRobot_[i].reserve(robotPieces_[i]);
         for (std::size_t m = 0; m < moves_[i].size(); ++m)
         {
             const std::size_t id = firstMove_[i] + m;
@@ -620,6 +642,7 @@ void TemporalPlanGraph::Builder::buildGrid()
     std::swap(w.pairTests, w.previousPairTests);
     w.index.clear();
     w.keys.clear();
+    makeRoom(w.cellOf, count);
     w.cellOf.resize(count);
     for (std::size_t p = 0; p < count; ++p)
     {
@@ -639,6 +662,7 @@ void TemporalPlanGraph::Builder::buildGrid()
         w.cells[c] = Cell{w.counts[c], w.counts[c + 1], 0, 0, 0, 0, 0.0, 0, kNone};
     // Pieces are numbered robot by robot, each robot's in its time order: in piece order, a cell's entries
     // are by robot and local index.
+    makeRoom(w.byRobot, count);
     w.byRobot.resize(count);
     for (std::size_t p = 0; p < count; ++p)
     {
@@ -655,8 +679,11 @@ void TemporalPlanGraph::Builder::buildGrid()
         w.cells[c].maxSpan = std::max(w.cells[c].maxSpan, piece.t1 - piece.t0);
         w.cells[c].fresh += !options_.reuseRounds || w.oldIndex[p] == kNone ? 1 : 0;
     }
+    makeRoom(w.byStart, count);
     w.byStart.assign(w.byRobot.begin(), w.byRobot.end());
+    makeRoom(w.starts, count);
     w.starts.resize(count);
+    makeRoom(w.ends, count);
     w.ends.resize(count);
     w.runs.clear();
     w.neighbours.clear();
@@ -733,6 +760,7 @@ TemporalPlanGraph::Builder::Outcome TemporalPlanGraph::Builder::orderSimultaneou
     Workspace& w = ws_;
     const std::size_t count = w.pieces.size();
     Refinement r;
+    makeRoom(w.refine, count);
     w.refine.assign(count, 0);
     r.round = round;
     bool spent = false;
@@ -895,18 +923,35 @@ void TemporalPlanGraph::Builder::group(const Buffer<Edge>& edges, Buffer<std::si
 {
     // A counting sort by piece that keeps the order found within a piece.
     const std::size_t count = ws_.pieces.size();
+    makeRoom(start, count + 1);
     start.assign(count + 1, 0);
     for (const Edge& e : edges)
         ++start[e.piece + 1];
     std::partial_sum(start.begin(), start.end(), start.begin());
     Buffer<std::size_t>& next = ws_.counts;
+    makeRoom(next, count);
     next.assign(start.begin(), start.end() - 1);
+    makeRoom(list, edges.size());
     list.resize(edges.size());
     for (const Edge& e : edges)
         list[next[e.piece]++] = e.after;
 }
 
 bool TemporalPlanGraph::Builder::linkSequential()
+{
+    // Clock entries are local indices plus one (0: none) in 16 bits while every chain is short enough:
+    // the clocks are the build's largest array, and memory a process touches for the first time costs
+    // more than the build's reading of it.
+    std::size_t longest = 0;
+    for (const auto& chain : byRobot_)
+        longest = std::max(longest, chain.size());
+    if (longest < std::numeric_limits<std::uint16_t>::max())
+        return linkSequential(ws_.shortClocks);
+    return linkSequential(ws_.clocks);
+}
+
+template <typename Stored>
+bool TemporalPlanGraph::Builder::linkSequential(Buffer<Stored>& clocks)
 {
     // Pairs that came within collision distance at different times: the later one waits for the earlier.
     // Pieces are visited in the plan's time order, each with a vector clock: per robot, the last piece of
@@ -923,22 +968,27 @@ bool TemporalPlanGraph::Builder::linkSequential()
               [&pieces](std::size_t a, std::size_t b)
               { return std::tie(pieces[a].t0, pieces[a].t1, a) < std::tie(pieces[b].t0, pieces[b].t1, b); });
     // Clocks of all pieces are kept while they fit in options_.clockEntries; else each piece only knows the
-    // precedences found for it.
+    // precedences found for it and its own chain's. A robot's pieces are visited in its chain's order, so
+    // the clock of a piece's predecessor is its robot's last clock.
     const bool keepClocks = count * n_ <= options_.clockEntries;
-    if (keepClocks && w.clocks.size() < count * n_)
+    if (keepClocks && clocks.size() < count * n_)
     {
-        w.clocks.clear();  // nothing to keep: a build reads only what it wrote
-        w.clocks.resize(count * n_);
+        clocks.clear();  // nothing to keep: a build reads only what it wrote
+        clocks.resize(count * n_);
     }
     w.visited.assign(count, 0);
     w.sequential.clear();
     std::vector<int> clock(n_), found(n_, -1);
-    std::vector<std::size_t> latest;  // robots with a conflicting piece not covered by the clock
+    std::vector<int> last(n_ * n_, -1);  // per robot, the clock of its last piece visited
+    std::vector<std::size_t> latest;     // robots with a conflicting piece not covered by the clock
     auto absorb = [&](std::size_t q)
     {
         if (keepClocks && w.visited[q])
+        {
+            const Stored* stored = clocks.data() + q * n_;
             for (std::size_t k = 0; k < n_; ++k)
-                clock[k] = std::max(clock[k], w.clocks[q * n_ + k]);
+                clock[k] = std::max(clock[k], static_cast<int>(stored[k]) - 1);
+        }
         int& own = clock[pieces[q].robot];
         own = std::max(own, static_cast<int>(w.local[q]));
     };
@@ -948,9 +998,10 @@ bool TemporalPlanGraph::Builder::linkSequential()
             return false;
         const std::size_t b = w.order[step];
         const Piece& piece = pieces[b];
-        std::fill(clock.begin(), clock.end(), -1);
+        int* const robotLast = last.data() + piece.robot * n_;
+        std::copy(robotLast, robotLast + n_, clock.begin());
         if (w.local[b] > 0)
-            absorb(byRobot_[piece.robot][w.local[b] - 1]);
+            clock[piece.robot] = static_cast<int>(w.local[b]) - 1;
         for (std::size_t k = w.afterStart[b]; k < w.afterStart[b + 1]; ++k)  // the simultaneous pairs'
             absorb(w.after[k]);
         if (!findLatestConflicts(b, clock, found, latest))
@@ -970,7 +1021,9 @@ bool TemporalPlanGraph::Builder::linkSequential()
         }
         latest.clear();
         if (keepClocks)
-            std::copy(clock.begin(), clock.end(), w.clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
+            std::transform(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_),
+                           [](int entry) { return static_cast<Stored>(entry + 1); });
+        std::copy(clock.begin(), clock.end(), robotLast);
         w.visited[b] = 1;
     }
     return true;
@@ -1037,10 +1090,12 @@ TemporalPlanGraph TemporalPlanGraph::Builder::finish()
     Workspace& w = ws_;
     const std::size_t count = w.pieces.size();
     TemporalPlanGraph out;
-    out.pieces_.assign(w.pieces.begin(), w.pieces.end());
     // Per piece: its simultaneous pairs' precedences, then those linkSequential found (the last round's
     // buffers hold the latter grouped by piece).
     group(w.sequential, w.previousAfterStart, w.previousAfter);
+    // Handed over, not copied: the pieces are the build's largest array (the allocator keeps a freed block
+    // for the thread's next request of its size).
+    out.pieces_.swap(w.pieces);
     out.afterStart_.resize(count + 1);
     out.afterStart_[0] = 0;
     out.after_.reserve(w.after.size() + w.previousAfter.size());
@@ -1169,6 +1224,7 @@ Plan TemporalPlanGraph::schedule() const
     {
         RobotPlan& r = out.robots[i];
         r.name = source_.robots[i].name;
+        r.waypoints.reserve(1 + 2 * byRobot_[i].size());  // a wait and a move per piece at most
         r.waypoints.push_back({0.0, source_.robots[i].waypoints.front().pose});
         std::size_t last = count;
         for (std::size_t p : byRobot_[i])
