@@ -272,6 +272,11 @@ TEST_F(DRRRTTest, ParametersAreDeclared)
 
 TEST_F(DRRRTTest, ContinuesClearsAndReportsTheTree)
 {
+    // A fixed seed, and 100 iterations a call: with 200 on a random seed, the first call solved maze_2d for 2
+    // seeds of 1..2000 (1119, 1523), failing the EXPECT_NE; with 100, none of the 2000 did.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // re-seeding after RNG use logs an error
+    ompl::RNG::setSeed(7);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto problem = ProblemFactory::fromFile(scenarioPath("maze_2d"));
     auto planner = PlannerFactory::instance().create("DRRRT", *problem);
     problem->setup()->setPlanner(planner);
@@ -279,7 +284,7 @@ TEST_F(DRRRTTest, ContinuesClearsAndReportsTheTree)
     auto dr = drrrtOf(planner);
 
     int checks = 0;
-    const ob::PlannerTerminationCondition fewIterations([&] { return ++checks > 200; });
+    const ob::PlannerTerminationCondition fewIterations([&] { return ++checks > 100; });
     EXPECT_NE(problem->setup()->solve(fewIterations), ob::PlannerStatus::EXACT_SOLUTION);
     const unsigned long firstIterations = dr->iterations();
     ob::PlannerData first(problem->spaceInformation());
