@@ -13,7 +13,10 @@
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
+#include "ompl_cdr/planners/MAPFC.h"
+#include "ompl_cdr/planners/RobotRoadmap.h"
 #include "ompl_cdr/planners/SkeletonRoadmap.h"
+#include "ompl_cdr/planners/SparseRoadmap.h"
 
 #include "FoundationTestUtil.h"
 
@@ -110,4 +113,54 @@ TEST(TimeLimits, CdrRrtStopsCheckingTheRoadmapAgainstTheValidityChecker)
         planner->solve(ompl::base::PlannerTerminationCondition([&] { return counting->calls >= 5; }));
     EXPECT_NE(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
     EXPECT_LT(counting->calls.load(), 5u + 64u + 8u);
+}
+
+TEST(TimeLimits, MapfcStopsItsRoadmapWithoutCopyingIt)
+{
+    // Stopped while SPARStwo grows (its 50th check), MAPFC's roadmap stage returns without turning the
+    // spanner into the MAPF graph and connecting every robot's start and goal to it (0.2 s past --time on
+    // warehouse_4m with 256 robots): the graph stays empty.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    const auto problem = ProblemFactory::fromFile(test::shippedScenario("warehouse_4m"), 16);
+    auto planner = std::dynamic_pointer_cast<MAPFC>(PlannerFactory::instance().create("MAPFC", *problem));
+    ASSERT_TRUE(planner);
+    problem->setup()->setPlanner(planner);
+    problem->setup()->setup();
+    int checks = 0;
+    const auto status =
+        planner->solve(ompl::base::PlannerTerminationCondition([&] { return ++checks > 50; }));
+    EXPECT_EQ(status, ompl::base::PlannerStatus::TIMEOUT);
+    ASSERT_TRUE(planner->roadmap());
+    EXPECT_EQ(planner->roadmap()->graph()->numVertices(), 0u);
+    EXPECT_NE(planner->roadmap()->failure().find("stopped by the termination condition"), std::string::npos)
+        << planner->roadmap()->failure();
+}
+
+TEST(TimeLimits, RobotRoadmapBuildStoppedBeforeConnectingCopiesNothing)
+{
+    // CBS-MP, DecoupledPRM and MRdRRT drop a roadmap whose build() was stopped before its start and goal
+    // connect; copying the PRM into it first took 0.2 s past --time on a MovingAI warehouse (26 000
+    // milestones). A wall between start and goal: stopped at once, the PRM holds the two unconnected
+    // terminals, and the roadmap stays empty.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    Scenario s = test::room2(6, 4);
+    s.workspace.boxes.push_back(test::aabb({0, 1.8, 0}, {5, 2.2, 0}));
+    s.robots.push_back(test::robot("r", test::disc(0.15), test::pose2(0.5, 1.0), test::pose2(0.5, 3.0)));
+    const auto problem = ProblemFactory::create(s);
+    const auto& si = problem->spaceInformation();
+    const ompl::base::State* start = problem->setup()->getProblemDefinition()->getStartState(0);
+    ompl::base::State* goal = si->allocState();
+    problem->goal()->sampleGoal(goal);
+    RobotRoadmap roadmap(*problem, 0);
+    const auto* startOf = start->as<ompl::base::CompoundState>()->components[0];
+    const auto* goalOf = goal->as<ompl::base::CompoundState>()->components[0];
+    EXPECT_FALSE(
+        roadmap.build(startOf, goalOf, 10, ompl::base::PlannerTerminationCondition([] { return true; })));
+    EXPECT_EQ(roadmap.size(), 0u);
+    // unstopped, the same build connects them and copies the PRM
+    RobotRoadmap unstopped(*problem, 0);
+    EXPECT_TRUE(
+        unstopped.build(startOf, goalOf, 10, ompl::base::PlannerTerminationCondition([] { return false; })));
+    EXPECT_GE(unstopped.size(), 10u);
+    si->freeState(goal);
 }

@@ -110,7 +110,7 @@ bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned
     begin(start, goal);
     growUntil([&] { return prm_->milestoneCount() >= minVertices && prm_->connected(prmStart_, prmGoal_); },
               ptc, nullptr);
-    return sync();
+    return finishBuild();
 }
 
 bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned int minVertices,
@@ -120,6 +120,16 @@ bool RobotRoadmap::build(const ob::State* start, const ob::State* goal, unsigned
     guide.added(start, true, true);
     growUntil([&] { return prm_->milestoneCount() >= minVertices && prm_->connected(prmStart_, prmGoal_); },
               ptc, &guide);
+    return finishBuild();
+}
+
+bool RobotRoadmap::finishBuild()
+{
+    // Stopped before start and goal connect: every caller drops the roadmap, and copying the PRM's
+    // (26 000 milestones on a MovingAI warehouse) and its times to goal took 0.2 s past the limit. A later
+    // grow() copies what was skipped.
+    if (!prm_->connected(prmStart_, prmGoal_))
+        return false;
     return sync();
 }
 

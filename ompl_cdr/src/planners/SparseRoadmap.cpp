@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <string>
 
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -158,6 +159,15 @@ bool SparseRoadmap::build(const ob::State* start, const ob::State* goal, const O
 
     clearGraph();
     const auto& spanner = spanner_->getRoadmap();
+    if (ptc)
+    {
+        // Copying a spanner of tens of thousands of vertices and connecting hundreds of terminals to it took
+        // 0.2 s past the limit (warehouse_4m, 256 robots), for a graph the caller cannot use any more.
+        spannerVertices_ = 0;
+        failure_ = "stopped by the termination condition at " + std::to_string(boost::num_vertices(spanner)) +
+                   " SPARStwo vertices, before the robots' starts and goals were added";
+        return false;
+    }
     const auto stateOf = boost::get(og::SPARStwo::vertex_state_t(), spanner);
     std::vector<mapf::VertexId> index(boost::num_vertices(spanner), mapf::kNoVertex);
     for (auto [v, end] = boost::vertices(spanner); v != end; ++v)

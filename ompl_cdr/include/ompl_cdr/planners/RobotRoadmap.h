@@ -54,7 +54,9 @@ public:
 
     /// \brief Adds \a start and \a goal (robot substates) as vertices and grows a PRM until they are
     /// connected and the roadmap has at least \a minVertices vertices, or \a ptc. Deterministic for a given
-    /// OMPL seed (no time-sliced roadmap construction). Returns true if start and goal are connected.
+    /// OMPL seed (no time-sliced roadmap construction). Returns true if start and goal are connected;
+    /// stopped by \a ptc before that, it returns false without copying the PRM's vertices into this
+    /// roadmap (size() does not grow; a later grow() copies them).
     bool build(const ompl::base::State* start, const ompl::base::State* goal, unsigned int minVertices,
                const ompl::base::PlannerTerminationCondition& ptc);
     /// \brief As build(), but every sample comes from \a guide (which must outlive the roadmap's growth).
@@ -112,6 +114,8 @@ private:
     /// Copies the PRM's new vertices and edges and recomputes the times to goal; true if start and goal
     /// are connected.
     bool sync();
+    /// build()'s end: sync() if start and goal are connected, otherwise false at once.
+    bool finishBuild();
     void computeTimesToGoal();
 
     const MultiRobotProblem& problem_;

@@ -54,6 +54,7 @@ public:
     /// \brief Grows the spanner until SPARStwo's failure limit (again, on a later call) or \a ptc, then
     /// (re)builds the graph with the robots' starts and goals of the composite states \a start and \a goal.
     /// True when every robot's start and goal are connected by the graph; otherwise failure() says why.
+    /// Stopped by \a ptc, it returns false with an empty graph (the spanner is kept for a later call).
     bool build(const ompl::base::State* start, const ompl::base::State* goal, const Options& options,
                const ompl::base::PlannerTerminationCondition& ptc);
 
