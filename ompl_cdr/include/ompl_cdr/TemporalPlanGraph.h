@@ -86,7 +86,7 @@ private:
         bool yawOnly{false};
     };
 
-    Plan source_;
+    Plan source_;  ///< the plan built from: its robots' names and their first and last waypoints
     Buffer<Piece> pieces_;
     /// The pieces of other robots that must end before piece p starts: after_[afterStart_[p]] up to
     /// after_[afterStart_[p + 1]] (one array for all, not a vector per piece).

@@ -1121,7 +1121,19 @@ TemporalPlanGraph TemporalPlanGraph::Builder::finish()
     for (std::size_t q : out.after_)
         out.pieces_[q].released = true;
     out.byRobot_ = std::move(byRobot_);
-    out.source_ = plan_;
+    // What schedule() reads of the plan: names and each robot's first and last pose.
+    out.source_.scenario = plan_.scenario;
+    out.source_.dimension = plan_.dimension;
+    out.source_.makespan = plan_.makespan;
+    out.source_.robots.resize(n_);
+    for (std::size_t i = 0; i < n_; ++i)
+    {
+        const RobotPlan& from = plan_.robots[i];
+        RobotPlan& to = out.source_.robots[i];
+        to.name = from.name;
+        if (!from.waypoints.empty())
+            to.waypoints = {from.waypoints.front(), from.waypoints.back()};
+    }
     return out;
 }
 
