@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <stdexcept>
 #include <tuple>
 
 #include "ompl_cdr/Angles.h"
@@ -227,13 +228,14 @@ public:
 
 private:
     /// A piece as the cell lists hold it: what the searches compare, next to each other in memory.
+    /// 64 bytes: the sweeps and searches read entries of a cell one after the other.
     struct Entry
     {
         double t0, t1;
-        std::size_t robot, local, piece;
         Vec3 middle;  ///< of the piece's straight move
         double half;  ///< half its length
-        bool fresh;   ///< cut anew this round: its simultaneous pairs are searched
+        std::uint32_t robot, local, piece;
+        bool fresh;  ///< cut anew this round: its simultaneous pairs are searched
     };
     /// The pieces of one robot in a cell: [begin, end) of Workspace::byRobot, with what the sequential
     /// search looks at first.
@@ -633,6 +635,8 @@ void TemporalPlanGraph::Builder::buildGrid()
     Workspace& w = ws_;
     const auto& pieces = w.pieces;
     const std::size_t count = pieces.size();
+    if (count > std::numeric_limits<std::uint32_t>::max())
+        throw std::length_error("TemporalPlanGraph: more than 2^32 pieces");
     // Cells numbered in the order their first piece comes.
     // The last round's cells, for the pair test counts of cells whose pieces stay (same cell size).
     const bool sameGrid = gridCell_ == cell_;
@@ -670,11 +674,11 @@ void TemporalPlanGraph::Builder::buildGrid()
         const std::size_t c = w.cellOf[p];
         w.byRobot[w.counts[c]++] = {piece.t0,
                                     piece.t1,
-                                    piece.robot,
-                                    w.local[p],
-                                    p,
                                     0.5 * (piece.from.position + piece.to.position),
                                     0.5 * (piece.to.position - piece.from.position).norm(),
+                                    static_cast<std::uint32_t>(piece.robot),
+                                    static_cast<std::uint32_t>(w.local[p]),
+                                    static_cast<std::uint32_t>(p),
                                     !options_.reuseRounds || w.oldIndex[p] == kNone};
         w.cells[c].maxSpan = std::max(w.cells[c].maxSpan, piece.t1 - piece.t0);
         w.cells[c].fresh += !options_.reuseRounds || w.oldIndex[p] == kNone ? 1 : 0;
@@ -1040,11 +1044,11 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const std::v
     const double limit = piece.t0 + kTimeSlack;
     const Entry self{piece.t0,
                      piece.t1,
-                     piece.robot,
-                     w.local[b],
-                     b,
                      0.5 * (piece.from.position + piece.to.position),
                      0.5 * (piece.to.position - piece.from.position).norm(),
+                     static_cast<std::uint32_t>(piece.robot),
+                     static_cast<std::uint32_t>(w.local[b]),
+                     static_cast<std::uint32_t>(b),
                      true};
     // One test per run, whether or not it is looked at, and one per piece compared, counted when the
     // search is done.
