@@ -67,15 +67,18 @@ public:
     Plan shorten(const Plan& plan, ompl::RNG& rng) const;
 
 private:
+    /// One shorten()'s buffers and the robots' extents in its working plan.
+    struct Scratch;
+
     bool stopped() const { return options_.stop && options_.stop(); }
     /// Tries one random shortcut on robot \a robot of \a plan; true (and \a plan changed) if it was kept.
-    bool tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng) const;
+    bool tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng, Scratch& scratch) const;
     /// True if robot \a robot moving along \a candidate in [t0, t1] touches no obstacle and no other robot
     /// of \a plan.
-    bool windowFree(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0,
-                    double t1) const;
+    bool windowFree(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0, double t1,
+                    Scratch& scratch) const;
     bool windowFreeExact(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0,
-                         double t1) const;
+                         double t1, Scratch& scratch) const;
     bool windowFreeComposite(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0,
                              double t1) const;
 

@@ -1,6 +1,7 @@
 #include "ompl_cdr/PlanShortener.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "ompl_cdr/ProblemFactory.h"
@@ -57,13 +58,37 @@ Eigen::AlignedBox3d sweptBox(const RobotPlan& r, double t0, double t1)
     return box;
 }
 
-std::vector<double> sortedUnique(std::vector<double> times)
+void sortUnique(std::vector<double>& times)
 {
     std::sort(times.begin(), times.end());
     times.erase(std::unique(times.begin(), times.end()), times.end());
-    return times;
+}
+
+/// A box around every position of \a r (every sweptBox of it): its waypoints' box, widened by far more
+/// than the round-off of positionAt's interpolation. Everything for a robot without waypoints.
+Eigen::AlignedBox3d extentOf(const RobotPlan& r)
+{
+    if (r.waypoints.empty())
+        return Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity()),
+                                   Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()));
+    Eigen::AlignedBox3d box(r.waypoints.front().pose.position);
+    for (const Waypoint& p : r.waypoints)
+        box.extend(p.pose.position);
+    const double pad =
+        1e-9 * (1.0 + std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff()));
+    box.min().array() -= pad;
+    box.max().array() += pad;
+    return box;
 }
 }  // namespace
+
+struct PlanShortener::Scratch
+{
+    /// Per robot of the working plan (exact checks only): extentOf() its trajectory.
+    std::vector<Eigen::AlignedBox3d> extents;
+    std::vector<double> own, inner, times;
+    RobotPlan candidate;
+};
 
 PlanShortener::PlanShortener(Retimer retimer, ob::SpaceInformationPtr si, CollisionCheckerPtr checker,
                              Options options)
@@ -122,6 +147,7 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
     double bestSoc = best.sumOfCosts();
     Plan work = plan;
     std::vector<std::size_t> order(plan.robots.size());
+    Scratch scratch;
     unsigned int fruitless = 0;
     std::uint64_t spent = 0;                                 // pair tests of the rounds' graphs so far
     std::uint64_t lastGraph = options_.inputGraphPairTests;  // pair tests of the last graph (0: not known)
@@ -137,10 +163,16 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
         std::stable_sort(order.begin(), order.end(),
                          [&work](std::size_t a, std::size_t b)
                          { return work.arrivalTime(a) > work.arrivalTime(b); });
+        if (checker_)
+        {
+            scratch.extents.resize(work.robots.size());
+            for (std::size_t i = 0; i < work.robots.size(); ++i)
+                scratch.extents[i] = extentOf(work.robots[i]);
+        }
         bool changed = false;
         for (std::size_t i : order)
             for (unsigned int k = 0; k < options_.triesPerRobot && !stopped(); ++k)
-                changed = tryShortcut(work, i, rng) || changed;
+                changed = tryShortcut(work, i, rng, scratch) || changed;
         if (!changed)
         {
             ++fruitless;
@@ -168,7 +200,7 @@ Plan PlanShortener::shorten(const Plan& plan, ompl::RNG& rng) const
     return best;
 }
 
-bool PlanShortener::tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng) const
+bool PlanShortener::tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng, Scratch& scratch) const
 {
     const std::vector<Waypoint>& w = plan.robots[robot].waypoints;
     if (w.size() < 3)
@@ -184,56 +216,72 @@ bool PlanShortener::tryShortcut(Plan& plan, std::size_t robot, ompl::RNG& rng) c
     if (direct > along - kMinGain || direct > t1 - t0)
         return false;
     // Two timings that leave every other robot's unchanged: go at once and wait at b, or wait and go.
+    // The candidate is built in the scratch's buffers; a kept one swaps places with the robot's old plan.
+    RobotPlan& candidate = scratch.candidate;
     for (const bool early : {true, false})
     {
-        RobotPlan candidate;
         candidate.name = plan.robots[robot].name;
         candidate.waypoints.assign(w.begin(), w.begin() + a + 1);
         if (t1 - t0 - direct > 1e-9)
             candidate.waypoints.push_back(early ? Waypoint{t0 + direct, w[b].pose}
                                                 : Waypoint{t1 - direct, w[a].pose});
         candidate.waypoints.insert(candidate.waypoints.end(), w.begin() + b, w.end());
-        if (!windowFree(plan, robot, candidate, t0, t1))
+        if (!windowFree(plan, robot, candidate, t0, t1, scratch))
             continue;
-        plan.robots[robot] = std::move(candidate);
+        std::swap(plan.robots[robot], candidate);
         for (RobotPlan& r : plan.robots)
             r.precedences.clear();  // they belonged to the old timing; the next retiming makes new ones
+        if (checker_)
+            scratch.extents[robot] = extentOf(plan.robots[robot]);
         return true;
     }
     return false;
 }
 
 bool PlanShortener::windowFree(const Plan& plan, std::size_t robot, const RobotPlan& candidate, double t0,
-                               double t1) const
+                               double t1, Scratch& scratch) const
 {
-    return checker_ ? windowFreeExact(plan, robot, candidate, t0, t1)
+    return checker_ ? windowFreeExact(plan, robot, candidate, t0, t1, scratch)
                     : windowFreeComposite(plan, robot, candidate, t0, t1);
 }
 
 bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const RobotPlan& candidate,
-                                    double t0, double t1) const
+                                    double t0, double t1, Scratch& scratch) const
 {
-    std::vector<double> own{t0, t1};
+    std::vector<double>& own = scratch.own;
+    own.assign({t0, t1});
     appendInnerTimes(candidate, t0, t1, own);
-    own = sortedUnique(own);
-    for (std::size_t k = 0; k + 1 < own.size(); ++k)
-        if (!checker_->sweptFree(robot, positionAt(candidate, own[k]), positionAt(candidate, own[k + 1])))
-            return false;
+    sortUnique(own);
     const Eigen::AlignedBox3d mine = sweptBox(candidate, t0, t1);
+    // The other robots before the obstacles: a pair test is far cheaper than an obstacle sweep, and more
+    // candidates meet a robot than a wall (warehouse_1m N = 100). Both must pass, so the order changes no
+    // answer.
+    std::vector<double>& inner = scratch.inner;
+    std::vector<double>& times = scratch.times;
     for (std::size_t j = 0; j < plan.robots.size(); ++j)
     {
         if (j == robot)
             continue;
         const RobotPlan& other = plan.robots[j];
         const double reach = checker_->boundingRadius(robot) + checker_->boundingRadius(j);
+        // Most robots are nowhere near the window: the box of their whole trajectory, which holds the
+        // window's, says so without searching their waypoints.
+        Eigen::AlignedBox3d near = scratch.extents[j];
+        near.min().array() -= reach;
+        near.max().array() += reach;
+        if (!near.intersects(mine))
+            continue;
         Eigen::AlignedBox3d theirs = sweptBox(other, t0, t1);
         theirs.min().array() -= reach;
         theirs.max().array() += reach;
         if (!theirs.intersects(mine))
             continue;
-        std::vector<double> times = own;
-        appendInnerTimes(other, t0, t1, times);
-        times = sortedUnique(std::move(times));
+        // Both time lists are sorted: merged, they are the sorted union.
+        inner.clear();
+        appendInnerTimes(other, t0, t1, inner);
+        times.resize(own.size() + inner.size());
+        std::merge(own.begin(), own.end(), inner.begin(), inner.end(), times.begin());
+        times.erase(std::unique(times.begin(), times.end()), times.end());
         // Between consecutive event times both move linearly: the closest approach is exact.
         for (std::size_t k = 0; k + 1 < times.size(); ++k)
             if (!checker_->sweptPairFree(robot, positionAt(candidate, times[k]),
@@ -241,6 +289,9 @@ bool PlanShortener::windowFreeExact(const Plan& plan, std::size_t robot, const R
                                          positionAt(other, times[k + 1])))
                 return false;
     }
+    for (std::size_t k = 0; k + 1 < own.size(); ++k)
+        if (!checker_->sweptFree(robot, positionAt(candidate, own[k]), positionAt(candidate, own[k + 1])))
+            return false;
     return true;
 }
 
@@ -253,7 +304,7 @@ bool PlanShortener::windowFreeComposite(const Plan& plan, std::size_t robot, con
     appendInnerTimes(candidate, t0, t1, times);
     for (const RobotPlan& r : plan.robots)
         appendInnerTimes(r, t0, t1, times);
-    times = sortedUnique(std::move(times));
+    sortUnique(times);
     ob::State* previous = si_->allocState();
     ob::State* next = si_->allocState();
     auto fill = [&](ob::State* state, double t)
