@@ -1228,6 +1228,13 @@ Plan TemporalPlanGraph::schedule() const
             pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ()));
         return pose;
     };
+    // Whether piece p only moves its robot's last waypoint on: it continues at once the move of the robot's
+    // previous piece \a last, and no precedence starts or ends between them.
+    auto merges = [&](std::size_t last, std::size_t p)
+    {
+        return last < count && !pieces_[last].released && afterStart_[p] == afterStart_[p + 1] &&
+               pieces_[last].interval == pieces_[p].interval && start[p] <= end[last];
+    };
     Plan out;
     out.scenario = source_.scenario;
     out.dimension = source_.dimension;
@@ -1240,16 +1247,25 @@ Plan TemporalPlanGraph::schedule() const
     {
         RobotPlan& r = out.robots[i];
         r.name = source_.robots[i].name;
-        r.waypoints.reserve(1 + 2 * byRobot_[i].size());  // a wait and a move per piece at most
-        r.waypoints.push_back({0.0, source_.robots[i].waypoints.front().pose});
+        // The exact count first: two per piece at most reserves dozens of times what merged moves need
+        // (warehouse_1m N = 100), a page touched anew per robot and round of PlanShortener.
+        std::size_t waypoints = 1;
+        double backTime = 0.0;  // the last waypoint's time: every piece ends there
         std::size_t last = count;
         for (std::size_t p : byRobot_[i])
         {
+            if (!merges(last, p))
+                waypoints += start[p] > backTime ? 2 : 1;
+            backTime = end[p];
+            last = p;
+        }
+        r.waypoints.reserve(waypoints);
+        r.waypoints.push_back({0.0, source_.robots[i].waypoints.front().pose});
+        last = count;
+        for (std::size_t p : byRobot_[i])
+        {
             const Piece& piece = pieces_[p];
-            const bool merge = last < count && !pieces_[last].released &&
-                               afterStart_[p] == afterStart_[p + 1] &&
-                               pieces_[last].interval == piece.interval && start[p] <= end[last];
-            if (merge)
+            if (merges(last, p))
             {
                 r.waypoints.back() = {end[p], endPose(piece)};
                 departs[p] = departs[last];
@@ -1264,6 +1280,8 @@ Plan TemporalPlanGraph::schedule() const
             arrives[p] = r.waypoints.size() - 1;
             last = p;
         }
+        if (r.waypoints.size() != waypoints)
+            throw std::logic_error("TemporalPlanGraph: the waypoint count differs from the one reserved");
         // A robot whose plan ends at a pose it only turned to (free for round robots) keeps that pose.
         const Pose& final = source_.robots[i].waypoints.back().pose;
         if ((final.position - r.waypoints.back().pose.position).norm() <= 1e-12)
