@@ -1151,20 +1151,19 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
 Plan TemporalPlanGraph::schedule() const
 {
     // Earliest start of every piece (Kahn's order over own-robot order and the precedence edges). The
-    // per-piece arrays are the thread's from call to call (as a build's Workspace).
+    // per-piece arrays are the thread's from call to call (as a build's Workspace); a thread's first call
+    // touches them for the first time, so there are no more of them than the order needs.
     const std::size_t count = pieces_.size();
     struct Scratch
     {
-        Buffer<std::size_t> ownPrev, indegree, successorStart, successors, next, ready, departs, arrives;
+        Buffer<std::size_t> indegree, successorStart, successors, ready, departs, arrives;
         Buffer<double> start, end;
         bool busy{false};
-        std::size_t pieceCapacity() const { return ownPrev.capacity(); }
+        std::size_t pieceCapacity() const { return indegree.capacity(); }
     };
     const ThreadKept<Scratch> scratch;
     Scratch* s = &scratch.get();
-    auto& ownPrev = s->ownPrev;
     auto& indegree = s->indegree;
-    ownPrev.assign(count, count);
     indegree.assign(count, 0);
     // Successors per piece, one array: its own next piece first, then the pieces waiting for it.
     auto& successorStart = s->successorStart;
@@ -1175,14 +1174,13 @@ Plan TemporalPlanGraph::schedule() const
     for (std::size_t q : after_)
         ++successorStart[q + 1];
     std::partial_sum(successorStart.begin(), successorStart.end(), successorStart.begin());
-    auto& next = s->next;
+    auto& next = s->departs;  // each piece's next free successor slot; departs is written later
     next.assign(successorStart.begin(), successorStart.end() - 1);
     auto& successors = s->successors;
     successors.resize(successorStart[count]);
     for (const auto& chain : byRobot_)
         for (std::size_t k = 1; k < chain.size(); ++k)
         {
-            ownPrev[chain[k]] = chain[k - 1];
             successors[next[chain[k - 1]]++] = chain[k];
             ++indegree[chain[k]];
         }
@@ -1194,8 +1192,8 @@ Plan TemporalPlanGraph::schedule() const
         }
     auto& start = s->start;
     auto& end = s->end;
-    start.assign(count, 0.0);
-    end.assign(count, 0.0);
+    start.assign(count, 0.0);  // until a piece is ready: the latest end among its predecessors done
+    end.resize(count);
     auto& ready = s->ready;
     ready.clear();
     for (std::size_t p = 0; p < count; ++p)
@@ -1207,14 +1205,13 @@ Plan TemporalPlanGraph::schedule() const
         const std::size_t p = ready.back();
         ready.pop_back();
         ++done;
-        double t = ownPrev[p] < count ? end[ownPrev[p]] : 0.0;
-        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
-            t = std::max(t, end[after_[k]]);
-        start[p] = t;
-        end[p] = t + pieces_[p].duration;
+        end[p] = start[p] + pieces_[p].duration;
         for (std::size_t k = successorStart[p]; k < successorStart[p + 1]; ++k)
+        {
+            start[successors[k]] = std::max(start[successors[k]], end[p]);
             if (--indegree[successors[k]] == 0)
                 ready.push_back(successors[k]);
+        }
     }
     if (done != count)
         throw std::logic_error("TemporalPlanGraph: the precedence edges form a cycle");
