@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -185,6 +186,25 @@ TEST(Retime, CdrrrtRetimesInsideSolve)
         EXPECT_LE(again->makespan, plan.makespan + 1e-9);
         EXPECT_TRUE(problem->validator().isValid(*again));
     }
+}
+
+TEST(Retime, APlanWhosePairOrdersFormACycleGetsNoGraph)
+{
+    // Each simultaneous pair is ordered on its own (one stands while the other moves); on this valid plan
+    // two such orders and a robot's own order closed a cycle and schedule() threw std::logic_error. No
+    // graph (retime() gives nothing, the caller keeps its plan) instead.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem = ProblemFactory::fromFile(scenarioFile("warehouse_2m"), 6);
+    const Plan plan =
+        readPlan(std::string(OMPL_CDR_SOURCE_DIR) + "/test/data/retime/warehouse_2m_6_precedence_cycle.yaml");
+    ASSERT_TRUE(problem->validator().isValid(plan));
+    const Retimer retimer = Retimer::forProblem(*problem);
+    std::optional<TemporalPlanGraph> graph;
+    ASSERT_NO_THROW(graph = TemporalPlanGraph::build(plan, retimer.radii(), retimer.metric()));
+    EXPECT_FALSE(graph);
+    std::optional<Plan> retimed;
+    EXPECT_NO_THROW(retimed = retimer.retime(plan));
+    EXPECT_FALSE(retimed);
 }
 
 TEST(Retime, CdrrrtKeepsItsPathWhenTheReturnedOneIsChanged)

@@ -53,7 +53,8 @@ public:
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
-    /// Nothing if some simultaneous pair stays unorderable after all refinements.
+    /// Nothing if some simultaneous pair stays unorderable after all refinements, or if the pairs' orders
+    /// and the robots' own orders form a cycle.
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
                                                   const MakespanMetric& metric, const Options& options);
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
@@ -71,6 +72,8 @@ public:
 
 private:
     class Builder;
+    /// True when the precedence edges and each robot's own order admit a schedule (no cycle).
+    bool acyclic() const;
     template <class T>
     using Buffer = std::vector<T, HugePageAllocator<T>>;
     struct Piece

@@ -8,6 +8,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include "ompl_cdr/Angles.h"
 
@@ -471,7 +472,13 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
             continue;
         if (!linkSequential())
             return std::nullopt;
-        return finish();
+        TemporalPlanGraph graph = finish();
+        // orderPair() orders each simultaneous pair on its own (who stands while the other moves): two such
+        // orders with one robot's own order can close a cycle, which no schedule satisfies (a valid
+        // 6-robot plan on warehouse_2m, from a CDR-RRT shortcut, made schedule() throw).
+        if (!graph.acyclic())
+            return std::nullopt;
+        return std::optional<TemporalPlanGraph>(std::move(graph));
     }
     return std::nullopt;
 }
@@ -1146,6 +1153,48 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                                                           const Options& options)
 {
     return Builder::run(plan, radii, metric, options);
+}
+
+bool TemporalPlanGraph::acyclic() const
+{
+    // Kahn's order over each robot's own order and the precedence edges (as schedule(), without times).
+    const std::size_t count = pieces_.size();
+    std::vector<std::size_t> indegree(count, 0), successorStart(count + 1, 0);
+    for (const auto& chain : byRobot_)
+        for (std::size_t k = 1; k < chain.size(); ++k)
+            ++successorStart[chain[k - 1] + 1];
+    for (std::size_t q : after_)
+        ++successorStart[q + 1];
+    std::partial_sum(successorStart.begin(), successorStart.end(), successorStart.begin());
+    std::vector<std::size_t> next(successorStart.begin(), successorStart.end() - 1);
+    std::vector<std::size_t> successors(successorStart[count]);
+    for (const auto& chain : byRobot_)
+        for (std::size_t k = 1; k < chain.size(); ++k)
+        {
+            successors[next[chain[k - 1]]++] = chain[k];
+            ++indegree[chain[k]];
+        }
+    for (std::size_t p = 0; p < count; ++p)
+        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
+        {
+            successors[next[after_[k]]++] = p;
+            ++indegree[p];
+        }
+    std::vector<std::size_t> ready;
+    for (std::size_t p = 0; p < count; ++p)
+        if (indegree[p] == 0)
+            ready.push_back(p);
+    std::size_t done = 0;
+    while (!ready.empty())
+    {
+        const std::size_t p = ready.back();
+        ready.pop_back();
+        ++done;
+        for (std::size_t k = successorStart[p]; k < successorStart[p + 1]; ++k)
+            if (--indegree[successors[k]] == 0)
+                ready.push_back(successors[k]);
+    }
+    return done == count;
 }
 
 Plan TemporalPlanGraph::schedule() const
