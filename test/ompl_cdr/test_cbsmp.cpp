@@ -5,6 +5,7 @@
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 #include <cmath>
 #include <filesystem>
 
@@ -117,6 +118,9 @@ TEST(CBSMP, DrPrmRoadmapsGrowKeepingTheirVertices)
 {
     if (!std::filesystem::exists(test::shippedScenario("inlet")))
         GTEST_SKIP() << test::shippedScenario("inlet") << " not found";
+    // A fixed seed: the size check at the end compares the two robots' roadmaps, whose sizes the seed sets.
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // re-seeding after RNG use logs an error
+    ompl::RNG::setSeed(7);
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     auto p = ProblemFactory::fromFile(test::shippedScenario("inlet"), 2);
     auto planner = std::dynamic_pointer_cast<CBSMP>(PlannerFactory::instance().create("CBSMP", *p));

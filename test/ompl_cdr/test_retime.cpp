@@ -173,6 +173,9 @@ TEST(Retime, CdrrrtRetimesInsideSolve)
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     auto problem = ProblemFactory::fromFile(scenarioFile("warehouse_2m"), 6);
     auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
+    // A fixed seed: on a random one this test once hit a precedence cycle in the temporal plan graph (global
+    // OMPL seed 111321), now APlanWhosePairOrdersFormACycleGetsNoGraph.
+    std::dynamic_pointer_cast<CDRRRT>(planner)->setSeed(1);
     std::string value;
     ASSERT_TRUE(planner->params().getParam("retime", value));
     EXPECT_EQ(value, "1");
