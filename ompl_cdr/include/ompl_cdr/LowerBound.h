@@ -19,14 +19,19 @@ namespace ompl_cdr
 ///
 /// Team: a straight corridor too narrow for two robots to pass, which every path of some robots must cross
 /// from end to end, is crossed in one direction at a time; the least makespan of that schedule (release:
-/// reaching the entry, tail: from the exit to the goal) bounds the makespan too. docs/foundation.md gives
-/// the argument and its assumptions.
+/// reaching the entry, tail: from the exit to the goal) bounds the makespan too. A robot that must cross
+/// several such corridors one after the other (a chain of runs joined by rooms or turns, where it may pass
+/// others) reaches each no sooner than it can cross the ones before it and go from each to the next.
+/// docs/foundation.md gives the argument and its assumptions.
 struct LowerBound
 {
     struct Options
     {
         double timeLimit{2.0};       ///< seconds for the whole computation; then straight lines
         double arcStep{M_PI / 8.0};  ///< rad of arc per inscribed chord at a grown corner
+        /// Corridors a robot crosses one after the other: each release (tail) includes the crossings and the
+        /// ways between the ones before (after) it; false: every corridor on its own
+        bool chainCorridors{true};
     };
 
     std::vector<double> robotSeconds;  ///< per robot, in the scenario's order

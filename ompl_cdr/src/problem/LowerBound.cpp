@@ -44,6 +44,14 @@ struct CorridorView
     bool cut{false};                    ///< no component touches both ends
 };
 
+/// Where the end faces of the other corridors lie as seen from one corridor Q (per radius): per (P, end of P)
+/// kOutside if every cell meeting P's centre region's end face is outside Q's, with kLow / kHigh if one of
+/// them is in a component of U without Q that meets Q's low / high end face.
+constexpr unsigned char kOutside = 1, kLow = 2, kHigh = 4;
+using FaceSides = std::vector<unsigned char>;  // index (q * corridors + p) * 2 + (high end of p)
+
+using Crossers = std::vector<std::optional<detail::CrossingJob>>;  // per robot
+
 class BoundComputation
 {
 public:
@@ -59,10 +67,16 @@ private:
     /// The path-length field from a robot's start (or goal region), made on first use.
     const std::optional<Field>& field(std::size_t robot, bool fromGoal);
     double pathLength(std::size_t robot, std::string& method);
+    std::optional<CellBox> centreRegion(const detail::Corridor& corridor, double radius) const;
     std::optional<CorridorView> view(const detail::Corridor& corridor, double radius);
     std::optional<detail::CrossingJob> crossingJob(std::size_t robot, const detail::Corridor& corridor,
                                                    const CorridorView& view);
-    double corridorBound(const detail::Corridor& corridor, std::size_t& jobCount);
+    Crossers crossers(std::size_t corridor, std::map<double, FaceSides>& sides);
+    void recordSides(std::size_t corridor, double radius, const CorridorView& view, FaceSides& sides) const;
+    /// Raises releases and tails along chains of corridors; per corridor whether a job changed.
+    std::vector<char> chainCrossings(std::vector<Crossers>& crossing,
+                                     const std::map<double, FaceSides>& sides) const;
+    double corridorBound(const detail::Corridor& corridor, const Crossers& crossing, std::size_t& jobCount);
     double lowerDistance(const std::optional<Field>& field, double radius, const CellBox& from,
                          const CellBox& to) const;
     CellBox start(std::size_t robot) const;
@@ -180,31 +194,46 @@ double BoundComputation::pathLength(std::size_t robot, std::string& method)
     return length;
 }
 
+/// The end face of a corridor's centre region \a inside at its \a high (else low) end.
+CellBox endFace(const CellBox& inside, int axis, bool high)
+{
+    CellBox face = inside;
+    (high ? face.lo[axis] : face.hi[axis]) = high ? inside.hi[axis] : inside.lo[axis];
+    return face;
+}
+
+std::optional<CellBox> BoundComputation::centreRegion(const detail::Corridor& corridor, double radius) const
+{
+    CellBox inside = corridor.box;
+    const double grown = detail::FreeSpaceCells::grownRadius(radius);
+    for (int k = 0; k < s_.dimension; ++k)
+        if (k != corridor.axis)
+        {
+            inside.lo[k] += grown;
+            inside.hi[k] -= grown;
+            if (inside.lo[k] > inside.hi[k])
+                return std::nullopt;  // the robot does not fit
+        }
+    return inside;
+}
+
 std::optional<CorridorView> BoundComputation::view(const detail::Corridor& corridor, double radius)
 {
     const RadiusModel& m = model(radius, true);
     if (!m.cells || !m.cells->complete())
         return std::nullopt;
+    const std::optional<CellBox> inside = centreRegion(corridor, radius);
+    if (!inside)
+        return std::nullopt;
     CorridorView v;
-    v.inside = corridor.box;
-    const double grown = detail::FreeSpaceCells::grownRadius(radius);
-    for (int k = 0; k < s_.dimension; ++k)
-        if (k != corridor.axis)
-        {
-            v.inside.lo[k] += grown;
-            v.inside.hi[k] -= grown;
-            if (v.inside.lo[k] > v.inside.hi[k])
-                return std::nullopt;  // the robot does not fit
-        }
+    v.inside = *inside;
     v.component = m.cells->components(&v.inside, deadline_);
     if (v.component.empty())
         return std::nullopt;
     const int a = corridor.axis;
     for (const bool high : {false, true})
     {
-        CellBox face = v.inside;
-        (high ? face.lo[a] : face.hi[a]) = high ? v.inside.hi[a] : v.inside.lo[a];
-        for (std::size_t c : m.cells->cellsMeeting(face))
+        for (std::size_t c : m.cells->cellsMeeting(endFace(v.inside, a, high)))
             if (v.component[c] >= 0)
                 (high ? v.highMouth : v.lowMouth).insert(v.component[c]);
     }
@@ -242,12 +271,8 @@ std::optional<detail::CrossingJob> BoundComputation::crossingJob(std::size_t rob
         direction = -1;
     else
         return std::nullopt;
-    const int a = corridor.axis;
-    CellBox low = v.inside, high = v.inside;
-    low.hi[a] = v.inside.lo[a];
-    high.lo[a] = v.inside.hi[a];
-    const CellBox& entry = direction > 0 ? low : high;
-    const CellBox& exit = direction > 0 ? high : low;
+    const CellBox entry = endFace(v.inside, corridor.axis, direction < 0);
+    const CellBox exit = endFace(v.inside, corridor.axis, direction > 0);
     const double speed = s_.robots[robot].maxSpeed;
     detail::CrossingJob job;
     job.direction = direction;
@@ -258,20 +283,134 @@ std::optional<detail::CrossingJob> BoundComputation::crossingJob(std::size_t rob
     return job;
 }
 
-double BoundComputation::corridorBound(const detail::Corridor& corridor, std::size_t& jobCount)
+Crossers BoundComputation::crossers(std::size_t q, std::map<double, FaceSides>& sides)
 {
+    const detail::Corridor& corridor = corridors_[q];
     std::map<double, std::optional<CorridorView>> views;
-    std::vector<std::pair<double, detail::CrossingJob>> candidates;  // (radius, job)
+    Crossers out(s_.robots.size());
     for (std::size_t i = 0; i < s_.robots.size(); ++i)
     {
         auto it = views.find(radius_[i]);
         if (it == views.end())
+        {
             it = views.emplace(radius_[i], view(corridor, radius_[i])).first;
-        if (!it->second || !it->second->cut)
-            continue;
-        if (const auto job = crossingJob(i, corridor, *it->second))
-            candidates.push_back({radius_[i], *job});
+            if (it->second && it->second->cut)
+                recordSides(q, radius_[i], *it->second, sides[radius_[i]]);
+        }
+        if (it->second && it->second->cut)
+            out[i] = crossingJob(i, corridor, *it->second);
     }
+    return out;
+}
+
+void BoundComputation::recordSides(std::size_t q, double radius, const CorridorView& v,
+                                   FaceSides& sides) const
+{
+    const std::size_t n = corridors_.size();
+    sides.resize(n * n * 2, 0);
+    const RadiusModel& m = models_.at(radius);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+        const std::optional<CellBox> region = p == q ? std::nullopt : centreRegion(corridors_[p], radius);
+        if (!region)
+            continue;
+        for (const bool high : {false, true})
+        {
+            const std::vector<std::size_t> cells =
+                m.cells->cellsMeeting(endFace(*region, corridors_[p].axis, high));
+            unsigned char bits = cells.empty() ? 0 : kOutside;
+            for (std::size_t c : cells)
+            {
+                if (v.component[c] < 0)
+                {
+                    bits = 0;  // the face reaches into Q
+                    break;
+                }
+                bits |= (v.lowMouth.count(v.component[c]) ? kLow : 0) |
+                        (v.highMouth.count(v.component[c]) ? kHigh : 0);
+            }
+            sides[(q * n + p) * 2 + (high ? 1 : 0)] = bits;
+        }
+    }
+}
+
+std::vector<char> BoundComputation::chainCrossings(std::vector<Crossers>& crossing,
+                                                   const std::map<double, FaceSides>& sides) const
+{
+    // A robot that crosses corridors P and Q, where the end face by which it leaves P lies outside Q in
+    // components of U without Q that do not meet the face by which it leaves Q, leaves P before it last
+    // enters Q (docs/foundation.md, "Chains of corridors"): Q's release and P's tail grow by the other's
+    // crossing and the distance between those faces.
+    const std::size_t n = corridors_.size();  // sides are indexed by all corridors, crossing may be fewer
+    std::vector<char> changed(crossing.size(), 0);
+    for (std::size_t i = 0; i < s_.robots.size(); ++i)
+    {
+        const auto found = sides.find(radius_[i]);
+        if (found == sides.end())
+            continue;
+        const FaceSides& side = found->second;
+        std::vector<std::size_t> crossed;
+        for (std::size_t q = 0; q < crossing.size(); ++q)
+            if (crossing[q][i])
+                crossed.push_back(q);
+        struct Link
+        {
+            std::size_t p, q;
+            double seconds;  // from leaving P to the last entry into Q
+        };
+        std::vector<Link> links;
+        for (std::size_t p : crossed)
+            for (std::size_t q : crossed)
+            {
+                if (p == q || side.size() != n * n * 2)
+                    continue;
+                const detail::CrossingJob &jp = *crossing[p][i], &jq = *crossing[q][i];
+                const unsigned char bits = side[(q * n + p) * 2 + (jp.direction > 0 ? 1 : 0)];
+                if (!(bits & kOutside) || (bits & (jq.direction > 0 ? kHigh : kLow)))
+                    continue;
+                const std::optional<CellBox> rp = centreRegion(corridors_[p], radius_[i]),
+                                             rq = centreRegion(corridors_[q], radius_[i]);
+                const CellBox exit = endFace(*rp, corridors_[p].axis, jp.direction > 0);
+                const CellBox entry = endFace(*rq, corridors_[q].axis, jq.direction < 0);
+                links.push_back({p, q, exit.distance(entry) / s_.robots[i].maxSpeed});
+            }
+        // Longest paths over these links (they cannot form a cycle in a solvable scenario; the passes are
+        // capped anyway, and every value reached is a valid bound).
+        for (std::size_t pass = 0; pass < crossed.size() && !links.empty(); ++pass)
+        {
+            bool grew = false;
+            for (const Link& l : links)
+            {
+                detail::CrossingJob &jp = *crossing[l.p][i], &jq = *crossing[l.q][i];
+                const double release = jp.release + jp.crossing + l.seconds;
+                const double tail = l.seconds + jq.crossing + jq.tail;
+                if (release > jq.release + 1e-12)
+                {
+                    jq.release = release;
+                    changed[l.q] = 1;
+                    grew = true;
+                }
+                if (tail > jp.tail + 1e-12)
+                {
+                    jp.tail = tail;
+                    changed[l.p] = 1;
+                    grew = true;
+                }
+            }
+            if (!grew)
+                break;
+        }
+    }
+    return changed;
+}
+
+double BoundComputation::corridorBound(const detail::Corridor& corridor, const Crossers& crossing,
+                                       std::size_t& jobCount)
+{
+    std::vector<std::pair<double, detail::CrossingJob>> candidates;  // (radius, job)
+    for (std::size_t i = 0; i < s_.robots.size(); ++i)
+        if (crossing[i])
+            candidates.push_back({radius_[i], *crossing[i]});
     // Centres side by side in a cross-section: at most the section's width less both grown radii apart
     // per axis. Single-file if that is below the sum of the radii; the gap along the corridor is the rest.
     auto squaredGap = [&](double ra, double rb)
@@ -341,17 +480,31 @@ LowerBound BoundComputation::run()
     if (planar && Clock::now() < deadline_)
         corridors_ =
             detail::findCorridors(s_.workspace, s_.dimension, 4.0 * largest, kMaxCorridors, deadline_);
-    for (const detail::Corridor& corridor : corridors_)
+    // Every corridor on its own first (what a deadline leaves is as before), then the chained jobs of the
+    // corridors they changed; both are bounds.
+    std::vector<Crossers> crossing;
+    std::map<double, FaceSides> sides;  // per radius
+    auto schedule = [&](std::size_t q)
     {
-        if (Clock::now() > deadline_)
-            break;
         std::size_t jobs = 0;
-        const double b = corridorBound(corridor, jobs);
+        const double b = corridorBound(corridors_[q], crossing[q], jobs);
         if (b > bound.corridorMakespan)
         {
             bound.corridorMakespan = b;
             bound.corridorRobots = jobs;
         }
+    };
+    for (std::size_t q = 0; q < corridors_.size() && Clock::now() < deadline_; ++q)
+    {
+        crossing.push_back(crossers(q, sides));
+        schedule(q);
+    }
+    if (options_.chainCorridors && Clock::now() < deadline_)
+    {
+        const std::vector<char> changed = chainCrossings(crossing, sides);
+        for (std::size_t q = 0; q < crossing.size() && Clock::now() < deadline_; ++q)
+            if (changed[q])
+                schedule(q);
     }
     bound.makespan = std::max(bound.makespan, bound.corridorMakespan);
     bound.seconds = std::chrono::duration<double>(Clock::now() - begin).count();
