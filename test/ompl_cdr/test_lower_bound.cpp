@@ -672,3 +672,149 @@ TEST(LowerBound, MazeCross3dCornerCellHoldsFourRobots)
     }
     EXPECT_EQ(held, 8);
 }
+
+namespace
+{
+/// A 2D chain of three single-file runs of width \a w joined by square rooms of side \a room where robots can
+/// pass: from the left bay [0, 2] along x (length \a a), up along y (\a b) from the first room, along x
+/// (\a c) from the second room into the right bay (2 m deep). The runs' axes: y = 1 + w/2, x = 2 + a +
+/// room/2, y = top. Walls are boxes filling the block.
+struct RunChain
+{
+    double a, b, c, room, w;
+    double x1 = 2.0, y1 = 1.0;
+    double xr() const { return x1 + a; }                   // the rooms' left side
+    double xc() const { return xr() + 0.5 * room; }        // the vertical run's axis
+    double r1lo() const { return y1 + 0.5 * (w - room); }  // the first room's bottom
+    double r1hi() const { return r1lo() + room; }
+    double y2() const { return r1hi() + b; }  // the second room's bottom
+    double top() const { return y2() + 0.5 * room; }
+    double x2() const { return xr() + room + c; }
+    double height() const { return y2() + room + 1.0; }
+
+    Scenario scenario() const
+    {
+        Scenario s = room2(x2() + 2.0, height());
+        s.name = "run_chain";
+        const double h = height(), hw = 0.5 * w;
+        s.workspace.boxes = {aabb({x1, 0, 0}, {xr(), y1, 0}),
+                             aabb({x1, y1 + w, 0}, {xr(), h, 0}),
+                             aabb({xr(), 0, 0}, {xr() + room, r1lo(), 0}),
+                             aabb({xr() + room, 0, 0}, {x2(), top() - hw, 0}),
+                             aabb({xr(), r1hi(), 0}, {xc() - hw, y2(), 0}),
+                             aabb({xc() + hw, r1hi(), 0}, {xr() + room, y2(), 0}),
+                             aabb({xr(), y2() + room, 0}, {xr() + room, h, 0}),
+                             aabb({xr() + room, top() + hw, 0}, {x2(), h, 0})};
+        s.goalTolerance = 0.05;
+        return s;
+    }
+};
+
+LowerBound plainBound(const Scenario& s)
+{
+    LowerBound::Options options;
+    options.chainCorridors = false;
+    return LowerBound::compute(s, options);
+}
+}  // namespace
+
+TEST(LowerBound, ChainedRunsAddTheWayFromOneRunToTheNext)
+{
+    // Discs of r = 0.15 in 0.5 m runs of 2, 2.25 and 3 m joined by 1 m rooms. A robot that must cross all
+    // three leaves each before it last enters the next, so it reaches the middle run no sooner than its
+    // bay's way in, the first run and the way from its end face to the next run's (both faces are centre
+    // regions of width 0.2: sqrt 2 * 0.4 apart). A and B swap bays: A first on the middle run is best, then
+    // B enters it as A leaves and goes on through the first room and run: 1 + 2 + d + 2 * 2.25 + d + 2 +
+    // 0.95.
+    const RunChain chain{2.0, 2.25, 3.0, 1.0, 0.5};
+    Scenario s = chain.scenario();
+    const double axisLow = chain.y1 + 0.25, axisTop = chain.top();
+    s.robots.push_back(robot("A", disc(0.15), pose2(1.0, axisLow), pose2(chain.x2() + 1.0, axisTop)));
+    s.robots.push_back(robot("B", disc(0.15), pose2(chain.x2() + 1.0, axisTop), pose2(1.0, axisLow)));
+    const LowerBound bound = LowerBound::compute(s), plain = plainBound(s);
+    const double g = 0.15 * (1.0 - 1e-6), d = std::sqrt(2.0) * (0.5 * (chain.room - chain.w) + g);
+    EXPECT_NEAR(bound.makespan, 1.0 + 2.0 + d + 2 * 2.25 + d + 2.0 + 0.95, 1e-6);
+    EXPECT_GT(bound.makespan, plain.makespan + 0.2);  // every run on its own loses part of the ways between
+    EXPECT_EQ(bound.sumOfCosts, plain.sumOfCosts);
+
+    // They pass in the second room: B waits in its upper left corner while A comes up and goes on, then B
+    // goes down. The validator accepts it, and the bound is below.
+    const PlanValidator validator(s);
+    const Eigen::Vector3d low(chain.xr(), axisLow, 0), up(chain.xc(), chain.r1hi(), 0),
+        upTop(chain.xc(), chain.y2(), 0), right(chain.xr() + chain.room, axisTop, 0),
+        nook(chain.xr() + 0.2, chain.y2() + chain.room - 0.2, 0);
+    TimedPolyline a(s.robots[0].start.position, 1.0), b(s.robots[1].start.position, 1.0);
+    for (const Eigen::Vector3d& p : {Eigen::Vector3d(chain.x1, axisLow, 0), low, up, upTop, right})
+        a.to(p);
+    const double aPast = a.time();
+    a.to({chain.x2(), axisTop, 0});
+    a.to(s.robots[0].goal.position);
+    b.to({chain.x2(), axisTop, 0});
+    b.to(right);
+    b.to(nook);
+    EXPECT_LT(b.time() + 0.5, aPast - 1.0);  // in the corner well before A comes up
+    b.waitUntil(aPast + 0.05);
+    for (const Eigen::Vector3d& p : {upTop, up, low, Eigen::Vector3d(chain.x1, axisLow, 0)})
+        b.to(p);
+    b.to(s.robots[1].goal.position);
+    Plan plan;
+    plan.scenario = s.name;
+    plan.dimension = 2;
+    plan.robots = {a.robot(), b.robot()};
+    plan.robots[0].name = "A";
+    plan.robots[1].name = "B";
+    plan.makespan = std::max(a.time(), b.time());
+    const auto violation = validator.firstViolation(plan);
+    EXPECT_FALSE(violation) << (violation ? violation->describe() : std::string());
+    expectBelow(bound, plan, s.name);
+    EXPECT_LT(plan.makespan, bound.makespan + 2.0);
+}
+
+TEST(LowerBound, NeverAboveAValidPlanThroughRandomChainsOfRuns)
+{
+    // Random chains of three single-file runs joined by rooms, two or three robots from both bays: the
+    // chained bound is never below the one of every run on its own, and never above CDR-RRT's valid plans.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0, stronger = 0;
+    for (int world = 0; world < 4; ++world)
+    {
+        const RunChain chain{1.0 + 1.5 * u(rng), 1.0 + 1.5 * u(rng), 1.0 + 1.5 * u(rng), 0.9 + 0.4 * u(rng),
+                             0.42 + 0.12 * u(rng)};
+        Scenario s = chain.scenario();
+        s.name = "run_chain_" + std::to_string(world);
+        const double low = chain.y1 + 0.5 * chain.w, top = chain.top(), far = chain.x2() + 1.0;
+        s.robots.push_back(robot("A", disc(0.15), pose2(1.0, low + 0.6 * u(rng)), pose2(far, top + 0.6)));
+        s.robots.push_back(robot("B", disc(0.15), pose2(far, top - 0.6 * u(rng)), pose2(1.0, low + 0.8)));
+        if (world % 2)
+            s.robots.push_back(robot("C", disc(0.15), pose2(0.6, low + 1.4), pose2(far, top - 0.7)));
+        const LowerBound bound = LowerBound::compute(s), plain = plainBound(s);
+        EXPECT_GE(bound.makespan, plain.makespan) << s.name;
+        stronger += bound.makespan > plain.makespan + 0.05;
+        const auto plan = validPlan(s, "CDRRRT", 10.0);
+        if (!plan)
+            continue;
+        ++checked;
+        expectBelow(bound, *plan, s.name);
+    }
+    EXPECT_GE(checked, 3);
+    EXPECT_GE(stronger, 3);
+}
+
+TEST(LowerBound, MazeCross3dChainedRunsRaiseTheBound)
+{
+    // maze_cross_3d's 9 straight runs are single-file and each a cut; every robot crosses them in order, so
+    // each run's release and tail include the runs before and after it and the corner cells between (box
+    // distances of the end faces, 0.21 m, where the cell search loses most of it). Robots can pass at the
+    // turns, so the runs stay separate schedules; the 12 passing plans of
+    // MazeCross3dSixRobotsPassWhileOneSideWaitsAtThreeTurns (23.6 - 23.7 s) stay above.
+    for (const int n : {2, 4, 6})
+    {
+        const Scenario s = loadScenario(shippedScenario("maze_cross_3d"), n);
+        const LowerBound bound = LowerBound::compute(s), plain = plainBound(s);
+        EXPECT_GT(bound.makespan, plain.makespan + 0.5) << n;
+        EXPECT_LT(bound.makespan, 23.6) << n;
+        EXPECT_EQ(bound.corridorRobots, static_cast<std::size_t>(n)) << n;
+    }
+}
