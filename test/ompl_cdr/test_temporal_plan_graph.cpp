@@ -1,7 +1,7 @@
 // The temporal plan graph's shortcuts give what the plain computation gives: refinement rounds that keep
 // the pieces (and precedences) of moves cut as before build the graph of searching every pair again, pair
-// tests and give-ups included; the cheap angle wrap is std::remainder bit for bit; pieces cut from a 2D
-// move get the orientation their yaw gives.
+// tests and give-ups included; clocks of chains too long for 16 bits schedule as no clocks do; the cheap
+// angle wrap is std::remainder bit for bit; pieces cut from a 2D move get the orientation their yaw gives.
 
 #include <gtest/gtest.h>
 
@@ -407,4 +407,42 @@ TEST(TemporalPlanGraph, ABuildLeftByAnExceptionOrStartedInsideAnotherChangesNoOt
     }
     EXPECT_GE(thrown, 6) << thrown;
     EXPECT_EQ(nested, static_cast<int>(cases.size()));
+}
+
+TEST(TemporalPlanGraph, ChainsTooLongForShortClocksScheduleAsWithoutClocks)
+{
+    // Three discs one behind the other along a line, moving one after the other in the plan, cut into more
+    // than 2^16 pieces each: the clocks are kept in 32 bits. The schedule must be the one built without
+    // kept clocks, with fewer precedences (the last robot's waits for the first are implied through the
+    // middle one), and each robot must trail the one ahead instead of waiting for its whole move.
+    Scenario s = room2(40.0, 2.0);
+    std::vector<RobotPlan> robots(3);
+    for (int i = 0; i < 3; ++i)
+    {
+        const double x = 1.5 - 0.5 * i;
+        robots[i].name = "r" + std::to_string(i);
+        s.robots.push_back(robot(robots[i].name, disc(0.15), pose2(x, 1.0), pose2(x + 30.0, 1.0), 1.0));
+        robots[i].waypoints = {{0.0, pose2(x, 1.0)}};
+        if (i > 0)
+            robots[i].waypoints.push_back({30.0 * i, pose2(x, 1.0)});
+        robots[i].waypoints.push_back({30.0 * (i + 1), pose2(x + 30.0, 1.0)});
+        if (i < 2)
+            robots[i].waypoints.push_back({90.0, pose2(x + 30.0, 1.0)});
+    }
+    const Plan plan = planOf(s, robots);
+    const MakespanMetric metric(s);
+    TemporalPlanGraph::Options clocks, none;
+    clocks.maxStep = none.maxStep = 30.0 / 70000.0;
+    none.clockEntries = 0;
+    const auto kept = TemporalPlanGraph::build(plan, radiiOf(s), metric, clocks);
+    const auto plain = TemporalPlanGraph::build(plan, radiiOf(s), metric, none);
+    ASSERT_TRUE(kept && plain);
+    ASSERT_GT(kept->pieceCount(), 3u * 65535u);
+    const Plan a = kept->schedule(), b = plain->schedule();
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        EXPECT_EQ(a.arrivalTime(i), b.arrivalTime(i)) << "robot " << i;
+        EXPECT_NEAR(a.arrivalTime(i), 30.0, 1e-6) << "robot " << i;
+    }
+    EXPECT_LT(kept->edgeCount(), plain->edgeCount());
 }

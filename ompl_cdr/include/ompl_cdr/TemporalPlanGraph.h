@@ -43,8 +43,9 @@ public:
         std::shared_ptr<std::uint64_t> pairTestsLeft;
         /// Vector-clock entries (pieces x robots) a build may keep: with them, a precedence that earlier
         /// ones already imply is neither searched nor kept (same schedule, far fewer precedences and pair
-        /// tests when robots pass the same places many times). 0: no clocks; each piece is linked to the
-        /// latest conflicting piece of every other robot (that robot's own order implies the earlier ones).
+        /// tests when robots pass the same places many times). 0: no clocks kept; each piece knows only what
+        /// its own robot's earlier pieces waited for, and is linked to the latest conflicting piece of every
+        /// other robot that this does not cover (that robot's own order implies the earlier ones).
         std::size_t clockEntries{std::size_t{1} << 24};
         /// A refinement round keeps the precedences between pieces whose moves it cuts as the last round did,
         /// and searches only the pairs with a piece cut anew (the same graph and pair-test count as cutting

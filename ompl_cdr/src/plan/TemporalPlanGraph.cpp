@@ -374,7 +374,8 @@ private:
     bool linkSequential(Buffer<Stored>& clocks);
     /// Of every robot whose pieces near b's ended before b started, the latest one conflicting with b that
     /// \a clock does not cover, in \a found (and the robot in \a latest); false once out of pair tests.
-    bool findLatestConflicts(std::size_t b, const std::vector<int>& clock, std::vector<int>& found,
+    template <typename Stored>
+    bool findLatestConflicts(std::size_t b, const Stored* clock, std::vector<int>& found,
                              std::vector<std::size_t>& latest) const;
     /// The graph: the pieces, and per piece and other robot only the latest piece waited for (the robot's
     /// own order implies the earlier ones).
@@ -989,19 +990,21 @@ bool TemporalPlanGraph::Builder::linkSequential(Buffer<Stored>& clocks)
     }
     w.visited.assign(count, 0);
     w.sequential.clear();
-    std::vector<int> clock(n_), found(n_, -1);
-    std::vector<int> last(n_ * n_, -1);  // per robot, the clock of its last piece visited
-    std::vector<std::size_t> latest;     // robots with a conflicting piece not covered by the clock
+    // Clock entries as stored: local index plus one, 0 for none.
+    std::vector<Stored> clock(n_);
+    std::vector<Stored> last(n_ * n_, 0);  // per robot, the clock of its last piece visited
+    std::vector<int> found(n_, -1);
+    std::vector<std::size_t> latest;  // robots with a conflicting piece not covered by the clock
     auto absorb = [&](std::size_t q)
     {
         if (keepClocks && w.visited[q])
         {
             const Stored* stored = clocks.data() + q * n_;
             for (std::size_t k = 0; k < n_; ++k)
-                clock[k] = std::max(clock[k], static_cast<int>(stored[k]) - 1);
+                clock[k] = std::max(clock[k], stored[k]);
         }
-        int& own = clock[pieces[q].robot];
-        own = std::max(own, static_cast<int>(w.local[q]));
+        Stored& own = clock[pieces[q].robot];
+        own = std::max(own, static_cast<Stored>(w.local[q] + 1));
     };
     for (std::size_t step = 0; step < count; ++step)
     {
@@ -1009,13 +1012,12 @@ bool TemporalPlanGraph::Builder::linkSequential(Buffer<Stored>& clocks)
             return false;
         const std::size_t b = w.order[step];
         const Piece& piece = pieces[b];
-        int* const robotLast = last.data() + piece.robot * n_;
+        Stored* const robotLast = last.data() + piece.robot * n_;
         std::copy(robotLast, robotLast + n_, clock.begin());
-        if (w.local[b] > 0)
-            clock[piece.robot] = static_cast<int>(w.local[b]) - 1;
+        clock[piece.robot] = static_cast<Stored>(w.local[b]);                // its predecessor's
         for (std::size_t k = w.afterStart[b]; k < w.afterStart[b + 1]; ++k)  // the simultaneous pairs'
             absorb(w.after[k]);
-        if (!findLatestConflicts(b, clock, found, latest))
+        if (!findLatestConflicts(b, clock.data(), found, latest))
             return false;
         const auto pieceOf = [&](std::size_t robot) { return byRobot_[robot][found[robot]]; };
         std::sort(latest.begin(), latest.end(),
@@ -1023,7 +1025,7 @@ bool TemporalPlanGraph::Builder::linkSequential(Buffer<Stored>& clocks)
                   { return std::tie(pieces[pieceOf(y)].t1, y) < std::tie(pieces[pieceOf(x)].t1, x); });
         for (std::size_t robot : latest)
         {
-            if (found[robot] > clock[robot])
+            if (found[robot] >= static_cast<int>(clock[robot]))  // a later piece than the clock's
             {
                 w.sequential.push_back({b, pieceOf(robot)});
                 absorb(pieceOf(robot));
@@ -1032,15 +1034,15 @@ bool TemporalPlanGraph::Builder::linkSequential(Buffer<Stored>& clocks)
         }
         latest.clear();
         if (keepClocks)
-            std::transform(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_),
-                           [](int entry) { return static_cast<Stored>(entry + 1); });
+            std::copy(clock.begin(), clock.end(), clocks.begin() + static_cast<std::ptrdiff_t>(b * n_));
         std::copy(clock.begin(), clock.end(), robotLast);
         w.visited[b] = 1;
     }
     return true;
 }
 
-bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const std::vector<int>& clock,
+template <typename Stored>
+bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const Stored* clock,
                                                      std::vector<int>& found,
                                                      std::vector<std::size_t>& latest) const
 {
@@ -1071,7 +1073,7 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const std::v
             if (run.firstEnd > limit)
                 break;
             const std::size_t robot = run.robot;
-            const int floor = std::max(clock[robot], found[robot]);
+            const int floor = std::max(static_cast<int>(clock[robot]) - 1, found[robot]);
             if (robot == piece.robot || run.lastLocal <= floor)
                 continue;
             const Entry* entries = w.byRobot.data();
