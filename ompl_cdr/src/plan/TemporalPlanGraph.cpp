@@ -1295,8 +1295,8 @@ Plan TemporalPlanGraph::schedule() const
     {
         RobotPlan& r = out.robots[i];
         r.name = source_.robots[i].name;
-        // The exact count first: two per piece at most reserves dozens of times what merged moves need
-        // (warehouse_1m N = 100), a page touched anew per robot and round of PlanShortener.
+        // The exact count first: two per piece at most reserves up to ~35 times what merged moves need
+        // (warehouse_1m N = 100's shortening rounds), a page touched anew per robot and round.
         std::size_t waypoints = 1;
         double backTime = 0.0;  // the last waypoint's time: every piece ends there
         std::size_t last = count;
