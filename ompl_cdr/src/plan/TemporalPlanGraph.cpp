@@ -209,10 +209,16 @@ private:
 };
 
 /// A robot's own straight move (waits left out) with the time span it had in the plan.
+/// A robot's move at one velocity, from one of its plan's waypoints to a later one (collinear runs merged):
+/// pointers into the plan, which outlives the build, rather than copies of poses for every move.
 struct Move
 {
-    Pose from, to;
-    double t0, t1;
+    const Waypoint* departure;
+    const Waypoint* arrival;
+    const Pose& from() const { return departure->pose; }
+    const Pose& to() const { return arrival->pose; }
+    double t0() const { return departure->time; }
+    double t1() const { return arrival->time; }
 };
 }  // namespace
 
@@ -447,8 +453,8 @@ double TemporalPlanGraph::Builder::travel(std::size_t robot, const Pose& a, cons
 Pose TemporalPlanGraph::Builder::along(const Move& move, double s) const
 {
     // The orientation (sin and cos of the yaw) only where schedule() writes the pose.
-    return dim_ == 2 ? RobotPlan::interpolatePositionYaw(move.from, move.to, s)
-                     : RobotPlan::interpolate(move.from, move.to, s, dim_);
+    return dim_ == 2 ? RobotPlan::interpolatePositionYaw(move.from(), move.to(), s)
+                     : RobotPlan::interpolate(move.from(), move.to(), s, dim_);
 }
 
 std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
@@ -497,19 +503,18 @@ void TemporalPlanGraph::Builder::collectMoves()
         {
             if (metric_.robotDuration(i, w[k].pose, w[k + 1].pose) <= kMinDuration)
                 continue;
-            if (!list.empty() && list.back().t1 == w[k].time && !metric_.countsRotation(i))
+            if (!list.empty() && list.back().t1() == w[k].time && !metric_.countsRotation(i))
             {
                 Move& last = list.back();
-                const Vec3 v0 = (last.to.position - last.from.position) / (last.t1 - last.t0);
+                const Vec3 v0 = (last.to().position - last.from().position) / (last.t1() - last.t0());
                 const Vec3 v1 = (w[k + 1].pose.position - w[k].pose.position) / (w[k + 1].time - w[k].time);
                 if ((v1 - v0).norm() <= 1e-9 * std::max(1.0, v0.norm()))
                 {
-                    last.to = w[k + 1].pose;
-                    last.t1 = w[k + 1].time;
+                    last.arrival = &w[k + 1];
                     continue;
                 }
             }
-            list.push_back({w[k].pose, w[k + 1].pose, w[k].time, w[k + 1].time});
+            list.push_back({&w[k], &w[k + 1]});
         }
     }
     cuts_.assign(n_, {});
@@ -519,7 +524,7 @@ void TemporalPlanGraph::Builder::collectMoves()
         cuts_[i].reserve(moves_[i].size());
         for (const Move& m : moves_[i])
             cuts_[i].push_back(std::max<std::size_t>(
-                1, static_cast<std::size_t>(std::ceil(travel(i, m.from, m.to) / maxStep_))));
+                1, static_cast<std::size_t>(std::ceil(travel(i, m.from(), m.to()) / maxStep_))));
         aligned_[i].resize(moves_[i].size());
     }
     firstMove_.assign(n_ + 1, 0);
@@ -588,7 +593,7 @@ void TemporalPlanGraph::Builder::cutPieces()
             else
             {
                 const Move& mv = moves_[i][m];
-                cutFractions(cuts_[i][m], aligned_[i][m], mv.t0, mv.t1, fractionsAt_, kept_);
+                cutFractions(cuts_[i][m], aligned_[i][m], mv.t0(), mv.t1(), fractionsAt_, kept_);
                 const std::vector<double>& at = kept_;
                 for (std::size_t k = 0; k + 1 < at.size(); ++k)
                 {
@@ -597,10 +602,10 @@ void TemporalPlanGraph::Builder::cutPieces()
                     Piece& p = w.pieces.emplace_back();
                     p.robot = i;
                     p.interval = m;
-                    p.t0 = mv.t0 + s0 * (mv.t1 - mv.t0);
-                    p.t1 = last ? mv.t1 : mv.t0 + s1 * (mv.t1 - mv.t0);
-                    p.from = k == 0 ? mv.from : along(mv, s0);
-                    p.to = last ? mv.to : along(mv, s1);
+                    p.t0 = mv.t0() + s0 * (mv.t1() - mv.t0());
+                    p.t1 = last ? mv.t1() : mv.t0() + s1 * (mv.t1() - mv.t0());
+                    p.from = k == 0 ? mv.from() : along(mv, s0);
+                    p.to = last ? mv.to() : along(mv, s1);
                     p.yawOnly = !last && dim_ == 2;
                     p.duration = metric_.robotDuration(i, p.from, p.to);
                     if (p.duration <= kMinDuration)
