@@ -73,8 +73,15 @@ public:
 
 private:
     class Builder;
+    /// schedule()'s and acyclic()'s per-piece arrays.
+    struct OrderScratch;
     /// True when the precedence edges and each robot's own order admit a schedule (no cycle).
     bool acyclic() const;
+    /// Kahn's order over each robot's own order and the precedence edges, in the arrays of \a s: \a
+    /// reached(p) once every predecessor of p was, then \a passOn(p, q) for each successor q. The number of
+    /// pieces reached (fewer than all: a cycle).
+    template <class Reached, class PassOn>
+    std::size_t topologicalOrder(OrderScratch& s, Reached&& reached, PassOn&& passOn) const;
     template <class T>
     using Buffer = std::vector<T, HugePageAllocator<T>>;
     struct Piece

@@ -120,8 +120,6 @@ void cutFractions(std::size_t parts, const std::vector<double>& times, double t0
     kept.push_back(1.0);
 }
 
-/// Moves \a first past the start times before \a from (\a count of them, ascending): the first piece of a
-/// sweep window that opens at \a from.
 /// Room for \a count elements in \a buffer, twice that when it must grow: a build's rounds cut finer and
 /// finer, and each new block is memory touched for the first time, which costs more than the round's work
 /// on it.
@@ -132,6 +130,8 @@ void makeRoom(Buffer& buffer, std::size_t count)
         buffer.reserve(2 * count);
 }
 
+/// Moves \a first past the start times before \a from (\a count of them, ascending): the first piece of a
+/// sweep window that opens at \a from.
 void skipStartsBefore(const double* starts, std::size_t count, double from, std::size_t& first)
 {
     while (first < count && starts[first] < from)
@@ -244,6 +244,7 @@ private:
         std::uint32_t robot, local, piece;
         bool fresh;  ///< cut anew this round: its simultaneous pairs are searched
     };
+    static_assert(sizeof(Entry) == 64, "an entry per cache line: the sweeps read a cell's entries in turn");
     /// The pieces of one robot in a cell: [begin, end) of Workspace::byRobot, with what the sequential
     /// search looks at first.
     struct Run
@@ -1162,67 +1163,22 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
     return Builder::run(plan, radii, metric, options);
 }
 
-bool TemporalPlanGraph::acyclic() const
+struct TemporalPlanGraph::OrderScratch
 {
-    // Kahn's order over each robot's own order and the precedence edges (as schedule(), without times).
-    const std::size_t count = pieces_.size();
-    std::vector<std::size_t> indegree(count, 0), successorStart(count + 1, 0);
-    for (const auto& chain : byRobot_)
-        for (std::size_t k = 1; k < chain.size(); ++k)
-            ++successorStart[chain[k - 1] + 1];
-    for (std::size_t q : after_)
-        ++successorStart[q + 1];
-    std::partial_sum(successorStart.begin(), successorStart.end(), successorStart.begin());
-    std::vector<std::size_t> next(successorStart.begin(), successorStart.end() - 1);
-    std::vector<std::size_t> successors(successorStart[count]);
-    for (const auto& chain : byRobot_)
-        for (std::size_t k = 1; k < chain.size(); ++k)
-        {
-            successors[next[chain[k - 1]]++] = chain[k];
-            ++indegree[chain[k]];
-        }
-    for (std::size_t p = 0; p < count; ++p)
-        for (std::size_t k = afterStart_[p]; k < afterStart_[p + 1]; ++k)
-        {
-            successors[next[after_[k]]++] = p;
-            ++indegree[p];
-        }
-    std::vector<std::size_t> ready;
-    for (std::size_t p = 0; p < count; ++p)
-        if (indegree[p] == 0)
-            ready.push_back(p);
-    std::size_t done = 0;
-    while (!ready.empty())
-    {
-        const std::size_t p = ready.back();
-        ready.pop_back();
-        ++done;
-        for (std::size_t k = successorStart[p]; k < successorStart[p + 1]; ++k)
-            if (--indegree[successors[k]] == 0)
-                ready.push_back(successors[k]);
-    }
-    return done == count;
-}
+    Buffer<std::size_t> indegree, successorStart, successors, ready, departs, arrives;
+    Buffer<double> start, end;
+    bool busy{false};
+    std::size_t pieceCapacity() const { return indegree.capacity(); }
+};
 
-Plan TemporalPlanGraph::schedule() const
+template <class Reached, class PassOn>
+std::size_t TemporalPlanGraph::topologicalOrder(OrderScratch& s, Reached&& reached, PassOn&& passOn) const
 {
-    // Earliest start of every piece (Kahn's order over own-robot order and the precedence edges). The
-    // per-piece arrays are the thread's from call to call (as a build's Workspace); a thread's first call
-    // touches them for the first time, so there are no more of them than the order needs.
     const std::size_t count = pieces_.size();
-    struct Scratch
-    {
-        Buffer<std::size_t> indegree, successorStart, successors, ready, departs, arrives;
-        Buffer<double> start, end;
-        bool busy{false};
-        std::size_t pieceCapacity() const { return indegree.capacity(); }
-    };
-    const ThreadKept<Scratch> scratch;
-    Scratch* s = &scratch.get();
-    auto& indegree = s->indegree;
+    auto& indegree = s.indegree;
     indegree.assign(count, 0);
     // Successors per piece, one array: its own next piece first, then the pieces waiting for it.
-    auto& successorStart = s->successorStart;
+    auto& successorStart = s.successorStart;
     successorStart.assign(count + 1, 0);
     for (const auto& chain : byRobot_)
         for (std::size_t k = 1; k < chain.size(); ++k)
@@ -1230,9 +1186,9 @@ Plan TemporalPlanGraph::schedule() const
     for (std::size_t q : after_)
         ++successorStart[q + 1];
     std::partial_sum(successorStart.begin(), successorStart.end(), successorStart.begin());
-    auto& next = s->departs;  // each piece's next free successor slot; departs is written later
+    auto& next = s.departs;  // each piece's next free successor slot; schedule() writes departs later
     next.assign(successorStart.begin(), successorStart.end() - 1);
-    auto& successors = s->successors;
+    auto& successors = s.successors;
     successors.resize(successorStart[count]);
     for (const auto& chain : byRobot_)
         for (std::size_t k = 1; k < chain.size(); ++k)
@@ -1246,11 +1202,7 @@ Plan TemporalPlanGraph::schedule() const
             successors[next[after_[k]]++] = p;
             ++indegree[p];
         }
-    auto& start = s->start;
-    auto& end = s->end;
-    start.assign(count, 0.0);  // until a piece is ready: the latest end among its predecessors done
-    end.resize(count);
-    auto& ready = s->ready;
+    auto& ready = s.ready;
     ready.clear();
     for (std::size_t p = 0; p < count; ++p)
         if (indegree[p] == 0)
@@ -1261,14 +1213,40 @@ Plan TemporalPlanGraph::schedule() const
         const std::size_t p = ready.back();
         ready.pop_back();
         ++done;
-        end[p] = start[p] + pieces_[p].duration;
+        reached(p);
         for (std::size_t k = successorStart[p]; k < successorStart[p + 1]; ++k)
         {
-            start[successors[k]] = std::max(start[successors[k]], end[p]);
+            passOn(p, successors[k]);
             if (--indegree[successors[k]] == 0)
                 ready.push_back(successors[k]);
         }
     }
+    return done;
+}
+
+bool TemporalPlanGraph::acyclic() const
+{
+    // In the thread's kept arrays: a build checks every graph it gives, and schedule() reuses them.
+    const ThreadKept<OrderScratch> scratch;
+    return topologicalOrder(
+               scratch.get(), [](std::size_t) {}, [](std::size_t, std::size_t) {}) == pieces_.size();
+}
+
+Plan TemporalPlanGraph::schedule() const
+{
+    // Earliest start of every piece, in Kahn's order. The per-piece arrays are the thread's from call to
+    // call (as a build's Workspace); a thread's first call touches them for the first time, so there are
+    // no more of them than the order needs.
+    const std::size_t count = pieces_.size();
+    const ThreadKept<OrderScratch> scratch;
+    OrderScratch* s = &scratch.get();
+    auto& start = s->start;
+    auto& end = s->end;
+    start.assign(count, 0.0);  // until a piece is reached: the latest end among its predecessors reached
+    end.resize(count);
+    const std::size_t done = topologicalOrder(
+        *s, [&](std::size_t p) { end[p] = start[p] + pieces_[p].duration; },
+        [&](std::size_t p, std::size_t q) { start[q] = std::max(start[q], end[p]); });
     if (done != count)
         throw std::logic_error("TemporalPlanGraph: the precedence edges form a cycle");
 
