@@ -258,6 +258,16 @@ void expectBelow(const LowerBound& bound, const Plan& plan, const std::string& n
     for (std::size_t i = 0; i < bound.robotSeconds.size(); ++i)
         EXPECT_LE(bound.robotSeconds[i], plan.arrivalTime(i) + 1e-9) << name << " robot " << i;
 }
+
+/// expectBelow() against \a planner's plan of \a s if it finds a valid one in \a seconds; 1 if it did, else
+/// 0.
+int belowAValidPlan(const LowerBound& bound, const Scenario& s, const std::string& planner, double seconds)
+{
+    const auto plan = validPlan(s, planner, seconds);
+    if (plan)
+        expectBelow(bound, *plan, s.name);
+    return plan ? 1 : 0;
+}
 }  // namespace
 
 TEST(LowerBound, NeverAboveAValidPlanOnRandom3DWorlds)
@@ -290,11 +300,7 @@ TEST(LowerBound, NeverAboveAValidPlanOnRandom3DWorlds)
         for (std::size_t i = 0; i < s.robots.size(); ++i)
             detours += bound.robotSeconds[i] * s.robots[i].maxSpeed >
                        (s.robots[i].goal.position - s.robots[i].start.position).norm() + 0.1;
-        const auto plan = validPlan(s, "RRTConnect", 2.0);
-        if (!plan)
-            continue;
-        ++checked;
-        expectBelow(bound, *plan, s.name);
+        checked += belowAValidPlan(bound, s, "RRTConnect", 2.0);
     }
     EXPECT_GE(checked, 5);
     EXPECT_GE(detours, 4);
@@ -323,11 +329,7 @@ TEST(LowerBound, NeverAboveAValidPlanThroughRandomTunnels)
         EXPECT_GT(bound.corridorMakespan, bound.robotSeconds[0] + 0.9 * length) << s.name;
         for (double seconds : bound.robotSeconds)  // the per-robot bound (the old one) is kept
             EXPECT_GE(bound.makespan, seconds);
-        const auto plan = validPlan(s, "CDRRRT", 10.0);
-        if (!plan)
-            continue;
-        ++checked;
-        expectBelow(bound, *plan, s.name);
+        checked += belowAValidPlan(bound, s, "CDRRRT", 10.0);
     }
     EXPECT_GE(checked, 3);
 }
@@ -792,11 +794,7 @@ TEST(LowerBound, NeverAboveAValidPlanThroughRandomChainsOfRuns)
         const LowerBound bound = LowerBound::compute(s), plain = plainBound(s);
         EXPECT_GE(bound.makespan, plain.makespan) << s.name;
         stronger += bound.makespan > plain.makespan + 0.05;
-        const auto plan = validPlan(s, "CDRRRT", 10.0);
-        if (!plan)
-            continue;
-        ++checked;
-        expectBelow(bound, *plan, s.name);
+        checked += belowAValidPlan(bound, s, "CDRRRT", 10.0);
     }
     EXPECT_GE(checked, 3);
     EXPECT_GE(stronger, 3);
