@@ -208,7 +208,6 @@ private:
     std::size_t count_{0};
 };
 
-/// A robot's own straight move (waits left out) with the time span it had in the plan.
 /// A robot's move at one velocity, from one of its plan's waypoints to a later one (collinear runs merged):
 /// pointers into the plan, which outlives the build, rather than copies of poses for every move.
 struct Move
