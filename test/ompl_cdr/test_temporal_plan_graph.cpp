@@ -1,7 +1,8 @@
 // The temporal plan graph's shortcuts give what the plain computation gives: refinement rounds that keep
 // the pieces (and precedences) of moves cut as before build the graph of searching every pair again, pair
 // tests and give-ups included; clocks of chains too long for 16 bits schedule as no clocks do; the cheap
-// angle wrap is std::remainder bit for bit; pieces cut from a 2D move get the orientation their yaw gives.
+// angle wrap is std::remainder bit for bit; pieces cut from a 2D move get the orientation their yaw gives;
+// a robot without waypoints is scheduled without any.
 
 #include <gtest/gtest.h>
 
@@ -445,4 +446,31 @@ TEST(TemporalPlanGraph, ChainsTooLongForShortClocksScheduleAsWithoutClocks)
         EXPECT_NEAR(a.arrivalTime(i), 30.0, 1e-6) << "robot " << i;
     }
     EXPECT_LT(kept->edgeCount(), plain->edgeCount());
+}
+
+TEST(TemporalPlanGraph, ARobotWithoutWaypointsIsScheduledWithoutWaypoints)
+{
+    // A malformed plan (the validator rejects it) still schedules: the robot without waypoints keeps none,
+    // the others are scheduled as usual (schedule() read the first waypoint of every robot).
+    Scenario s = room2(4.0, 4.0);
+    s.robots.push_back(robot("a", disc(0.15), pose2(1, 1), pose2(3, 1), 1.0));
+    s.robots.push_back(robot("b", disc(0.15), pose2(1, 3), pose2(1, 3), 1.0));
+    std::vector<RobotPlan> robots(2);
+    robots[0].name = "a";
+    robots[0].waypoints = {{0.0, pose2(1, 1)}, {2.0, pose2(3, 1)}};
+    robots[1].name = "b";
+    Plan plan;
+    plan.scenario = s.name;
+    plan.dimension = 2;
+    plan.robots = robots;
+    plan.makespan = 2.0;
+    const MakespanMetric metric(s);
+    const auto graph = TemporalPlanGraph::build(plan, radiiOf(s), metric);
+    ASSERT_TRUE(graph);
+    const Plan out = graph->schedule();
+    ASSERT_EQ(out.robots.size(), 2u);
+    EXPECT_EQ(out.robots[1].name, "b");
+    EXPECT_TRUE(out.robots[1].waypoints.empty());
+    ASSERT_EQ(out.robots[0].waypoints.size(), 2u);
+    EXPECT_NEAR(out.makespan, 2.0, 1e-9);
 }

@@ -1277,6 +1277,8 @@ Plan TemporalPlanGraph::schedule() const
     {
         RobotPlan& r = out.robots[i];
         r.name = source_.robots[i].name;
+        if (source_.robots[i].waypoints.empty())
+            continue;  // no pieces either: it keeps no waypoints (the validator calls such a plan malformed)
         // The exact count first: two per piece at most reserves up to ~35 times what merged moves need
         // (warehouse_1m N = 100's shortening rounds), a page touched anew per robot and round.
         std::size_t waypoints = 1;
