@@ -474,3 +474,27 @@ TEST(TemporalPlanGraph, ARobotWithoutWaypointsIsScheduledWithoutWaypoints)
     ASSERT_EQ(out.robots[0].waypoints.size(), 2u);
     EXPECT_NEAR(out.makespan, 2.0, 1e-9);
 }
+
+TEST(TemporalPlanGraph, APlanWhoseTimesGoBackGetsNoGraph)
+{
+    // Two discs crossing; a copy of the plan in which one robot's third waypoint is earlier than its second
+    // (or not a number) is not retimed: its pieces would not be visited in the robot's own order.
+    Scenario s = room2(4.0, 4.0);
+    s.robots.push_back(robot("a", disc(0.2), pose2(0.5, 2.0), pose2(3.5, 2.0), 1.0));
+    s.robots.push_back(robot("b", disc(0.2), pose2(2.0, 0.5), pose2(2.0, 3.5), 1.0));
+    std::vector<RobotPlan> robots(2);
+    robots[0].name = "a";
+    robots[0].waypoints = {
+        {0.0, pose2(0.5, 2.0)}, {1.5, pose2(2.0, 2.0)}, {3.0, pose2(3.5, 2.0)}, {6.0, pose2(3.5, 2.0)}};
+    robots[1].name = "b";
+    robots[1].waypoints = {{0.0, pose2(2.0, 0.5)}, {3.0, pose2(2.0, 0.5)}, {6.0, pose2(2.0, 3.5)}};
+    const MakespanMetric metric(s);
+    const Plan plan = planOf(s, robots);
+    EXPECT_TRUE(TemporalPlanGraph::build(plan, radiiOf(s), metric, {}));
+    for (const double bad : {1.0, std::numeric_limits<double>::quiet_NaN()})
+    {
+        Plan back = plan;
+        back.robots[0].waypoints[2].time = bad;
+        EXPECT_FALSE(TemporalPlanGraph::build(back, radiiOf(s), metric, {})) << bad;
+    }
+}

@@ -54,8 +54,8 @@ public:
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
-    /// Nothing if some simultaneous pair stays unorderable after all refinements, or if the pairs' orders
-    /// and the robots' own orders form a cycle.
+    /// Nothing if some simultaneous pair stays unorderable after all refinements, if the pairs' orders
+    /// and the robots' own orders form a cycle, or if a robot's waypoint times decrease (or are NaN).
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
                                                   const MakespanMetric& metric, const Options& options);
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,

@@ -459,6 +459,12 @@ Pose TemporalPlanGraph::Builder::along(const Move& move, double s) const
 
 std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
 {
+    // Pieces are visited in time order, and each robot's in its own order only if its times never go back
+    // (the per-robot clock of linkSequential relies on it): a plan whose times do is not a plan to retime.
+    for (const RobotPlan& robot : plan_.robots)
+        for (std::size_t k = 1; k < robot.waypoints.size(); ++k)
+            if (!(robot.waypoints[k].time >= robot.waypoints[k - 1].time))
+                return std::nullopt;
     collectMoves();
     // After the refinements, rounds that only align the moves of unorderable pairs.
     const int lastRound = options_.refinements + kAlignRounds;
