@@ -342,6 +342,19 @@ private:
         return true;
     }
     bool conflict(const Piece& a, const Piece& b) const;
+    /// Piece \a p's grid entry; \a fresh: cut anew this round.
+    Entry entryOf(std::size_t p, bool fresh) const
+    {
+        const Piece& piece = ws_.pieces[p];
+        return {piece.t0,
+                piece.t1,
+                0.5 * (piece.from.position + piece.to.position),
+                0.5 * (piece.to.position - piece.from.position).norm(),
+                static_cast<std::uint32_t>(piece.robot),
+                static_cast<std::uint32_t>(ws_.local[p]),
+                static_cast<std::uint32_t>(p),
+                fresh};
+    }
     /// False where the sweeps of the pieces of \a a and \a b certainly do not conflict: their middles are
     /// farther apart than the collision distance and both half lengths (which bounds the segments'
     /// distance from below), by a margin far above the round-off of either computation. Where it is true,
@@ -691,16 +704,10 @@ void TemporalPlanGraph::Builder::buildGrid()
     {
         const Piece& piece = pieces[p];
         const std::size_t c = w.cellOf[p];
-        w.byRobot[w.counts[c]++] = {piece.t0,
-                                    piece.t1,
-                                    0.5 * (piece.from.position + piece.to.position),
-                                    0.5 * (piece.to.position - piece.from.position).norm(),
-                                    static_cast<std::uint32_t>(piece.robot),
-                                    static_cast<std::uint32_t>(w.local[p]),
-                                    static_cast<std::uint32_t>(p),
-                                    !options_.reuseRounds || w.oldIndex[p] == kNone};
+        const bool fresh = !options_.reuseRounds || w.oldIndex[p] == kNone;
+        w.byRobot[w.counts[c]++] = entryOf(p, fresh);
         w.cells[c].maxSpan = std::max(w.cells[c].maxSpan, piece.t1 - piece.t0);
-        w.cells[c].fresh += !options_.reuseRounds || w.oldIndex[p] == kNone ? 1 : 0;
+        w.cells[c].fresh += fresh ? 1 : 0;
     }
     makeRoom(w.byStart, count);
     w.byStart.assign(w.byRobot.begin(), w.byRobot.end());
@@ -1062,14 +1069,7 @@ bool TemporalPlanGraph::Builder::findLatestConflicts(std::size_t b, const Stored
     const Workspace& w = ws_;
     const Piece& piece = w.pieces[b];
     const double limit = piece.t0 + kTimeSlack;
-    const Entry self{piece.t0,
-                     piece.t1,
-                     0.5 * (piece.from.position + piece.to.position),
-                     0.5 * (piece.to.position - piece.from.position).norm(),
-                     static_cast<std::uint32_t>(piece.robot),
-                     static_cast<std::uint32_t>(w.local[b]),
-                     static_cast<std::uint32_t>(b),
-                     true};
+    const Entry self = entryOf(b, true);
     // One test per run, whether or not it is looked at, and one per piece compared, counted when the
     // search is done.
     std::uint64_t tested = 0;
