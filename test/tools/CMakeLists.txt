@@ -106,3 +106,15 @@ tool_case(benchmark_setup_within_run_time cdr_benchmark 1 "give building the pla
           ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|2|--planners|CDRRRT|--runs|1|--time|0.01|--out|${scratch}/setup_short.log")
 tool_case(benchmark_setup_time cdr_benchmark 0 "" SECONDS 40
           ARGS "--scenario|${PROJECT_SOURCE_DIR}/scenarios/maze_cross_3d.yaml|--robots|2|--planners|CDRRRT|--runs|1|--time|0.05|--setup-time|30|--out|${scratch}/setup_long.log")
+
+# scripts/synth_movingai.py: its maps and scens read by cdr_plan, their optimal lengths between cdr_plan's
+# lower bound and mapf_solve's 4-connected paths (and the benchmark's own where ../shared has it), bad
+# arguments exit 2 (test/tools/synth_movingai_test.py says what it checks).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME tool_synth_movingai
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/synth_movingai_test.py
+                   --script ${PROJECT_SOURCE_DIR}/scripts/synth_movingai.py --bin ${PROJECT_BINARY_DIR}/bin
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/synth_movingai --benchmark ${PROJECT_SOURCE_DIR}/../shared/mapf-benchmark)
+  set_tests_properties(tool_synth_movingai PROPERTIES TIMEOUT 120)
+endif()
