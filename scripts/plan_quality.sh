@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
 # Plan quality (issue 13): makespan / lower bound, retiming cost and delay safety of cdr_plan's plans.
 #
-#   scripts/plan_quality.sh [--preset paper6|maps|n100] [--cells "S N; S N; ..."] [--planner P] [--args "..."]
+#   scripts/plan_quality.sh [--preset paper6|maps|synthetic|n100] [--cells "S N; S N; ..."] [--planner P] [--args "..."]
 #                           [--seeds "1 2 3 4 5"] [--time S] [--lb-time S] [--delays K] [--out DIR] [--bin DIR]
 #                           [--maps DIR]
 #     --preset  paper6: the paper families at N = 6 (inlet 2); maps: the MovingAI maps of --maps at k = 10
 #               and 50 agents (cell "movingai/MAP K": scen MAP-random-I for every I of --seeds, seed 1);
+#               synthetic: maps of the benchmark's classes we have no copy of, written by
+#               scripts/synth_movingai.py (seed 1) into --maps (default DIR/maps), cells as for maps: empty-32-32,
+#               maze-32-32-2, maze-32-32-4, room-32-32-4, random-64-64-10 at k = 10 and 50, seeds 1 2 3 unless
+#               --seeds (30 runs: at most ~15 min at --time 60 when half of them fail)
 #               n100: track and warehouse_1m at N = 100 (retiming cost)
-#     --cells   an explicit cell list instead of a preset's
+#     --cells   an explicit cell list instead of a preset's ("movingai/MAP K" takes MAP from --maps)
+#     --maps    the folder of MAP/MAP.map and MAP/MAP-random-I.scen (default ../shared/mapf-benchmark)
 #     --planner cdr_plan --planner (default CDRRRT); --args more cdr_plan arguments (e.g. "--retime")
 #     --delays  with K > 0 every valid plan is written and replayed K times by cdr_validate --delays K
 #     --time    cap per run (default 60 s)
@@ -20,8 +25,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-preset="" cells="" planner=CDRRRT args="" seeds="1 2 3 4 5" cap=60 lbtime=20 delays=0 out="" bin=build/bin
-maps=../shared/mapf-benchmark
+preset="" cells="" planner=CDRRRT args="" seeds="" cap=60 lbtime=20 delays=0 out="" bin=build/bin maps=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --preset) preset=$2; shift 2 ;;
@@ -35,7 +39,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --bin) bin=$2; shift 2 ;;
     --maps) maps=$2; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "plan_quality.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -43,15 +47,30 @@ case "$preset" in
   "") ;;
   paper6) cells="inlet 2; hallway_cross 6; hallway_flow 6; track 6; warehouse_1m 6; warehouse_2m 6; warehouse_4m 6; open_cross 6; maze_cross_3d 6" ;;
   maps)
+    maps=${maps:-../shared/mapf-benchmark}
     [ -d "$maps" ] || { echo "plan_quality.sh: no MovingAI benchmark at $maps: the maps preset is skipped" >&2; exit 0; }
     cells=""
     for k in 10 50; do for m in den312d random-32-32-10 random-32-32-20 warehouse-10-20-10-2-1; do
       cells="$cells movingai/$m $k;"
     done; done ;;
+  synthetic)
+    seeds=${seeds:-1 2 3}
+    maps=${maps:-${out:-results/plan_quality_synthetic}/maps}
+    synth="empty-32-32 maze-32-32-2 maze-32-32-4 room-32-32-4 random-64-64-10"
+    scens=0
+    for seed in $seeds; do
+      [[ $seed =~ ^[1-9][0-9]*$ ]] || { echo "plan_quality.sh: --seeds: '$seed' is no scen number (1, 2, ...)" >&2; exit 2; }
+      if [ "$seed" -gt "$scens" ]; then scens=$seed; fi
+    done
+    # shellcheck disable=SC2086
+    python3 scripts/synth_movingai.py $synth --out "$maps" --seed 1 --scens "$scens" >&2
+    cells=""
+    for k in 10 50; do for m in $synth; do cells="$cells movingai/$m $k;"; done; done ;;
   n100) cells="track 100; warehouse_1m 100" ;;
   *) echo "plan_quality.sh: unknown preset $preset" >&2; exit 2 ;;
 esac
 [ -n "$cells" ] || { echo "plan_quality.sh: give --preset or --cells" >&2; exit 2; }
+seeds=${seeds:-1 2 3 4 5} maps=${maps:-../shared/mapf-benchmark}
 out=${out:-results/plan_quality${preset:+_$preset}}
 mkdir -p "$out/plans"
 runs="$out/runs.jsonl"
