@@ -232,13 +232,131 @@ TEST(OpenSpace, SolvesJunctionRoomsWithValidPlans)
 
 TEST(OpenSpace, GrowsBidirectionallyWithoutGuidance)
 {
-    // open_cross has no skeleton edges, so no roadmap: the start and goal trees of the bidirectional
+    // open_cross has no skeleton edges, and a planner given the bare skeleton without the workspace has
+    // no clearance for a lattice either, so no roadmap: the start and goal trees of the bidirectional
     // growth find the plan (goal-tree states are used), and it is valid.
     if (!haveScenario("open_cross"))
         GTEST_SKIP() << "scenarios/open_cross.yaml not found";
-    const PlanResult run = plan("open_cross", 1, 30.0);
-    ASSERT_TRUE(run.solved);
-    EXPECT_EQ(run.violation, "");
-    EXPECT_EQ(run.solver, "none");
-    EXPECT_GT(run.goalTree, 0);
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem =
+        ompl_cdr::ProblemFactory::fromFile(ompl_cdr::test::shippedScenario("open_cross"), std::nullopt);
+    std::vector<double> radii;
+    for (unsigned int i = 0; i < problem->robotCount(); ++i)
+        radii.push_back(problem->checker()->boundingRadius(i));
+    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 2.0 * *std::min_element(radii.begin(), radii.end());
+    auto skel = std::make_shared<ompl_cdr::skeleton::Skeleton>(
+        ompl_cdr::workspaceSkeleton(problem->scenario(), skeletonOptions));
+    ASSERT_EQ(skel->numEdges(), 0u);
+    auto planner = std::make_shared<CDRRRT>(problem->spaceInformation(), skel, radii);
+    planner->setCollisionChecker(problem->checker());
+    planner->setSeed(1);
+    problem->setup()->setPlanner(planner);
+    ASSERT_EQ(problem->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ompl::base::PlannerData data(problem->spaceInformation());
+    planner->getPlannerData(data);
+    EXPECT_EQ(data.properties["mapf solver STRING"], "none");
+    EXPECT_GT(std::stol(data.properties["goal tree states INTEGER"]), 0);
+    const auto& path =
+        *problem->setup()->getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    const auto violation = problem->validator().firstViolation(problem->makePlan(path));
+    EXPECT_FALSE(violation) << violation->describe();
+}
+
+namespace
+{
+/// \a rows x \a cols discs of radius 0.3, \a pitch apart, in an empty w x w room, each going to the point
+/// mirrored through the room's centre: every robot crosses the middle.
+ompl_cdr::Scenario mirroredCrowd(double w, int rows, int cols, double pitch)
+{
+    ompl_cdr::Scenario s = ompl_cdr::test::room2(w, w);
+    const double x0 = 0.5 * w - 0.5 * pitch * (cols - 1), y0 = 0.5 * w - 0.5 * pitch * (rows - 1);
+    for (int i = 0; i < rows; ++i)
+        for (int j = 0; j < cols; ++j)
+        {
+            const double x = x0 + pitch * j, y = y0 + pitch * i;
+            s.robots.push_back(ompl_cdr::test::robot("r" + std::to_string(s.robots.size()),
+                                                     ompl_cdr::test::disc(0.3), ompl_cdr::test::pose2(x, y),
+                                                     ompl_cdr::test::pose2(w - x, w - y)));
+        }
+    return s;
+}
+
+/// Checks the lattice roadmap of an edgeless skeleton: every start and goal is a vertex at its point with
+/// a neighbour, every vertex has room for the largest robot, every edge is free for it, and MAPF finds
+/// guidance on it.
+void expectLatticeRoadmap(const ompl_cdr::skeleton::Skeleton& skel, const ompl_cdr::skeleton::Workspace& ws,
+                          const std::vector<Eigen::Vector3d>& starts,
+                          const std::vector<Eigen::Vector3d>& goals, double radius)
+{
+    ASSERT_EQ(skel.numEdges(), 0u);
+    const std::vector<double> radii(starts.size(), radius);
+    std::shared_ptr<SkeletonRoadmap> roadmap;
+    ASSERT_NO_THROW(roadmap = std::make_shared<SkeletonRoadmap>(
+                        skel, starts, goals, radii, ompl_cdr::SkeletonRoadmapOptions::forWorkspace(ws)));
+    const auto& graph = *roadmap->graph();
+    EXPECT_GT(roadmap->numWaitingVertices(), starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i)
+    {
+        EXPECT_LT((roadmap->position(roadmap->startVertex(i)) - starts[i]).norm(), 1e-9);
+        EXPECT_LT((roadmap->position(roadmap->goalVertex(i)) - goals[i]).norm(), 1e-9);
+        EXPECT_FALSE(graph.neighbors(roadmap->startVertex(i)).empty()) << "robot " << i;
+        EXPECT_FALSE(graph.neighbors(roadmap->goalVertex(i)).empty()) << "robot " << i;
+    }
+    for (VertexId v = 0; v < roadmap->numVertices(); ++v)
+        EXPECT_GE(ws.clearance(roadmap->position(v)), radius);
+    for (ompl_cdr::mapf::EdgeId e = 0; e < roadmap->numEdges(); ++e)
+    {
+        const auto line = roadmap->polyline(e, graph.edgeSource(e));
+        for (std::size_t k = 1; k < line.size(); ++k)
+            EXPECT_TRUE(ws.segmentFree(line[k - 1], line[k], radius)) << "edge " << e;
+    }
+    CompositeSkeleton composite(roadmap, radii, "CBS");
+    EXPECT_EQ(composite.grow(composite.startVertex(), [] { return false; }),
+              CompositeSkeleton::GrowStatus::Grown)
+        << composite.lastMapfMessage();
+}
+}  // namespace
+
+TEST(OpenSpace, EdgelessSkeletonGetsALatticeRoadmap)
+{
+    // The medial axis of an empty room loses its branches into the corners: a single point, no edges.
+    // The roadmap is then a lattice over the free space with the starts and goals on it, in 2D and 3D.
+    const ompl_cdr::Scenario room = mirroredCrowd(8.0, 3, 3, 1.5);
+    std::vector<Eigen::Vector3d> starts, goals;
+    for (const auto& robot : room.robots)
+    {
+        starts.push_back(robot.start.position);
+        goals.push_back(robot.goal.position);
+    }
+    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 0.6;
+    expectLatticeRoadmap(ompl_cdr::workspaceSkeleton(room, skeletonOptions), room.workspace, starts, goals,
+                         0.3);
+
+    const ompl_cdr::Scenario box = ompl_cdr::test::room3(4.0);
+    ompl_cdr::skeleton::Skeleton point(3);
+    point.addVertex({2.0, 2.0, 2.0}, 2.0);
+    expectLatticeRoadmap(point, box.workspace, {{0.5, 0.5, 0.5}, {3.5, 3.5, 3.5}, {0.5, 3.5, 2.0}},
+                         {{3.5, 3.5, 3.5}, {0.5, 0.5, 0.5}, {3.5, 0.5, 2.0}}, 0.3);
+}
+
+TEST(OpenSpace, SolvesAnEmptyRoomTooCrowdedForTheCompositeRrt)
+{
+    // 24 robots crossing an empty room: without a roadmap (the skeleton has no edges) CDR-RRT grew as a
+    // composite RRT and found nothing in 20 s (seed 1, cb1a980); with the lattice roadmap MAPF guides it
+    // in about half a second (seeds 1-10: 0.48-0.86 s).
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    auto problem = ompl_cdr::ProblemFactory::create(mirroredCrowd(16.0, 4, 6, 2.5));
+    auto planner = CDRRRT::forProblem(*problem);
+    planner->setSeed(1);
+    problem->setup()->setPlanner(planner);
+    ASSERT_EQ(problem->solve(10.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    ompl::base::PlannerData data(problem->spaceInformation());
+    planner->getPlannerData(data);
+    EXPECT_NE(data.properties["mapf solver STRING"], "none");
+    const auto& path =
+        *problem->setup()->getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+    const auto violation = problem->validator().firstViolation(problem->makePlan(path));
+    EXPECT_FALSE(violation) << violation->describe();
 }

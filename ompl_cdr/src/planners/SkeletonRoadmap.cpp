@@ -154,6 +154,10 @@ struct SkeletonRoadmap::Build
     std::vector<mapf::VertexId> ends;  ///< starts then goals -> graph vertex
     std::size_t skeletonVertices{0};   ///< graph vertices of the skeleton (before spurs and pockets)
     std::size_t pocketsFirst{0};       ///< the first side pocket (pockets and waiting vertices follow)
+    /// The skeleton has no edges (open free space: an empty room's medial axis loses its corner branches
+    /// and is one point): starts and goals are plain vertices joined like waiting vertices, and the
+    /// lattice is the roadmap.
+    bool open{false};
 };
 
 SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
@@ -168,10 +172,14 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
     const std::size_t n = radii.size();
     if (starts.size() != n || goals.size() != n)
         throw std::invalid_argument("SkeletonRoadmap: starts, goals and radii differ in size");
-    if (skeleton.numEdges() == 0)
-        throw std::invalid_argument("SkeletonRoadmap: the skeleton has no edges");
     Build b{options};
     b.robots = n;
+    b.open = skeleton.numEdges() == 0;
+    if (b.open && (!options.clearance ||
+                   ((options.boundsMax - options.boundsMin).head(skeleton.dimension()).array() <= 0.0).any()))
+        throw std::invalid_argument(
+            "SkeletonRoadmap: the skeleton has no edges (and no clearance function and bounds for a lattice "
+            "over the free space)");
     for (double r : radii)
         b.maxDiameter = std::max(b.maxDiameter, 2.0 * r);
     spacing_ = options.spacing > 0.0 ? options.spacing : 1.5 * b.maxDiameter;
@@ -195,6 +203,14 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
     addWaitingVertices(b);
     startVertex_.assign(b.ends.begin(), b.ends.begin() + static_cast<std::ptrdiff_t>(n));
     goalVertex_.assign(b.ends.begin() + static_cast<std::ptrdiff_t>(n), b.ends.end());
+    if (b.open)
+        for (std::size_t i = 0; i < n; ++i)
+            for (mapf::VertexId v : {startVertex_[i], goalVertex_[i]})
+                if (startVertex_[i] != goalVertex_[i] && graphMutable_->neighbors(v).empty())
+                    // MAPF would only spend its budget proving it; CDR-RRT grows without guidance instead.
+                    throw std::invalid_argument("SkeletonRoadmap: robot " + std::to_string(i) + "'s " +
+                                                (v == startVertex_[i] ? "start" : "goal") +
+                                                " reaches no vertex of the lattice over the free space");
     graph_ = graphMutable_;
 }
 
@@ -401,6 +417,14 @@ void SkeletonRoadmap::attachSpurs(Build& b)
             b.ends[k] = same->second;
             continue;
         }
+        if (b.open)
+        {
+            // No skeleton to join: the waiting vertices' edges join it to the lattice and its neighbours.
+            const mapf::VertexId v = addVertex(a.position, capacity(b, 2.0 * options.clearance(a.position)));
+            spurs.emplace_back(a.position, v);
+            b.ends[k] = v;
+            continue;
+        }
         const auto seen = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
         { return !options.segmentFree || options.segmentFree(from, to, a.radius); };
         const auto seenPastNoEnd = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to)
@@ -439,7 +463,8 @@ void SkeletonRoadmap::attachSpurs(Build& b)
 void SkeletonRoadmap::addSidePockets(Build& b)
 {
     const SkeletonRoadmapOptions& options = b.options;
-    b.pocketsFirst = positions_.size();
+    // Open: the starts and goals are joined as pockets are (to the lattice and to each other).
+    b.pocketsFirst = b.open ? b.skeletonVertices : positions_.size();
     if (!options.clearance || !options.pockets)
         return;
     const double r = b.maxDiameter / 2.0;
@@ -482,7 +507,8 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
 {
     const SkeletonRoadmapOptions& options = b.options;
     const int dims = refined_.dimension();
-    if (!options.waitingVertices || !options.clearance ||
+    // Open: the lattice is the whole roadmap, so it is made whatever the option and the dimension.
+    if ((!options.waitingVertices && !b.open) || !options.clearance ||
         ((options.boundsMax - options.boundsMin).head(dims).array() <= 0.0).any())
         return;
     const double d = b.maxDiameter, r = d / 2.0;

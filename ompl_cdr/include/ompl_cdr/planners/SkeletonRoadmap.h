@@ -7,8 +7,8 @@
 
 #include "ompl_cdr/mapf/Graph.h"
 #include "ompl_cdr/skeleton/Skeleton.h"
-#include "ompl_cdr/skeleton/Workspace.h"
 #include "ompl_cdr/skeleton/Termination.h"
+#include "ompl_cdr/skeleton/Workspace.h"
 
 namespace ompl_cdr
 {
@@ -56,11 +56,18 @@ struct SkeletonRoadmapOptions
 /// and goals, every edge subdivided into pieces about `spacing` long, plus a private spur vertex for a
 /// start or goal that lies off the skeleton. Every roadmap vertex and edge carries a position / polyline
 /// and a capacity derived from the skeleton width and the robot sizes.
+///
+/// A skeleton without edges (open free space: the medial axis of an empty room loses its branches into
+/// the corners and is a single point) gets a lattice roadmap instead: the waiting vertices over the whole
+/// free space (in 2D and 3D, whatever SkeletonRoadmapOptions::waitingVertices says), with every start and
+/// goal a vertex of its own joined to the lattice and to its neighbours by the waiting vertices' rules.
 class SkeletonRoadmap
 {
 public:
     /// \brief Builds the roadmap of \a skeleton for robots of \a radii with the given starts and goals.
-    /// Throws std::invalid_argument when a robot's start or goal cannot be connected to the skeleton.
+    /// Throws std::invalid_argument when a robot's start or goal cannot be connected to the skeleton, and
+    /// for a skeleton without edges when the options have no clearance or bounds for the lattice or a robot
+    /// that moves has a start or goal the lattice does not reach.
     SkeletonRoadmap(const skeleton::Skeleton& skeleton, const std::vector<Eigen::Vector3d>& starts,
                     const std::vector<Eigen::Vector3d>& goals, const std::vector<double>& radii,
                     const SkeletonRoadmapOptions& options = {});
