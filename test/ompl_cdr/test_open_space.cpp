@@ -250,6 +250,7 @@ TEST(OpenSpace, GrowsBidirectionallyWithoutGuidance)
     ASSERT_EQ(skel->numEdges(), 0u);
     auto planner = std::make_shared<CDRRRT>(problem->spaceInformation(), skel, radii);
     planner->setCollisionChecker(problem->checker());
+    planner->setRotationMatters(std::vector<bool>(radii.size(), false));  // discs, as forProblem says
     planner->setSeed(1);
     problem->setup()->setPlanner(planner);
     ASSERT_EQ(problem->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);

@@ -12,6 +12,7 @@
 #include "ompl_cdr/PlanShortener.h"
 #include "ompl_cdr/PlannerFactory.h"
 #include "ompl_cdr/ProblemFactory.h"
+#include "ompl_cdr/WorkspaceSkeleton.h"
 #include "ompl_cdr/planners/CDRRRT.h"
 
 using namespace ompl_cdr;
@@ -146,7 +147,18 @@ TEST(PlanShortener, BeginsNoRoundWhoseGraphWouldNotFitThePairTestBudget)
         GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     auto problem = ProblemFactory::fromFile(test::shippedScenario("open_cross"), 6);
-    auto planner = CDRRRT::forProblem(*problem);
+    // The bare edgeless skeleton without the workspace: no lattice roadmap, so the unguided growth's plan,
+    // whose shortening takes several rounds (the lattice-guided plan is done after one).
+    std::vector<double> radii(problem->robotCount());
+    for (std::size_t i = 0; i < radii.size(); ++i)
+        radii[i] = problem->checker()->boundingRadius(i);
+    WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 2.0 * radii.front();
+    auto planner = std::make_shared<CDRRRT>(
+        problem->spaceInformation(),
+        std::make_shared<skeleton::Skeleton>(workspaceSkeleton(problem->scenario(), skeletonOptions)), radii);
+    planner->setCollisionChecker(problem->checker());
+    planner->setRotationMatters(std::vector<bool>(radii.size(), false));  // discs, as forProblem says
     planner->setSeed(3);
     planner->setRobotShortcut(false);
     planner->setAnytimeBudget(0);
