@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <set>
 #include <string>
@@ -14,6 +16,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_cdr/MapImport.h"
 #include "ompl_cdr/ProblemFactory.h"
 #include "ompl_cdr/ScenarioLoader.h"
 #include "ompl_cdr/WorkspaceSkeleton.h"
@@ -130,6 +133,89 @@ TEST(CDRRRT, ExploreOneNeverSamplesARegion)
     // The counter does count: with epsilon = 0 every guided iteration samples a region.
     const PlanRun guided = plan("inlet", std::nullopt, 3, 0.0, 0.0, 20);
     EXPECT_GT(guided.regionSamples, 0u);
+}
+
+// A perfect maze (a tree) of 2-cell corridors and 1-cell walls, 20 x 20 cells of 1 m, 12 robots: two
+// 0.3 m discs pass side by side in a corridor, but MAPF on its roadmap sees single lanes that meet at
+// junctions, so its moves have robots follow one another round bends and off the spurs of starts and
+// goals, where the two robots' ball centres at one intermediate lie closer than two radii. The robot that
+// was in its ball first used to be kept where it stood, and there it could leave the other's ball no free
+// centre: the composite edge failed, and each failure cost a MAPF re-plan. Before the fix seeds 1-3 had
+// 47, 17 and 82 failed edges (cdr_plan --time 10 did not solve seed 1), after it 2, 4 and 4. Made with a
+// depth-first maze generator (corridor cells 2, maze seed 1) and random start and goal cells.
+const char* const kTwoWideMaze =
+    "type octile\nheight 20\nwidth 20\nmap\n"
+    "........@...........\n"
+    "........@...........\n"
+    "@@@@@@..@@@@..@@@@..\n"
+    ".....@.....@..@.....\n"
+    ".....@.....@..@.....\n"
+    "@@@..@@@@..@@@@..@..\n"
+    ".....@.....@.....@..\n"
+    ".....@.....@.....@..\n"
+    "..@..@..@@@@..@@@@..\n"
+    "..@..@..@.....@..@..\n"
+    "..@..@..@.....@..@..\n"
+    "..@@@@..@..@@@@..@..\n"
+    "........@..@........\n"
+    "........@..@........\n"
+    "..@@@@@@@..@..@@@@@@\n"
+    "..@........@..@.....\n"
+    "..@........@..@.....\n"
+    "..@..@@@@@@@..@..@..\n"
+    ".....@...........@..\n"
+    ".....@...........@..\n";
+
+TEST(CDRRRT, SolvesATwoRobotWideMazeWithoutStallingOnFollowers)
+{
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::path(OMPL_CDR_BINARY_DIR) / "test_cdrrrt_tmp" / "two_wide_maze";
+    fs::create_directories(dir);
+    std::ofstream(dir / "maze.map") << kTwoWideMaze;
+    // start column, start row, goal column, goal row (rows count from the top, as in the map file)
+    const int cells[][4] = {{0, 16, 12, 10}, {0, 3, 18, 2},    {10, 7, 16, 7}, {16, 4, 3, 4},
+                            {2, 13, 14, 7},  {16, 7, 12, 15},  {16, 0, 13, 7}, {13, 2, 11, 10},
+                            {8, 19, 15, 0},  {10, 10, 18, 10}, {6, 12, 5, 1},  {11, 0, 19, 16}};
+    {
+        std::ofstream scen(dir / "maze.scen");
+        scen << "version 1\n";
+        for (const auto& c : cells)
+            scen << "0\tmaze.map\t20\t20\t" << c[0] << "\t" << c[1] << "\t" << c[2] << "\t" << c[3]
+                 << "\t1.0\n";
+    }
+    ompl_cdr::MapImportOptions map;
+    map.file = (dir / "maze.map").string();
+    ompl_cdr::ScenAgentsOptions agents;
+    agents.file = (dir / "maze.scen").string();
+    agents.agents = std::size(cells);
+    const ompl_cdr::Scenario scenario = ompl_cdr::importMapScenario(map, agents);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    for (std::uint32_t seed : {1u, 2u, 3u})
+    {
+        auto problem = ompl_cdr::ProblemFactory::create(scenario);
+        auto planner = CDRRRT::forProblem(*problem);
+        planner->setSeed(seed);
+        planner->params().setParam("anytime_budget", "0");
+        auto& ss = *problem->setup();
+        ss.setPlanner(planner);
+        ss.setup();
+        // An iteration budget (deterministic); the clock only stops a stalled run, which sits in MAPF calls
+        // whose iterations do not count.
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto status = planner->solve(ompl::base::PlannerTerminationCondition(
+            [&]
+            {
+                return planner->iterations() >= 3000 ||
+                       std::chrono::steady_clock::now() - t0 > std::chrono::seconds(20);
+            }));
+        ASSERT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION)
+            << "seed " << seed << ": " << planner->iterations() << " iterations, " << planner->mapfCalls()
+            << " MAPF calls, " << planner->failedEdges() << " failed edges";
+        EXPECT_LE(planner->failedEdges(), 10u) << "seed " << seed;
+        auto& path = *ss.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        const auto violation = problem->validator().firstViolation(problem->makePlan(path));
+        EXPECT_FALSE(violation) << "seed " << seed << ": " << violation->describe();
+    }
 }
 
 // The paper's Fig. "adv": two point robots on 1D skeletons. Both regions advance by the same number of

@@ -962,9 +962,19 @@ void CDRRRT::sampleTarget(Mode mode, const ob::GoalSampleableRegion& goal, ob::S
 
 void CDRRRT::keepSettledRobots(Mode mode, const ob::State* nearest, ob::State* target)
 {
-    for (std::size_t i = 0; i < radii_.size(); ++i)
+    const std::size_t n = radii_.size();
+    std::vector<char> settled(n, 0);
+    std::vector<std::size_t> outside;
+    if (mode == Mode::Region)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            settled[i] = region_->contains(i, position(nearest, i)) ? 1 : 0;
+            if (!settled[i])
+                outside.push_back(i);
+        }
+    for (std::size_t i = 0; i < n; ++i)
     {
-        if (mode == Mode::Region && region_->contains(i, position(nearest, i)))
+        if (settled[i] && !crowdsOutsideRobot(i, position(nearest, i), outside))
         {
             // Usually kept; sometimes pulled to its ball centre, where the MAPF plan keeps it clear of the
             // others (a robot kept at the rim of its ball can block a follower for good).
@@ -975,6 +985,21 @@ void CDRRRT::keepSettledRobots(Mode mode, const ob::State* nearest, ob::State* t
         else if (!rotationMatters_[i])
             copyRotation(target, nearest, i);
     }
+}
+
+bool CDRRRT::crowdsOutsideRobot(std::size_t robot, const Eigen::Vector3d& p,
+                                const std::vector<std::size_t>& outside) const
+{
+    // A robot inside its ball that stands where another robot, at the centre of its own ball, would touch
+    // it, takes its fresh sample in its ball instead of being kept: kept, it can make the other's ball
+    // unreachable for good (the other's accepted centres lie within its ball radius - robot radius).
+    for (std::size_t j : outside)
+    {
+        const double touch = radii_[robot] + radii_[j];
+        if ((p - region_->center(j)).squaredNorm() < touch * touch)
+            return true;
+    }
+    return false;
 }
 
 ob::State* CDRRRT::limitToRange(const ob::State* from, ob::State* target, ob::State* scratch) const

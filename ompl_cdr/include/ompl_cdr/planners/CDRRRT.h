@@ -279,6 +279,10 @@ private:
     /// Robots whose move would be pointless keep \a nearest's pose in \a target: those already inside
     /// their ball (region sampling), and the rotation of rotation-invariant robots.
     void keepSettledRobots(Mode mode, const ompl::base::State* nearest, ompl::base::State* target);
+    /// Whether \a robot at \a p (inside its ball) would touch one of the robots \a outside their balls if
+    /// that robot stood at its ball centre; such a robot is not kept (keepSettledRobots).
+    bool crowdsOutsideRobot(std::size_t robot, const Eigen::Vector3d& p,
+                            const std::vector<std::size_t>& outside) const;
     /// \a target, or the point of the way there (in \a scratch) where the farthest robot has moved range.
     ompl::base::State* limitToRange(const ompl::base::State* from, ompl::base::State* target,
                                     ompl::base::State* scratch) const;
