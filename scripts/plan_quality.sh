@@ -9,7 +9,7 @@
 #               synthetic: maps of the benchmark's classes we have no copy of, written by
 #               scripts/synth_movingai.py (seed 1) into --maps (default DIR/maps), cells as for maps: empty-32-32,
 #               maze-32-32-2, maze-32-32-4, room-32-32-4, random-64-64-10 at k = 10 and 50, seeds 1 2 3 unless
-#               --seeds (30 runs: at most ~15 min at --time 60 when half of them fail)
+#               --seeds (30 runs; CDRRRT of cb1a980 took 10 min at --time 60, 8 runs failing at the cap)
 #               n100: track and warehouse_1m at N = 100 (retiming cost)
 #     --cells   an explicit cell list instead of a preset's ("movingai/MAP K" takes MAP from --maps)
 #     --maps    the folder of MAP/MAP.map and MAP/MAP-random-I.scen (default ../shared/mapf-benchmark)
