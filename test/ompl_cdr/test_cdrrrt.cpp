@@ -218,6 +218,52 @@ TEST(CDRRRT, SolvesATwoRobotWideMazeWithoutStallingOnFollowers)
     }
 }
 
+// The shortcutting before a solution is returned is a fixed number of tries, each a whole team's motion
+// check; it stops with the termination condition (maze-32-32-2 k = 50 ran 1.8 s past --time in it). With
+// the condition true from the solution's iteration on, the path is the unshortened tree path.
+TEST(CDRRRT, ShortcuttingStopsWithTheTerminationCondition)
+{
+    if (!haveScenarios())
+        GTEST_SKIP() << "scenarios/ not found under " << OMPL_CDR_SOURCE_DIR;
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto run = [](bool shortcut, std::uint64_t maxIterations, std::uint64_t& iterations)
+    {
+        auto problem =
+            ompl_cdr::ProblemFactory::fromFile(ompl_cdr::test::shippedScenario("hallway_cross"), 4);
+        auto planner = CDRRRT::forProblem(*problem);
+        planner->setSeed(5);
+        planner->params().setParam("shortcut", shortcut ? "1" : "0");
+        auto& ss = *problem->setup();
+        ss.setPlanner(planner);
+        ss.setup();
+        const auto status = planner->solve(ompl::base::PlannerTerminationCondition(
+            [&] { return maxIterations > 0 && planner->iterations() >= maxIterations; }));
+        iterations = planner->iterations();
+        EXPECT_EQ(status, ompl::base::PlannerStatus::EXACT_SOLUTION);
+        std::vector<std::vector<double>> states;
+        if (status != ompl::base::PlannerStatus::EXACT_SOLUTION)
+            return states;
+        auto& path = *ss.getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+        const auto violation = problem->validator().firstViolation(problem->makePlan(path));
+        EXPECT_FALSE(violation) << violation->describe();
+        for (std::size_t i = 0; i < path.getStateCount(); ++i)
+        {
+            std::vector<double> values;
+            problem->spaceInformation()->getStateSpace()->copyToReals(values, path.getState(i));
+            states.push_back(values);
+        }
+        return states;
+    };
+    std::uint64_t solvedAt = 0, iterations = 0;
+    run(true, 0, solvedAt);
+    ASSERT_GT(solvedAt, 0u);
+    const auto stopped = run(true, solvedAt, iterations);
+    EXPECT_EQ(iterations, solvedAt);
+    // Without the stop the tries cut this path from 111 to 20 states.
+    const auto unshortened = run(false, solvedAt, iterations);
+    EXPECT_EQ(stopped, unshortened);
+}
+
 // The paper's Fig. "adv": two point robots on 1D skeletons. Both regions advance by the same number of
 // intermediates and stop at the first one whose region no longer contains q_new.
 TEST(CompositeRegion, AdvancesInLockstepUntilQNewIsLeftBehind)

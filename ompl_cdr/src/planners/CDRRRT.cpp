@@ -1048,7 +1048,7 @@ ob::PlannerStatus CDRRRT::reportSolution(Motion* solution, Motion* goalSide,
         lastGoalSide_ = goalSide;
         solutionPath_ = treePath(solution, goalSide);
         if (shortcut_)
-            shortenPath(*solutionPath_);
+            shortenPath(*solutionPath_, ptc);
         retimedPlan_.reset();
         if (retime_)
             retimeSolution(ptc);
@@ -1079,7 +1079,7 @@ std::shared_ptr<og::PathGeometric> CDRRRT::treePath(const Motion* solution, cons
     return path;
 }
 
-void CDRRRT::shortenPath(og::PathGeometric& path)
+void CDRRRT::shortenPath(og::PathGeometric& path, const ob::PlannerTerminationCondition& ptc)
 {
     // The tree path zig-zags inside the balls and moves the team in lockstep steps. Random shortcuts
     // between points of two segments cut both. The tries are a fixed number drawn from the planner's RNG
@@ -1091,7 +1091,9 @@ void CDRRRT::shortenPath(og::PathGeometric& path)
     const std::size_t tries = 4 * states.size();
     ob::State* a = si_->allocState();
     ob::State* b = si_->allocState();
-    for (std::size_t k = 0; k < tries && states.size() > 2; ++k)
+    // Stops with the planner: each try is a whole team's motion check (a maze-32-32-2 k = 50 run solved
+    // 57.6 s into --time 60 and returned after 61.8 s, a path of 1658 states after its tries).
+    for (std::size_t k = 0; k < tries && states.size() > 2 && !ptc.eval(); ++k)
     {
         const double last = static_cast<double>(states.size() - 1);
         double ta = rng_.uniformReal(0.0, last), tb = rng_.uniformReal(0.0, last);

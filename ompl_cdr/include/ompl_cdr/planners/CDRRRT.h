@@ -305,8 +305,10 @@ private:
     std::vector<Eigen::Vector3d> positions(const ompl::base::State* state) const;
     /// Rotation angle of robot \a robot between two states.
     double rotation(const ompl::base::State* a, const ompl::base::State* b, std::size_t robot) const;
-    /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_).
-    void shortenPath(ompl::geometric::PathGeometric& path);
+    /// Shortens \a path by random shortcuts between points of two of its segments (see shortcut_), until
+    /// the tries are used up or \a ptc holds.
+    void shortenPath(ompl::geometric::PathGeometric& path,
+                     const ompl::base::PlannerTerminationCondition& ptc);
     /// The retimer of the robots, stopped by \a ptc; nothing unless the space is a MultiRobotSpace and the
     /// objective a MakespanObjective.
     std::optional<Retimer> makeRetimer(const ompl::base::PlannerTerminationCondition& ptc) const;
