@@ -1091,8 +1091,8 @@ void CDRRRT::shortenPath(og::PathGeometric& path, const ob::PlannerTerminationCo
     const std::size_t tries = 4 * states.size();
     ob::State* a = si_->allocState();
     ob::State* b = si_->allocState();
-    // Stops with the planner: each try is a whole team's motion check (a maze-32-32-2 k = 50 run solved
-    // 57.6 s into --time 60 and returned after 61.8 s, a path of 1658 states after its tries).
+    // Stops with the planner: each try is a whole team's motion check (a maze-32-32-2 k = 50 run reached
+    // the goal just before --time 60 and returned 1.8 s late, a path of 1658 states after its tries).
     for (std::size_t k = 0; k < tries && states.size() > 2 && !ptc.eval(); ++k)
     {
         const double last = static_cast<double>(states.size() - 1);
