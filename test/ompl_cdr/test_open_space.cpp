@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <tuple>
@@ -360,4 +361,47 @@ TEST(OpenSpace, SolvesAnEmptyRoomTooCrowdedForTheCompositeRrt)
         *problem->setup()->getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
     const auto violation = problem->validator().firstViolation(problem->makePlan(path));
     EXPECT_FALSE(violation) << violation->describe();
+}
+
+TEST(OpenSpace, FarStartsAndGoalsJoinTheLatticeInsteadOfLongSpurs)
+{
+    // A 1 m post in a 16 m hall: the skeleton is a loop around the post (its corner branches pruned), far
+    // from robots near the walls. A spur to it would be a long straight move that MAPF takes as one step
+    // and other spurs cross; the lattice joins such a start or goal instead, with edges of at most two
+    // spacings.
+    ompl_cdr::Scenario hall = mirroredCrowd(16.0, 4, 4, 4.0);
+    hall.workspace.boxes.push_back(ompl_cdr::test::aabb({7.5, 7.5, 0.0}, {8.5, 8.5, 0.0}));
+    std::vector<Eigen::Vector3d> starts, goals;
+    for (const auto& robot : hall.robots)
+    {
+        starts.push_back(robot.start.position);
+        goals.push_back(robot.goal.position);
+    }
+    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
+    skeletonOptions.minWidth = 0.6;
+    const auto skel = ompl_cdr::workspaceSkeleton(hall, skeletonOptions);
+    ASSERT_GT(skel.numEdges(), 0u);
+    const std::vector<double> radii(starts.size(), 0.3);
+    const auto roadmap = std::make_shared<SkeletonRoadmap>(
+        skel, starts, goals, radii, ompl_cdr::SkeletonRoadmapOptions::forWorkspace(hall.workspace));
+    const auto& graph = *roadmap->graph();
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < starts.size(); ++i)
+        for (const VertexId v : {roadmap->startVertex(i), roadmap->goalVertex(i)})
+        {
+            ASSERT_FALSE(graph.neighbors(v).empty()) << "robot " << i;
+            double nearest = std::numeric_limits<double>::infinity();
+            for (std::size_t k = 0; k < skel.numVertices(); ++k)
+                nearest = std::min(nearest, (skel.vertex(k).position - roadmap->position(v)).norm());
+            far += nearest > 2.0 * roadmap->spacing();
+        }
+    EXPECT_GT(far, 0u);  // the rule is exercised: some ends lie farther from the skeleton than that
+    for (ompl_cdr::mapf::EdgeId e = 0; e < roadmap->numEdges(); ++e)
+        EXPECT_LE(roadmap->length(e), 2.0 * roadmap->spacing() + 1e-9)
+            << "edge " << e << " from " << roadmap->position(graph.edgeSource(e)).transpose() << " to "
+            << roadmap->position(graph.edgeTarget(e)).transpose();
+    CompositeSkeleton composite(roadmap, radii, "CBS");
+    EXPECT_EQ(composite.grow(composite.startVertex(), [] { return false; }),
+              CompositeSkeleton::GrowStatus::Grown)
+        << composite.lastMapfMessage();
 }

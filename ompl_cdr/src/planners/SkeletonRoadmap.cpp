@@ -158,6 +158,30 @@ struct SkeletonRoadmap::Build
     /// and is one point): starts and goals are plain vertices joined like waiting vertices, and the
     /// lattice is the roadmap.
     bool open{false};
+    /// Per graph vertex: a start or goal joined to the lattice as the waiting vertices are instead of by a
+    /// spur (every one when open; else one whose spur would be longer than the lattice's edges).
+    std::vector<char> freeEnd;
+    /// The spurs of the free ends off an edged skeleton, added for those the lattice misses.
+    struct Spur
+    {
+        mapf::VertexId end, target;
+        double capacity;
+        std::vector<Eigen::Vector3d> points;
+    };
+    std::vector<Spur> spursOfFreeEnds;
+
+    /// Whether addWaitingVertices() will lay the lattice.
+    bool latticeFollows(int dims) const
+    {
+        return (options.waitingVertices || open) && options.clearance &&
+               ((options.boundsMax - options.boundsMin).head(dims).array() > 0.0).all();
+    }
+    void markFreeEnd(mapf::VertexId v)
+    {
+        freeEnd.resize(std::max<std::size_t>(freeEnd.size(), v + 1), 0);
+        freeEnd[v] = 1;
+    }
+    bool isFreeEnd(std::size_t v) const { return v < freeEnd.size() && freeEnd[v]; }
 };
 
 SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
@@ -201,6 +225,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
     addSidePockets(b);
     step("the roadmap's waiting vertices");
     addWaitingVertices(b);
+    addMissedSpurs(b);
     startVertex_.assign(b.ends.begin(), b.ends.begin() + static_cast<std::ptrdiff_t>(n));
     goalVertex_.assign(b.ends.begin() + static_cast<std::ptrdiff_t>(n), b.ends.end());
     if (b.open)
@@ -421,6 +446,7 @@ void SkeletonRoadmap::attachSpurs(Build& b)
         {
             // No skeleton to join: the waiting vertices' edges join it to the lattice and its neighbours.
             const mapf::VertexId v = addVertex(a.position, capacity(b, 2.0 * options.clearance(a.position)));
+            b.markFreeEnd(v);
             spurs.emplace_back(a.position, v);
             b.ends[k] = v;
             continue;
@@ -449,10 +475,45 @@ void SkeletonRoadmap::attachSpurs(Build& b)
         }
         const double pointClearance = options.clearance ? options.clearance(a.position) : clearance;
         const mapf::VertexId v = addVertex(a.position, capacity(b, 2.0 * pointClearance));
-        addEdge(v, b.id[target], capacity(b, 2.0 * clearance), {a.position, q});
+        if (b.latticeFollows(refined_.dimension()) && (q - a.position).norm() > 2.0 * spacing_)
+        {
+            // A spur longer than the lattice's edges crosses open space that the lattice covers better: a
+            // long straight move that MAPF takes as one step, and that other spurs may cross (a hall with a
+            // few posts: 182 MAPF calls, 15 s). The lattice joins it instead (addMissedSpurs: its spur if
+            // not).
+            b.markFreeEnd(v);
+            b.spursOfFreeEnds.push_back({v, b.id[target], capacity(b, 2.0 * clearance), {a.position, q}});
+        }
+        else
+            addEdge(v, b.id[target], capacity(b, 2.0 * clearance), {a.position, q});
         spurs.emplace_back(a.position, v);
         b.ends[k] = v;
     }
+}
+
+// A start or goal joined to the lattice instead of its spur may still be cut off from the skeleton (a
+// lattice island); then it gets the spur after all.
+void SkeletonRoadmap::addMissedSpurs(Build& b)
+{
+    if (b.spursOfFreeEnds.empty())
+        return;
+    std::vector<std::size_t> root(positions_.size());
+    for (std::size_t v = 0; v < root.size(); ++v)
+        root[v] = v;
+    const auto find = [&](std::size_t v)
+    {
+        while (root[v] != v)
+            v = root[v] = root[root[v]];
+        return v;
+    };
+    for (mapf::EdgeId e = 0; e < polylines_.size(); ++e)
+        root[find(graphMutable_->edgeSource(e))] = find(graphMutable_->edgeTarget(e));
+    for (const Build::Spur& spur : b.spursOfFreeEnds)
+        if (find(spur.end) != find(spur.target))
+        {
+            addEdge(spur.end, spur.target, spur.capacity, spur.points);
+            root[find(spur.end)] = find(spur.target);
+        }
 }
 
 // Side pockets where the free space is wide (bays, rooms, wide aisles): a vertex one spacing off the
@@ -463,8 +524,7 @@ void SkeletonRoadmap::attachSpurs(Build& b)
 void SkeletonRoadmap::addSidePockets(Build& b)
 {
     const SkeletonRoadmapOptions& options = b.options;
-    // Open: the starts and goals are joined as pockets are (to the lattice and to each other).
-    b.pocketsFirst = b.open ? b.skeletonVertices : positions_.size();
+    b.pocketsFirst = positions_.size();
     if (!options.clearance || !options.pockets)
         return;
     const double r = b.maxDiameter / 2.0;
@@ -508,8 +568,7 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     const SkeletonRoadmapOptions& options = b.options;
     const int dims = refined_.dimension();
     // Open: the lattice is the whole roadmap, so it is made whatever the option and the dimension.
-    if ((!options.waitingVertices && !b.open) || !options.clearance ||
-        ((options.boundsMax - options.boundsMin).head(dims).array() <= 0.0).any())
+    if (!b.latticeFollows(dims))
         return;
     const double d = b.maxDiameter, r = d / 2.0;
     Eigen::Vector3d lo = options.boundsMin + Eigen::Vector3d::Constant(r);
@@ -562,7 +621,16 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
     const auto position = [&](std::size_t v) -> const Eigen::Vector3d&
     { return v < first ? positions_[v] : waiting[v - first]; };
     std::vector<std::pair<std::size_t, std::size_t>> edges;
-    for (std::size_t w = b.pocketsFirst; w < first + waiting.size(); ++w)
+    // Joined here: the free starts and goals, the pockets and the waiting vertices (pairs of them once,
+    // from the later one); the others (skeleton, spur ends) are only joined to.
+    const auto joined = [&](std::size_t v) { return v >= b.pocketsFirst || b.isFreeEnd(v); };
+    std::vector<std::size_t> order;
+    for (std::size_t v = 0; v < b.pocketsFirst; ++v)
+        if (b.isFreeEnd(v))
+            order.push_back(v);
+    for (std::size_t v = b.pocketsFirst; v < first + waiting.size(); ++v)
+        order.push_back(v);
+    for (const std::size_t w : order)
     {
         skeleton::checkTermination(options.terminate, "the roadmap's waiting vertices");
         const Eigen::Vector3d& p = position(w);
@@ -570,9 +638,8 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
         hash.forPointsNear(p - 2.0 * reach, p + 2.0 * reach,
                            [&](const Eigen::Vector3d& q, std::size_t u)
                            {
-                               // Pairs of open vertices once, from the later one.
                                const double dist = (q - p).norm();
-                               if (dist <= 2.0 * spacing_ && (u < b.pocketsFirst || u < w))
+                               if (dist <= 2.0 * spacing_ && (!joined(u) || u < w))
                                    near.emplace_back(dist, u);
                            });
         std::sort(near.begin(), near.end());

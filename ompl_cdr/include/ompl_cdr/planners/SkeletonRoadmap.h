@@ -61,6 +61,9 @@ struct SkeletonRoadmapOptions
 /// the corners and is a single point) gets a lattice roadmap instead: the waiting vertices over the whole
 /// free space (in 2D and 3D, whatever SkeletonRoadmapOptions::waitingVertices says), with every start and
 /// goal a vertex of its own joined to the lattice and to its neighbours by the waiting vertices' rules.
+/// With waiting vertices, a start or goal whose spur would be longer than two spacings (the lattice's
+/// longest edge: a robot far out in a hall) is joined the same way instead, by its spur only if the lattice
+/// does not join it to the skeleton.
 class SkeletonRoadmap
 {
 public:
@@ -103,6 +106,7 @@ private:
     void attachSpurs(Build& b);
     void addSidePockets(Build& b);
     void addWaitingVertices(Build& b);
+    void addMissedSpurs(Build& b);
     double capacity(const Build& b, double width) const;
     mapf::VertexId addVertex(const Eigen::Vector3d& p, double capacity);
     void addEdge(mapf::VertexId u, mapf::VertexId v, double capacity, std::vector<Eigen::Vector3d> points);
