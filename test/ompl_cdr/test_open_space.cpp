@@ -336,6 +336,13 @@ TEST(OpenSpace, EdgelessSkeletonGetsALatticeRoadmap)
     expectLatticeRoadmap(ompl_cdr::workspaceSkeleton(room, skeletonOptions), room.workspace, starts, goals,
                          0.3);
 
+    // A start 0.45 m from another robot's goal (closer than the 1.1 diameters an edge keeps from other
+    // vertices): every edge from either would pass the other, so both were cut off the lattice.
+    const ompl_cdr::Scenario empty = ompl_cdr::test::room2(8.0, 8.0);
+    expectLatticeRoadmap(ompl_cdr::workspaceSkeleton(empty, skeletonOptions), empty.workspace,
+                         {{2.0, 2.0, 0.0}, {6.0, 2.0, 0.0}, {4.0, 6.5, 0.0}},
+                         {{6.0, 6.0, 0.0}, {2.45, 2.0, 0.0}, {4.0, 1.5, 0.0}}, 0.3);
+
     const ompl_cdr::Scenario box = ompl_cdr::test::room3(4.0);
     ompl_cdr::skeleton::Skeleton point(3);
     point.addVertex({2.0, 2.0, 2.0}, 2.0);

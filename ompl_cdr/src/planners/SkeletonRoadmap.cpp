@@ -651,11 +651,23 @@ void SkeletonRoadmap::addWaitingVertices(Build& b)
             if (w < first && graphMutable_->findEdge(static_cast<mapf::VertexId>(u),
                                                      static_cast<mapf::VertexId>(w)) != mapf::kNoEdge)
                 continue;
+            // A vertex nearer than 1.1 diameters to the edge blocks it, unless it lies behind an endpoint
+            // (the motion only moves away from it) where one of the two is a free start or goal: those keep
+            // no spacing from each other (a start 0.5 m from another robot's goal), and would cut each other
+            // off the lattice entirely (an empty ROS floor, 50 robots: MAPF found no way).
             bool passesVertex = false;
             hash.forPointsNear(p.cwiseMin(q) - reach, p.cwiseMax(q) + reach,
-                               [&](const Eigen::Vector3d& x, std::size_t id) {
-                                   passesVertex = passesVertex || (id != u && id != w &&
-                                                                   pointSegmentDistance(x, p, q) < 1.1 * d);
+                               [&](const Eigen::Vector3d& x, std::size_t id)
+                               {
+                                   if (passesVertex || id == u || id == w)
+                                       return;
+                                   const double gap = pointSegmentDistance(x, p, q);
+                                   if (gap >= 1.1 * d)
+                                       return;
+                                   const bool behindP = gap >= (x - p).norm() - 1e-9;
+                                   const bool behindQ = gap >= (x - q).norm() - 1e-9;
+                                   passesVertex = !((behindP && (b.isFreeEnd(w) || b.isFreeEnd(id))) ||
+                                                    (behindQ && (b.isFreeEnd(u) || b.isFreeEnd(id))));
                                });
             if (passesVertex || hash.segmentClearance(p, q, u, w, d) < d ||
                 (options.segmentFree && !options.segmentFree(p, q, r)))
