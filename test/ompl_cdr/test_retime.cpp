@@ -191,11 +191,13 @@ TEST(Retime, CdrrrtRetimesInsideSolve)
     }
 }
 
-TEST(Retime, APlanWhosePairOrdersFormACycleGetsNoGraph)
+TEST(Retime, APlanWhosePairOrdersByRobotFormACycleIsOrderedByStartTime)
 {
-    // Each simultaneous pair is ordered on its own (one stands while the other moves); on this valid plan
-    // two such orders and a robot's own order closed a cycle and schedule() threw std::logic_error. No
-    // graph (retime() gives nothing, the caller keeps its plan) instead.
+    // Each simultaneous pair is ordered on its own (one stands while the other moves); on this valid plan,
+    // ordered by robot, two such orders and a robot's own order closed a cycle (schedule() threw
+    // std::logic_error, then the build gave no graph and the plan kept no precedences). build() orders
+    // such a plan's pairs by start time instead: a graph, whose schedule is valid and safe with delays,
+    // though a little longer than the plan, so retime() gives it only when asked for a longer one.
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     auto problem = ProblemFactory::fromFile(scenarioFile("warehouse_2m"), 6);
     const Plan plan =
@@ -204,10 +206,18 @@ TEST(Retime, APlanWhosePairOrdersFormACycleGetsNoGraph)
     const Retimer retimer = Retimer::forProblem(*problem);
     std::optional<TemporalPlanGraph> graph;
     ASSERT_NO_THROW(graph = TemporalPlanGraph::build(plan, retimer.radii(), retimer.metric()));
-    EXPECT_FALSE(graph);
+    ASSERT_TRUE(graph);
+    Plan scheduled;
+    ASSERT_NO_THROW(scheduled = graph->schedule());
+    EXPECT_TRUE(problem->validator().isValid(scheduled));
+    EXPECT_EQ(failedReplays(problem->validator(), scheduled, true, 50, 2.0), 0);
     std::optional<Plan> retimed;
     EXPECT_NO_THROW(retimed = retimer.retime(plan));
     EXPECT_FALSE(retimed);
+    retimed = retimer.retime(plan, true);
+    ASSERT_TRUE(retimed);
+    EXPECT_NEAR(retimed->makespan, scheduled.makespan, 1e-9);
+    EXPECT_LT(retimed->makespan, plan.makespan * 1.01);
 }
 
 TEST(Retime, CdrrrtKeepsItsPathWhenTheReturnedOneIsChanged)

@@ -42,11 +42,12 @@ public:
     void setStopCondition(std::function<bool()> stop) { options_.stop = std::move(stop); }
     /// \brief The lockstep plan of \a path (as Plan::fromPath, robots named after the subspaces).
     Plan lockstepPlan(const ompl::geometric::PathGeometric& path) const;
-    /// \brief The retimed plan of \a plan, with precedences; nothing if no graph could be built or the
-    /// schedule would be longer than \a plan.
-    std::optional<Plan> retime(const Plan& plan) const;
-    /// \brief retime(lockstepPlan(path)).
-    std::optional<Plan> retime(const ompl::geometric::PathGeometric& path) const;
+    /// \brief The retimed plan of \a plan, with precedences; nothing if no graph could be built or (unless
+    /// \a orLonger) the schedule would be longer than \a plan. A longer schedule (pairs that moved together
+    /// take turns) still carries the precedences that keep the plan collision-free with delays.
+    std::optional<Plan> retime(const Plan& plan, bool orLonger = false) const;
+    /// \brief retime(lockstepPlan(path), orLonger).
+    std::optional<Plan> retime(const ompl::geometric::PathGeometric& path, bool orLonger = false) const;
     /// \brief The composite path through every time at which some robot of \a plan changes its velocity
     /// (starts, stops, turns): on it the lockstep timing reproduces \a plan.
     ompl::geometric::PathGeometric toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const;

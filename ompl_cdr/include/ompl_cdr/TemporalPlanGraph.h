@@ -51,11 +51,18 @@ public:
         /// and searches only the pairs with a piece cut anew (the same graph and pair-test count as cutting
         /// every move and searching every pair again, which false does).
         bool reuseRounds{true};
+        /// Which of two pieces that moved at the same time goes first where either could: false, the one
+        /// of the lower robot; true, the one that started first in the plan. With true every such
+        /// precedence runs forward in the plan's start times, as the robots' own orders and the sequential
+        /// precedences do, so only pairs that can be ordered one way only can close a cycle. build() with
+        /// false retries with true when the pairs' orders close a cycle.
+        bool pairsByStart{false};
     };
 
     /// \brief The graph of \a plan for robots of bounding radii \a radii moving at the speeds of \a metric.
     /// Nothing if some simultaneous pair stays unorderable after all refinements, if the pairs' orders
-    /// and the robots' own orders form a cycle, or if a robot's waypoint times decrease (or are NaN).
+    /// and the robots' own orders form a cycle (also with Options::pairsByStart), or if a robot's waypoint
+    /// times decrease (or are NaN).
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,
                                                   const MakespanMetric& metric, const Options& options);
     static std::optional<TemporalPlanGraph> build(const Plan& plan, const std::vector<double>& radii,

@@ -123,21 +123,21 @@ Plan Retimer::lockstepPlan(const og::PathGeometric& path) const
     return plan;
 }
 
-std::optional<Plan> Retimer::retime(const Plan& plan) const
+std::optional<Plan> Retimer::retime(const Plan& plan, bool orLonger) const
 {
     const auto graph = TemporalPlanGraph::build(plan, radii_, metric_, options_);
     if (!graph)
         return std::nullopt;
     Plan retimed = graph->schedule();
     retimed.scenario = plan.scenario;
-    if (retimed.makespan > plan.makespan * (1.0 + 1e-12))
+    if (!orLonger && retimed.makespan > plan.makespan * (1.0 + 1e-12))
         return std::nullopt;
     return retimed;
 }
 
-std::optional<Plan> Retimer::retime(const og::PathGeometric& path) const
+std::optional<Plan> Retimer::retime(const og::PathGeometric& path, bool orLonger) const
 {
-    return retime(lockstepPlan(path));
+    return retime(lockstepPlan(path), orLonger);
 }
 
 og::PathGeometric Retimer::toPath(const Plan& plan, const ompl::base::SpaceInformationPtr& si) const

@@ -229,8 +229,10 @@ class TemporalPlanGraph::Builder
 {
 public:
     /// \brief Builds on the thread's kept Workspace (a fresh one if that is in use).
+    /// \a cyclic: whether it gave nothing because the precedences closed a cycle.
     static std::optional<TemporalPlanGraph> run(const Plan& plan, const std::vector<double>& radii,
-                                                const MakespanMetric& metric, const Options& options);
+                                                const MakespanMetric& metric, const Options& options,
+                                                bool& cyclic);
 
 private:
     /// A piece as the cell lists hold it: what the searches compare, next to each other in memory.
@@ -313,7 +315,7 @@ private:
 
     Builder(const Plan& plan, const std::vector<double>& radii, const MakespanMetric& metric,
             const Options& options, Workspace& workspace);
-    std::optional<TemporalPlanGraph> build();
+    std::optional<TemporalPlanGraph> build(bool& cyclic);
     double travel(std::size_t robot, const Pose& a, const Pose& b) const;
     /// The pose a fraction \a s along \a move, as RobotPlan::interpolate has it; in 2D without the
     /// orientation (Piece::yawOnly).
@@ -429,10 +431,10 @@ private:
 std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::run(const Plan& plan,
                                                                  const std::vector<double>& radii,
                                                                  const MakespanMetric& metric,
-                                                                 const Options& options)
+                                                                 const Options& options, bool& cyclic)
 {
     const ThreadKept<Workspace> workspace;
-    return Builder(plan, radii, metric, options, workspace.get()).build();
+    return Builder(plan, radii, metric, options, workspace.get()).build(cyclic);
 }
 
 TemporalPlanGraph::Builder::Builder(const Plan& plan, const std::vector<double>& radii,
@@ -470,8 +472,9 @@ Pose TemporalPlanGraph::Builder::along(const Move& move, double s) const
                      : RobotPlan::interpolate(move.from(), move.to(), s, dim_);
 }
 
-std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
+std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build(bool& cyclic)
 {
+    cyclic = false;
     // Pieces are visited in time order, and each robot's in its own order only if its times never go back
     // (the per-robot clock of linkSequential relies on it): a plan whose times do is not a plan to retime.
     for (const RobotPlan& robot : plan_.robots)
@@ -503,7 +506,10 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::Builder::build()
         // orders with one robot's own order can close a cycle, which no schedule satisfies (a valid
         // 6-robot plan on warehouse_2m, from a CDR-RRT shortcut, made schedule() throw).
         if (!graph.acyclic())
+        {
+            cyclic = true;
             return std::nullopt;
+        }
         return std::optional<TemporalPlanGraph>(std::move(graph));
     }
     return std::nullopt;
@@ -921,10 +927,15 @@ void TemporalPlanGraph::Builder::orderPair(std::size_t p, std::size_t q, Refinem
     { return pointSegmentDistance(stand.position, mover.from.position, mover.to.position) >= contact; };
     const bool coarse = std::max(travel(a.robot, a.from, a.to), travel(b.robot, b.from, b.to)) > finest_;
     bool ordered = true;
-    if (clear(a, b.from) && clear(b, a.to))
-        w.edges.push_back({q, p});
-    else if (clear(b, a.from) && clear(a, b.to))
-        w.edges.push_back({p, q});
+    const auto aFirst = [&] { return clear(a, b.from) && clear(b, a.to); };
+    const auto bFirst = [&] { return clear(b, a.from) && clear(a, b.to); };
+    // Options::pairsByStart: the one that started first goes first where it can.
+    const bool preferB = options_.pairsByStart && b.t0 < a.t0;
+    const Edge aThenB{q, p}, bThenA{p, q};
+    if (preferB ? bFirst() : aFirst())
+        w.edges.push_back(preferB ? bThenA : aThenB);
+    else if (preferB ? aFirst() : bFirst())
+        w.edges.push_back(preferB ? aThenB : bThenA);
     else
         ordered = false;
     if (!ordered)
@@ -1165,7 +1176,15 @@ std::optional<TemporalPlanGraph> TemporalPlanGraph::build(const Plan& plan, cons
                                                           const MakespanMetric& metric,
                                                           const Options& options)
 {
-    return Builder::run(plan, radii, metric, options);
+    bool cyclic = false;
+    auto graph = Builder::run(plan, radii, metric, options, cyclic);
+    if (graph || !cyclic || options.pairsByStart)
+        return graph;
+    // Pairs ordered by robot closed a cycle (a valid 6-robot warehouse_2m plan of CDR-RRT, kept unretimed
+    // and without precedences): ordered by start time, a cycle needs pairs that admit one order only.
+    Options byStart = options;
+    byStart.pairsByStart = true;
+    return Builder::run(plan, radii, metric, byStart, cyclic);
 }
 
 struct TemporalPlanGraph::OrderScratch

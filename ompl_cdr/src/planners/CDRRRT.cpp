@@ -1176,9 +1176,11 @@ void CDRRRT::retimePath(const Retimer& retimer, const og::PathGeometric& path,
                         const ob::PlannerTerminationCondition& ptc)
 {
     // Past the time limit or the retimer's work budget the lockstep path stands: retiming improves, it is
-    // not required.
+    // not required. A schedule a little longer than the lockstep timing is taken (2 of the 45 paper-table
+    // plans at N = 6: +0.1-0.2%): without its precedences the plan collides when robots run late, and the
+    // anytime step starts from it.
     const std::uint64_t before = retimer.pairTestsLeft();
-    auto plan = retimer.retime(path);
+    auto plan = retimer.retime(path, true);
     if (!plan)
         return;
     PlanShortener::Options options;
