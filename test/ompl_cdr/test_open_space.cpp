@@ -284,6 +284,23 @@ ompl_cdr::Scenario mirroredCrowd(double w, int rows, int cols, double pitch)
     return s;
 }
 
+/// The skeleton of a world of 0.3 m discs: its medial axis pruned to their diameter.
+ompl_cdr::skeleton::Skeleton discSkeleton(const ompl_cdr::Scenario& s)
+{
+    ompl_cdr::WorkspaceSkeletonOptions options;
+    options.minWidth = 0.6;
+    return ompl_cdr::workspaceSkeleton(s, options);
+}
+
+/// The robots' goal positions if \a goals, else their start positions.
+std::vector<Eigen::Vector3d> ends(const ompl_cdr::Scenario& s, bool goals)
+{
+    std::vector<Eigen::Vector3d> points;
+    for (const auto& robot : s.robots)
+        points.push_back(goals ? robot.goal.position : robot.start.position);
+    return points;
+}
+
 /// Checks the lattice roadmap of an edgeless skeleton: every start and goal is a vertex at its point with
 /// a neighbour, every vertex has room for the largest robot, every edge is free for it, and MAPF finds
 /// guidance on it.
@@ -325,21 +342,12 @@ TEST(OpenSpace, EdgelessSkeletonGetsALatticeRoadmap)
     // The medial axis of an empty room loses its branches into the corners: a single point, no edges.
     // The roadmap is then a lattice over the free space with the starts and goals on it, in 2D and 3D.
     const ompl_cdr::Scenario room = mirroredCrowd(8.0, 3, 3, 1.5);
-    std::vector<Eigen::Vector3d> starts, goals;
-    for (const auto& robot : room.robots)
-    {
-        starts.push_back(robot.start.position);
-        goals.push_back(robot.goal.position);
-    }
-    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
-    skeletonOptions.minWidth = 0.6;
-    expectLatticeRoadmap(ompl_cdr::workspaceSkeleton(room, skeletonOptions), room.workspace, starts, goals,
-                         0.3);
+    expectLatticeRoadmap(discSkeleton(room), room.workspace, ends(room, false), ends(room, true), 0.3);
 
     // A start 0.45 m from another robot's goal (closer than the 1.1 diameters an edge keeps from other
     // vertices): every edge from either would pass the other, so both were cut off the lattice.
     const ompl_cdr::Scenario empty = ompl_cdr::test::room2(8.0, 8.0);
-    expectLatticeRoadmap(ompl_cdr::workspaceSkeleton(empty, skeletonOptions), empty.workspace,
+    expectLatticeRoadmap(discSkeleton(empty), empty.workspace,
                          {{2.0, 2.0, 0.0}, {6.0, 2.0, 0.0}, {4.0, 6.5, 0.0}},
                          {{6.0, 6.0, 0.0}, {2.45, 2.0, 0.0}, {4.0, 1.5, 0.0}}, 0.3);
 
@@ -378,15 +386,8 @@ TEST(OpenSpace, FarStartsAndGoalsJoinTheLatticeInsteadOfLongSpurs)
     // spacings.
     ompl_cdr::Scenario hall = mirroredCrowd(16.0, 4, 4, 4.0);
     hall.workspace.boxes.push_back(ompl_cdr::test::aabb({7.5, 7.5, 0.0}, {8.5, 8.5, 0.0}));
-    std::vector<Eigen::Vector3d> starts, goals;
-    for (const auto& robot : hall.robots)
-    {
-        starts.push_back(robot.start.position);
-        goals.push_back(robot.goal.position);
-    }
-    ompl_cdr::WorkspaceSkeletonOptions skeletonOptions;
-    skeletonOptions.minWidth = 0.6;
-    const auto skel = ompl_cdr::workspaceSkeleton(hall, skeletonOptions);
+    const std::vector<Eigen::Vector3d> starts = ends(hall, false), goals = ends(hall, true);
+    const auto skel = discSkeleton(hall);
     ASSERT_GT(skel.numEdges(), 0u);
     const std::vector<double> radii(starts.size(), 0.3);
     const auto roadmap = std::make_shared<SkeletonRoadmap>(
