@@ -174,7 +174,7 @@ TEST(Retime, CdrrrtRetimesInsideSolve)
     auto problem = ProblemFactory::fromFile(scenarioFile("warehouse_2m"), 6);
     auto planner = PlannerFactory::instance().create("CDRRRT", *problem);
     // A fixed seed: on a random one this test once hit a precedence cycle in the temporal plan graph (global
-    // OMPL seed 111321), now APlanWhosePairOrdersFormACycleGetsNoGraph.
+    // OMPL seed 111321), now APlanWhosePairOrdersByRobotFormACycleIsOrderedByStartTime.
     std::dynamic_pointer_cast<CDRRRT>(planner)->setSeed(1);
     std::string value;
     ASSERT_TRUE(planner->params().getParam("retime", value));

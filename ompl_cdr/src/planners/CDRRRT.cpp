@@ -963,18 +963,18 @@ void CDRRRT::sampleTarget(Mode mode, const ob::GoalSampleableRegion& goal, ob::S
 void CDRRRT::keepSettledRobots(Mode mode, const ob::State* nearest, ob::State* target)
 {
     const std::size_t n = radii_.size();
-    std::vector<char> settled(n, 0);
-    std::vector<std::size_t> outside;
+    settled_.assign(n, 0);
+    outside_.clear();
     if (mode == Mode::Region)
         for (std::size_t i = 0; i < n; ++i)
         {
-            settled[i] = region_->contains(i, position(nearest, i)) ? 1 : 0;
-            if (!settled[i])
-                outside.push_back(i);
+            settled_[i] = region_->contains(i, position(nearest, i)) ? 1 : 0;
+            if (!settled_[i])
+                outside_.push_back(i);
         }
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (settled[i] && !crowdsOutsideRobot(i, position(nearest, i), outside))
+        if (settled_[i] && !crowdsOutsideRobot(i, position(nearest, i), outside_))
         {
             // Usually kept; sometimes pulled to its ball centre, where the MAPF plan keeps it clear of the
             // others (a robot kept at the rim of its ball can block a follower for good).
@@ -1175,14 +1175,19 @@ void CDRRRT::retimeSolution(const ob::PlannerTerminationCondition& ptc)
 void CDRRRT::retimePath(const Retimer& retimer, const og::PathGeometric& path,
                         const ob::PlannerTerminationCondition& ptc)
 {
-    // Past the time limit or the retimer's work budget the lockstep path stands: retiming improves, it is
-    // not required. A schedule a little longer than the lockstep timing is taken (2 of the 45 paper-table
-    // plans at N = 6: +0.1-0.2%): without its precedences the plan collides when robots run late, and the
-    // anytime step starts from it.
+    // Past the time limit or the retimer's work budget the lockstep path stands without precedences. A
+    // schedule longer than the lockstep timing is taken (2 of the 45 paper-table plans at N = 6: +0.1-0.2%):
+    // without its precedences the plan collides when robots run late, and the anytime step starts from it.
     const std::uint64_t before = retimer.pairTestsLeft();
     auto plan = retimer.retime(path, true);
     if (!plan)
         return;
+    const double lockstep = retimer.metric().pathMakespan(*retimer.space(), path);
+    if (plan->makespan > lockstep)
+        OMPL_INFORM(
+            "%s: the retimed plan (%.3f s) is longer than the lockstep path (%.3f s): pairs that moved "
+            "together take turns, which keeps it safe with delays",
+            getName().c_str(), plan->makespan, lockstep);
     PlanShortener::Options options;
     options.stop = [&ptc] { return ptc.eval(); };
     options.inputGraphPairTests = before - retimer.pairTestsLeft();

@@ -343,6 +343,9 @@ private:
     std::shared_ptr<const skeleton::Skeleton> skeleton_;
     std::vector<double> radii_;
     std::vector<bool> rotationMatters_;
+    /// keepSettledRobots' per-iteration lists, kept from iteration to iteration (no allocation per sample).
+    std::vector<char> settled_;
+    std::vector<std::size_t> outside_;
     std::optional<skeleton::Workspace> workspace_;
     CollisionCheckerPtr checker_;
     int dimension_{2};
