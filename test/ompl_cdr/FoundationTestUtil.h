@@ -131,8 +131,7 @@ inline Plan planOf(const Scenario& s, std::vector<RobotPlan> robots)
     p.scenario = s.name;
     p.dimension = s.dimension;
     p.robots = std::move(robots);
-    for (const auto& r : p.robots)
-        p.makespan = std::max(p.makespan, r.waypoints.back().time);
+    p.makespan = p.lastWaypointTime();
     return p;
 }
 }  // namespace ompl_cdr::test

@@ -459,11 +459,8 @@ TEST(TemporalPlanGraph, ARobotWithoutWaypointsIsScheduledWithoutWaypoints)
     robots[0].name = "a";
     robots[0].waypoints = {{0.0, pose2(1, 1)}, {2.0, pose2(3, 1)}};
     robots[1].name = "b";
-    Plan plan;
-    plan.scenario = s.name;
-    plan.dimension = 2;
-    plan.robots = robots;
-    plan.makespan = 2.0;
+    const Plan plan = planOf(s, robots);
+    ASSERT_NEAR(plan.makespan, 2.0, 1e-12);
     const MakespanMetric metric(s);
     const auto graph = TemporalPlanGraph::build(plan, radiiOf(s), metric);
     ASSERT_TRUE(graph);

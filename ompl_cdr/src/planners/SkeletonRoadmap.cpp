@@ -199,8 +199,7 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
     Build b{options};
     b.robots = n;
     b.open = skeleton.numEdges() == 0;
-    if (b.open && (!options.clearance ||
-                   ((options.boundsMax - options.boundsMin).head(skeleton.dimension()).array() <= 0.0).any()))
+    if (b.open && !b.latticeFollows(skeleton.dimension()))
         throw std::invalid_argument(
             "SkeletonRoadmap: the skeleton has no edges (and no clearance function and bounds for a lattice "
             "over the free space)");
@@ -233,9 +232,10 @@ SkeletonRoadmap::SkeletonRoadmap(const skeleton::Skeleton& skeleton,
             for (mapf::VertexId v : {startVertex_[i], goalVertex_[i]})
                 if (startVertex_[i] != goalVertex_[i] && graphMutable_->neighbors(v).empty())
                     // MAPF would only spend its budget proving it; CDR-RRT grows without guidance instead.
-                    throw std::invalid_argument("SkeletonRoadmap: robot " + std::to_string(i) + "'s " +
-                                                (v == startVertex_[i] ? "start" : "goal") +
-                                                " reaches no vertex of the lattice over the free space");
+                    throw std::invalid_argument(
+                        "SkeletonRoadmap: robot " + std::to_string(i) + "'s " +
+                        (v == startVertex_[i] ? "start" : "goal") +
+                        " has no edge: the lattice over the free space does not reach it");
     graph_ = graphMutable_;
 }
 
